@@ -1,0 +1,39 @@
+cmake_minimum_required(VERSION 3.25)
+project(Bumpwave LANGUAGES CXX
+  DESCRIPTION "Ground-borne vibration from heavy vehicles crossing speed bumps")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(BUMPWAVE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(BUMPWAVE_REGENERATE
+  "Regenerate generated/ when a model or mbsgen changes (OFF: only check that it is current)" ON)
+
+if(BUMPWAVE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(PkgConfig REQUIRED)
+find_package(fmt REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Catch2 2 REQUIRED)
+
+# Every target of ours builds warning-free under -Wall -Wextra, generated code included.
+function(bumpwave_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Werror)
+endfunction()
+
+add_subdirectory(generator)
+add_subdirectory(runtime)
+add_subdirectory(generated)
+
+enable_testing()
+add_subdirectory(tests)
+add_subdirectory(tools/bench)

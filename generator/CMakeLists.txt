@@ -1,0 +1,20 @@
+# mbsgen, the symbolic generator. The only part of Bumpwave that links GiNaC and CLN.
+pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac)
+
+add_library(mbsgen_core STATIC
+  cpp_emitter.cpp
+  expression_graph.cpp
+  expression_syntax.cpp
+  kinematics_derivation.cpp
+  model_parser.cpp
+  model_validation.cpp
+  output_files.cpp
+  straight_line_code.cpp
+  symbolic_model.cpp)
+target_include_directories(mbsgen_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(mbsgen_core PUBLIC PkgConfig::GINAC fmt::fmt)
+bumpwave_warnings(mbsgen_core)
+
+add_executable(mbsgen main.cpp)
+target_link_libraries(mbsgen PRIVATE mbsgen_core CLI11::CLI11)
+bumpwave_warnings(mbsgen)

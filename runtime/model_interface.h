@@ -1,0 +1,98 @@
+#pragma once
+// The contract between generated model code and the runtime. mbsgen writes, per model, a
+// ModelDefinition: tables of the model's names and two plain-double functions. Notation as
+// in docs/notation.md: every vector is expressed in ground axes, R's columns are the frame's
+// axes, and d, th hold the partial contributions of the free coordinates' rates.
+#include <Eigen/Dense>
+#include <span>
+#include <string_view>
+#include <vector>
+
+namespace bumpwave {
+
+enum class CoordinateKind { free, prescribed, locked };
+
+struct ParameterInfo {
+  std::string_view name;
+  double default_value;
+  std::string_view unit;
+  std::string_view description;
+};
+
+struct CoordinateInfo {
+  std::string_view name;
+  CoordinateKind kind;
+  int free_index;               // position in the free state vector, -1 unless free
+  std::string_view expression;  // prescribed motion or locked value, as in the model file
+  std::string_view description;
+};
+
+struct BodyInfo {
+  std::string_view name;
+  int parent;  // index of the parent body, -1 for ground
+  std::string_view transforms;
+};
+
+struct PointInfo {
+  std::string_view name;
+  int body;
+  std::string_view transforms;  // from the body's G frame
+};
+
+// Kinematics of one frame (a body's G frame or a named point) relative to ground.
+struct FrameKinematics {
+  Eigen::Matrix3d R;                               // orientation R0F
+  Eigen::Vector3d p, v, a;                         // origin position, velocity, acceleration
+  Eigen::Vector3d w, wd;                           // angular velocity and its time derivative
+  Eigen::Matrix<double, 3, Eigen::Dynamic> d, th;  // column j: dv/dqd_j and dw/dqd_j
+};
+
+struct Kinematics {
+  std::vector<FrameKinematics> bodies, points;
+  Eigen::VectorXd q, qd, qdd;  // every coordinate, free, prescribed and locked
+};
+
+struct MassProperties {
+  double mass = 0;
+  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();  // at G, in body axes
+};
+
+struct ModelDefinition {
+  std::string_view name, description, source_file;
+  std::span<const ParameterInfo> parameters;
+  std::span<const CoordinateInfo> coordinates;
+  std::span<const BodyInfo> bodies;
+  std::span<const PointInfo> points;
+  // q, qd, qdd: free coordinates only (free_index order); param: parameter vector.
+  void (*evaluate)(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,
+                   double t, const Eigen::VectorXd& param, Kinematics& out);
+  void (*mass_properties)(const Eigen::VectorXd& param, std::vector<MassProperties>& out);
+
+  int free_count() const {
+    int n = 0;
+    for (const auto& c : coordinates) n += c.kind == CoordinateKind::free;
+    return n;
+  }
+
+  Eigen::VectorXd default_parameters() const {
+    Eigen::VectorXd p(parameters.size());
+    for (std::size_t i = 0; i < parameters.size(); ++i) p[i] = parameters[i].default_value;
+    return p;
+  }
+
+  // Storage of the right sizes for evaluate(), allocated once per run.
+  Kinematics make_kinematics() const {
+    FrameKinematics frame;
+    frame.d.resize(3, free_count());
+    frame.th.resize(3, free_count());
+    Kinematics k;
+    k.bodies.assign(bodies.size(), frame);
+    k.points.assign(points.size(), frame);
+    k.q.resize(coordinates.size());
+    k.qd.resize(coordinates.size());
+    k.qdd.resize(coordinates.size());
+    return k;
+  }
+};
+
+}  // namespace bumpwave

@@ -1,0 +1,58 @@
+# Tests by component: tests/<component>/*_test.cpp, one executable per component, every
+# Catch2 test case registered with CTest.
+include(Catch)
+
+add_library(bumpwave_test_main STATIC test_main.cpp)
+target_link_libraries(bumpwave_test_main PUBLIC Catch2::Catch2)
+
+# generator: model-file errors, canonical expressions, the mbsgen command line.
+add_executable(generator_tests
+  generator/model_errors_test.cpp
+  generator/expression_graph_test.cpp
+  generator/mbsgen_cli_test.cpp)
+target_link_libraries(generator_tests PRIVATE bumpwave_test_main mbsgen_core)
+target_compile_definitions(generator_tests PRIVATE
+  MBSGEN_EXECUTABLE="$<TARGET_FILE:mbsgen>"
+  BUMPWAVE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(generator_tests mbsgen)
+bumpwave_warnings(generator_tests)
+catch_discover_tests(generator_tests TEST_PREFIX "generator: ")
+
+# kinematics: every generated model against finite differences and closed forms.
+set(model_includes "")
+set(model_list "")
+foreach(model IN LISTS BUMPWAVE_MODELS)
+  string(APPEND model_includes "#include \"${model}_model.h\"\n")
+  string(APPEND model_list "      &bumpwave::generated::${model}::definition(),\n")
+endforeach()
+configure_file(kinematics/all_models.h.in ${CMAKE_CURRENT_BINARY_DIR}/all_models.h @ONLY)
+add_executable(kinematics_tests
+  kinematics/finite_difference_test.cpp
+  kinematics/closed_form_test.cpp)
+target_include_directories(kinematics_tests PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
+foreach(model IN LISTS BUMPWAVE_MODELS)
+  target_link_libraries(kinematics_tests PRIVATE model_${model})
+endforeach()
+target_link_libraries(kinematics_tests PRIVATE bumpwave_test_main)
+bumpwave_warnings(kinematics_tests)
+catch_discover_tests(kinematics_tests TEST_PREFIX "kinematics: ")
+
+# The committed generated/ must be what the models generate (the review workflow).
+foreach(model IN LISTS BUMPWAVE_MODELS)
+  add_test(NAME "generated: ${model} is current"
+    COMMAND mbsgen ${PROJECT_SOURCE_DIR}/models/${model}.mbs
+            --out ${PROJECT_SOURCE_DIR}/generated/${model} --check)
+endforeach()
+
+# Our sources follow .clang-format (generated code is left as mbsgen writes it).
+find_program(CLANG_FORMAT clang-format)
+if(CLANG_FORMAT)
+  file(GLOB_RECURSE formatted_sources CONFIGURE_DEPENDS
+    ${PROJECT_SOURCE_DIR}/generator/*.cpp ${PROJECT_SOURCE_DIR}/generator/*.h
+    ${PROJECT_SOURCE_DIR}/runtime/*.cpp ${PROJECT_SOURCE_DIR}/runtime/*.h
+    ${PROJECT_SOURCE_DIR}/soil/*.cpp ${PROJECT_SOURCE_DIR}/soil/*.h
+    ${PROJECT_SOURCE_DIR}/tests/*.cpp ${PROJECT_SOURCE_DIR}/tests/*.h
+    ${PROJECT_SOURCE_DIR}/tools/*.cpp)
+  add_test(NAME "format: sources follow .clang-format"
+    COMMAND ${CLANG_FORMAT} --dry-run --Werror ${formatted_sources})
+endif()
