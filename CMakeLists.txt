@@ -33,6 +33,7 @@ endfunction()
 add_subdirectory(generator)
 add_subdirectory(runtime)
 add_subdirectory(generated)
+add_subdirectory(models)
 
 enable_testing()
 add_subdirectory(tests)

@@ -125,15 +125,14 @@ GeneratedFiles emit_cpp(const Model& model, const DerivedModel& derived) {
   s += tables(model);
   s += "// Kinematics of every body's G frame and every point, in ground axes, at (q_, qd_, qdd_, "
        "t).\n";
-  s += "void evaluate([[maybe_unused]] const Eigen::VectorXd& q_,\n"
-       "              [[maybe_unused]] const Eigen::VectorXd& qd_,\n"
-       "              [[maybe_unused]] const Eigen::VectorXd& qdd_, [[maybe_unused]] double t,\n"
-       "              [[maybe_unused]] const Eigen::VectorXd& param_, bumpwave::Kinematics& out_) "
-       "{\n";
+  s += "void evaluate([[maybe_unused]] bumpwave::VectorRef q_, [[maybe_unused]] "
+       "bumpwave::VectorRef qd_,\n"
+       "              [[maybe_unused]] bumpwave::VectorRef qdd_, [[maybe_unused]] double t,\n"
+       "              [[maybe_unused]] bumpwave::VectorRef param_, bumpwave::Kinematics& out_) {\n";
   s += files.kinematics.text;
   s += "}\n\n";
   s += "// Mass and inertia tensor at G in body axes, per body.\n";
-  s += "void mass_properties([[maybe_unused]] const Eigen::VectorXd& param_,\n"
+  s += "void mass_properties([[maybe_unused]] bumpwave::VectorRef param_,\n"
        "                     std::vector<bumpwave::MassProperties>& out_) {\n";
   s += fmt::format("  out_.resize({});\n", model.bodies.size());
   s += files.mass_properties.text;

@@ -1,5 +1,41 @@
-# The runtime: what turns generated kinematics into a vehicle solver. For now the interface
-# that generated code implements (model_interface.h).
+# The runtime: turns generated kinematics into a vehicle solver. model_interface.h is the
+# contract that generated code implements; the rest assembles and integrates Eq. (1).
 add_library(bumpwave_model_interface INTERFACE)
 target_include_directories(bumpwave_model_interface INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(bumpwave_model_interface INTERFACE Eigen3::Eigen)
+
+find_package(SUNDIALS 6 REQUIRED)
+
+add_library(bumpwave_runtime STATIC
+  elements/axial_element.cpp
+  elements/axial_law.cpp
+  elements/point_contact_tyre.cpp
+  equations_of_motion.cpp
+  integrator.cpp
+  mass_properties_check.cpp
+  modes.cpp
+  parameter_overrides.cpp
+  statics.cpp
+  time_history_file.cpp
+  vehicle_cli.cpp
+  vehicle_model.cpp)
+target_include_directories(bumpwave_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(bumpwave_runtime
+  PUBLIC bumpwave_model_interface fmt::fmt
+  PRIVATE CLI11::CLI11 SUNDIALS::ida_shared SUNDIALS::nvecserial_shared
+          SUNDIALS::sunmatrixdense_shared SUNDIALS::sunlinsoldense_shared)
+bumpwave_warnings(bumpwave_runtime)
+
+# bumpwave_add_vehicle(NAME fl6 MODEL fl6_planar SOURCES fl6_planar_forces.cpp)
+# builds <NAME>-sim: the model's generated code and its force definitions (which define
+# bumpwave::vehicles::<MODEL>()) against the runtime, with the common command line.
+function(bumpwave_add_vehicle)
+  cmake_parse_arguments(V "" "NAME;MODEL" "SOURCES" ${ARGN})
+  add_library(vehicle_${V_NAME} STATIC ${V_SOURCES})
+  target_link_libraries(vehicle_${V_NAME} PUBLIC bumpwave_runtime model_${V_MODEL})
+  bumpwave_warnings(vehicle_${V_NAME})
+  add_executable(${V_NAME}-sim ${PROJECT_SOURCE_DIR}/runtime/vehicle_main.cpp)
+  target_link_libraries(${V_NAME}-sim PRIVATE vehicle_${V_NAME})
+  target_compile_definitions(${V_NAME}-sim PRIVATE BUMPWAVE_VEHICLE=${V_MODEL})
+  bumpwave_warnings(${V_NAME}-sim)
+endfunction()

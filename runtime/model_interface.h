@@ -10,6 +10,9 @@
 
 namespace bumpwave {
 
+// Read-only vectors of doubles: an Eigen::VectorXd, or a Map over a solver's storage.
+using VectorRef = const Eigen::Ref<const Eigen::VectorXd>&;
+
 enum class CoordinateKind { free, prescribed, locked };
 
 struct ParameterInfo {
@@ -64,9 +67,9 @@ struct ModelDefinition {
   std::span<const BodyInfo> bodies;
   std::span<const PointInfo> points;
   // q, qd, qdd: free coordinates only (free_index order); param: parameter vector.
-  void (*evaluate)(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const Eigen::VectorXd& qdd,
-                   double t, const Eigen::VectorXd& param, Kinematics& out);
-  void (*mass_properties)(const Eigen::VectorXd& param, std::vector<MassProperties>& out);
+  void (*evaluate)(VectorRef q, VectorRef qd, VectorRef qdd, double t, VectorRef param,
+                   Kinematics& out);
+  void (*mass_properties)(VectorRef param, std::vector<MassProperties>& out);
 
   int free_count() const {
     int n = 0;

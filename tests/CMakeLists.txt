@@ -52,7 +52,19 @@ if(CLANG_FORMAT)
     ${PROJECT_SOURCE_DIR}/runtime/*.cpp ${PROJECT_SOURCE_DIR}/runtime/*.h
     ${PROJECT_SOURCE_DIR}/soil/*.cpp ${PROJECT_SOURCE_DIR}/soil/*.h
     ${PROJECT_SOURCE_DIR}/tests/*.cpp ${PROJECT_SOURCE_DIR}/tests/*.h
-    ${PROJECT_SOURCE_DIR}/tools/*.cpp)
+    ${PROJECT_SOURCE_DIR}/models/*.cpp ${PROJECT_SOURCE_DIR}/tools/*.cpp)
   add_test(NAME "format: sources follow .clang-format"
     COMMAND ${CLANG_FORMAT} --dry-run --Werror ${formatted_sources})
 endif()
+
+# runtime: integration, statics, modes and vehicles against closed forms and hand models.
+add_executable(runtime_tests
+  runtime/conservation_test.cpp
+  runtime/vehicle_test.cpp
+  runtime/bad_input_test.cpp)
+target_link_libraries(runtime_tests PRIVATE bumpwave_test_main bumpwave_runtime
+  vehicle_quarter_car vehicle_fl6 model_pendulum model_spinning_top model_double_pendulum)
+target_compile_definitions(runtime_tests PRIVATE FL6_SIM="$<TARGET_FILE:fl6-sim>")
+add_dependencies(runtime_tests fl6-sim)
+bumpwave_warnings(runtime_tests)
+catch_discover_tests(runtime_tests TEST_PREFIX "runtime: ")

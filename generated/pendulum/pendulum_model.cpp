@@ -31,10 +31,9 @@ constexpr std::array<bumpwave::PointInfo, 1> points{{
 }};
 
 // Kinematics of every body's G frame and every point, in ground axes, at (q_, qd_, qdd_, t).
-void evaluate([[maybe_unused]] const Eigen::VectorXd& q_,
-              [[maybe_unused]] const Eigen::VectorXd& qd_,
-              [[maybe_unused]] const Eigen::VectorXd& qdd_, [[maybe_unused]] double t,
-              [[maybe_unused]] const Eigen::VectorXd& param_, bumpwave::Kinematics& out_) {
+void evaluate([[maybe_unused]] bumpwave::VectorRef q_, [[maybe_unused]] bumpwave::VectorRef qd_,
+              [[maybe_unused]] bumpwave::VectorRef qdd_, [[maybe_unused]] double t,
+              [[maybe_unused]] bumpwave::VectorRef param_, bumpwave::Kinematics& out_) {
   const double L = param_[1];  // [m] rod length
   const double th = q_[0];  // rod angle from the downward vertical, about y
   const double th_d = qd_[0];
@@ -121,7 +120,7 @@ void evaluate([[maybe_unused]] const Eigen::VectorXd& q_,
 }
 
 // Mass and inertia tensor at G in body axes, per body.
-void mass_properties([[maybe_unused]] const Eigen::VectorXd& param_,
+void mass_properties([[maybe_unused]] bumpwave::VectorRef param_,
                      std::vector<bumpwave::MassProperties>& out_) {
   out_.resize(1);
   const double m = param_[0];  // [kg] bob mass

@@ -48,10 +48,9 @@ constexpr std::array<bumpwave::PointInfo, 0> points{{
 }};
 
 // Kinematics of every body's G frame and every point, in ground axes, at (q_, qd_, qdd_, t).
-void evaluate([[maybe_unused]] const Eigen::VectorXd& q_,
-              [[maybe_unused]] const Eigen::VectorXd& qd_,
-              [[maybe_unused]] const Eigen::VectorXd& qdd_, [[maybe_unused]] double t,
-              [[maybe_unused]] const Eigen::VectorXd& param_, bumpwave::Kinematics& out_) {
+void evaluate([[maybe_unused]] bumpwave::VectorRef q_, [[maybe_unused]] bumpwave::VectorRef qd_,
+              [[maybe_unused]] bumpwave::VectorRef qdd_, [[maybe_unused]] double t,
+              [[maybe_unused]] bumpwave::VectorRef param_, bumpwave::Kinematics& out_) {
   const double l1 = param_[3];  // [m] length of link 1
   const double l2 = param_[5];  // [m] length of link 2
   const double l3 = param_[7];  // [m] length of link 3
@@ -502,7 +501,7 @@ void evaluate([[maybe_unused]] const Eigen::VectorXd& q_,
 }
 
 // Mass and inertia tensor at G in body axes, per body.
-void mass_properties([[maybe_unused]] const Eigen::VectorXd& param_,
+void mass_properties([[maybe_unused]] bumpwave::VectorRef param_,
                      std::vector<bumpwave::MassProperties>& out_) {
   out_.resize(6);
   const double m0 = param_[0];  // [kg] cart mass

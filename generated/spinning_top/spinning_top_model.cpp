@@ -35,10 +35,9 @@ constexpr std::array<bumpwave::PointInfo, 2> points{{
 }};
 
 // Kinematics of every body's G frame and every point, in ground axes, at (q_, qd_, qdd_, t).
-void evaluate([[maybe_unused]] const Eigen::VectorXd& q_,
-              [[maybe_unused]] const Eigen::VectorXd& qd_,
-              [[maybe_unused]] const Eigen::VectorXd& qdd_, [[maybe_unused]] double t,
-              [[maybe_unused]] const Eigen::VectorXd& param_, bumpwave::Kinematics& out_) {
+void evaluate([[maybe_unused]] bumpwave::VectorRef q_, [[maybe_unused]] bumpwave::VectorRef qd_,
+              [[maybe_unused]] bumpwave::VectorRef qdd_, [[maybe_unused]] double t,
+              [[maybe_unused]] bumpwave::VectorRef param_, bumpwave::Kinematics& out_) {
   const double l = param_[1];  // [m] tip to centre of gravity
   const double psi = q_[0];  // precession about ground z
   const double psi_d = qd_[0];
@@ -244,7 +243,7 @@ void evaluate([[maybe_unused]] const Eigen::VectorXd& q_,
 }
 
 // Mass and inertia tensor at G in body axes, per body.
-void mass_properties([[maybe_unused]] const Eigen::VectorXd& param_,
+void mass_properties([[maybe_unused]] bumpwave::VectorRef param_,
                      std::vector<bumpwave::MassProperties>& out_) {
   out_.resize(1);
   const double m = param_[0];  // [kg] top mass

@@ -99,10 +99,9 @@ constexpr std::array<bumpwave::PointInfo, 20> points{{
 }};
 
 // Kinematics of every body's G frame and every point, in ground axes, at (q_, qd_, qdd_, t).
-void evaluate([[maybe_unused]] const Eigen::VectorXd& q_,
-              [[maybe_unused]] const Eigen::VectorXd& qd_,
-              [[maybe_unused]] const Eigen::VectorXd& qdd_, [[maybe_unused]] double t,
-              [[maybe_unused]] const Eigen::VectorXd& param_, bumpwave::Kinematics& out_) {
+void evaluate([[maybe_unused]] bumpwave::VectorRef q_, [[maybe_unused]] bumpwave::VectorRef qd_,
+              [[maybe_unused]] bumpwave::VectorRef qdd_, [[maybe_unused]] double t,
+              [[maybe_unused]] bumpwave::VectorRef param_, bumpwave::Kinematics& out_) {
   const double x0 = param_[0];  // [m] front axle position at t = 0
   const double v0 = param_[1];  // [m/s] constant forward speed (30 km/h)
   const double x_s = param_[2];  // [m] chassis centre of gravity, x
@@ -3796,7 +3795,7 @@ void evaluate([[maybe_unused]] const Eigen::VectorXd& q_,
 }
 
 // Mass and inertia tensor at G in body axes, per body.
-void mass_properties([[maybe_unused]] const Eigen::VectorXd& param_,
+void mass_properties([[maybe_unused]] bumpwave::VectorRef param_,
                      std::vector<bumpwave::MassProperties>& out_) {
   out_.resize(8);
   const double m_s = param_[14];  // [kg] chassis with payload

@@ -1,1 +1,4 @@
-# Benchmarks: built with the project, run by tools/bench/run (not by the tests).
+# Benchmarks: built with the project, run by tools/bench/run (never by the tests).
+add_executable(bench_residual_speed residual_speed.cpp)
+target_link_libraries(bench_residual_speed PRIVATE vehicle_fl6)
+bumpwave_warnings(bench_residual_speed)

@@ -1,0 +1,50 @@
+#include "elements/axial_element.h"
+
+#include <stdexcept>
+
+namespace bumpwave {
+
+std::unique_ptr<AxialElement> AxialElement::between_points(std::string name, FrameRef a, FrameRef b,
+                                                           double length0,
+                                                           std::unique_ptr<AxialLaw> law) {
+  std::unique_ptr<AxialElement> e(new AxialElement);
+  e->name_ = std::move(name);
+  e->a_ = a, e->b_ = b, e->length0_ = length0, e->law_ = std::move(law);
+  return e;
+}
+
+std::unique_ptr<AxialElement> AxialElement::along_axis(std::string name, FrameRef a, FrameRef b,
+                                                       const Eigen::Vector3d& axis, double length0,
+                                                       std::unique_ptr<AxialLaw> law) {
+  if (std::abs(axis.norm() - 1.0) > 1e-12)
+    throw std::invalid_argument(name + ": the strut axis must be a unit vector");
+  auto e = between_points(std::move(name), a, b, length0, std::move(law));
+  e->body_axis_ = true;
+  e->axis_ = axis;
+  return e;
+}
+
+ElementOutput AxialElement::apply(const Kinematics& k, double, BodyEfforts& efforts) const {
+  const FrameKinematics &A = a_.in(k), &B = b_.in(k);
+  const Eigen::Vector3d r = B.p - A.p, rd = B.v - A.v;
+  Eigen::Vector3d u;
+  double extension, rate;
+  if (body_axis_) {
+    u = k.bodies[a_.body].R * axis_;
+    const Eigen::Vector3d ud = k.bodies[a_.body].w.cross(u);
+    extension = u.dot(r) - length0_;
+    rate = u.dot(rd) + ud.dot(r);
+  } else {
+    const double length = r.norm();
+    if (length < 1e-12) throw std::runtime_error(name_ + ": its two ends coincide");
+    u = r / length;
+    extension = length - length0_;
+    rate = u.dot(rd);
+  }
+  const double N = law_->force(extension, rate);
+  efforts.add_force(k, b_, N * u);
+  efforts.add_force(k, a_, -N * u);
+  return {N, N * u.dot(rd)};
+}
+
+}  // namespace bumpwave

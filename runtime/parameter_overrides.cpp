@@ -1,0 +1,64 @@
+#include "parameter_overrides.h"
+
+#include <fmt/format.h>
+
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <stdexcept>
+
+namespace bumpwave {
+namespace {
+
+std::string trim(const std::string& s) {
+  const auto first = s.find_first_not_of(" \t\r");
+  if (first == std::string::npos) return {};
+  return s.substr(first, s.find_last_not_of(" \t\r") - first + 1);
+}
+
+void assign(const ModelDefinition& model, Eigen::VectorXd& parameters, const std::string& text,
+            const std::string& context) {
+  const auto equals = text.find('=');
+  if (equals == std::string::npos)
+    throw std::invalid_argument(fmt::format("{}: expected name=value, got '{}'", context, text));
+  const std::string name = trim(text.substr(0, equals));
+  const int index = parameter_index(model, name, context);
+  parameters[index] = parse_number(trim(text.substr(equals + 1)), context + ": value of " + name);
+}
+
+}  // namespace
+
+double parse_number(const std::string& text, const std::string& context) {
+  double value = 0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (ec != std::errc() || end != text.data() + text.size() || !std::isfinite(value))
+    throw std::invalid_argument(fmt::format("{}: '{}' is not a finite number", context, text));
+  return value;
+}
+
+int parameter_index(const ModelDefinition& model, const std::string& name,
+                    const std::string& context) {
+  for (std::size_t i = 0; i < model.parameters.size(); ++i)
+    if (model.parameters[i].name == name) return static_cast<int>(i);
+  throw std::invalid_argument(
+      fmt::format("{}: unknown parameter '{}' (model {} has: see --list-parameters)", context, name,
+                  model.name));
+}
+
+void apply_assignment(const ModelDefinition& model, Eigen::VectorXd& parameters,
+                      const std::string& assignment) {
+  assign(model, parameters, assignment, "--set " + assignment);
+}
+
+void apply_parameter_file(const ModelDefinition& model, Eigen::VectorXd& parameters,
+                          const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::invalid_argument(fmt::format("{}: cannot open parameter file", path));
+  std::string line;
+  for (int number = 1; std::getline(in, line); ++number) {
+    line = trim(line.substr(0, line.find('#')));
+    if (!line.empty()) assign(model, parameters, line, fmt::format("{}:{}", path, number));
+  }
+}
+
+}  // namespace bumpwave

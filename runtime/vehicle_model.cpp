@@ -1,0 +1,21 @@
+#include "vehicle_model.h"
+
+#include "mass_properties_check.h"
+
+namespace bumpwave {
+
+VehicleModel build_vehicle(const VehicleDescription& description, Eigen::VectorXd parameters) {
+  VehicleModel model;
+  model.definition = &description.model;
+  model.parameters = std::move(parameters);
+  description.model.mass_properties(model.parameters, model.mass);
+  check_mass_properties(description.model, model.mass);
+  for (std::size_t i = 0; i < description.model.parameters.size(); ++i)
+    if (description.model.parameters[i].name == "g")
+      model.gravity = {0, 0, -model.parameters[static_cast<Eigen::Index>(i)]};
+  if (description.make_elements)
+    model.elements = description.make_elements(description.model, model.parameters);
+  return model;
+}
+
+}  // namespace bumpwave

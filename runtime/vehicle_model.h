@@ -1,0 +1,49 @@
+#pragma once
+// A vehicle as the runtime sees it, after Pinocchio's split: VehicleModel holds what does
+// not change during a run (generated kinematics, parameter values, mass properties, gravity,
+// force elements); Workspace holds every intermediate result of an evaluation.
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include "force_element.h"
+#include "model_interface.h"
+
+namespace bumpwave {
+
+using ForceElements = std::vector<std::unique_ptr<ForceElement>>;
+
+// What a vehicle's sources give the runtime: its generated model and how to build its force
+// elements from parameter values (so a parameter sweep never needs regeneration).
+struct VehicleDescription {
+  const ModelDefinition& model;
+  std::function<ForceElements(const ModelDefinition&, const Eigen::VectorXd& parameters)>
+      make_elements;
+};
+
+struct VehicleModel {
+  const ModelDefinition* definition = nullptr;
+  Eigen::VectorXd parameters;
+  std::vector<MassProperties> mass;  // per body, at G in body axes
+  Eigen::Vector3d gravity = Eigen::Vector3d::Zero();
+  ForceElements elements;
+
+  int free_count() const { return definition->free_count(); }
+};
+
+// Checks the mass properties and builds the elements; gravity is -g z when the model has a
+// parameter named g, none otherwise.
+VehicleModel build_vehicle(const VehicleDescription& description, Eigen::VectorXd parameters);
+
+struct Workspace {
+  Kinematics kinematics;
+  BodyEfforts efforts;
+  std::vector<ElementOutput> outputs;  // per element, from the last evaluation
+
+  explicit Workspace(const VehicleModel& model)
+      : kinematics(model.definition->make_kinematics()),
+        efforts(model.definition->bodies.size()),
+        outputs(model.elements.size()) {}
+};
+
+}  // namespace bumpwave

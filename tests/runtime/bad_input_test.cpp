@@ -1,0 +1,130 @@
+// Bad input to the runtime gives a clear error, never a silent result.
+#include <catch2/catch.hpp>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+#include "integrator.h"
+#include "parameter_overrides.h"
+#include "vehicles.h"
+
+using namespace bumpwave;
+namespace fs = std::filesystem;
+
+namespace {
+
+// An element that pushes with a NaN force once t passes 0.1 s: a stand-in for any model
+// whose state goes bad.
+class PoisonAfter final : public ForceElement {
+ public:
+  const std::string& name() const override { return name_; }
+  ElementOutput apply(const Kinematics&, double t, BodyEfforts& e) const override {
+    if (t > 0.1) e.force[0].z() = std::numeric_limits<double>::quiet_NaN();
+    return {};
+  }
+
+ private:
+  std::string name_ = "poison";
+};
+
+std::string error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+}  // namespace
+
+TEST_CASE("unknown parameters and malformed values in overrides are errors") {
+  const auto& def = vehicles::fl6_planar().model;
+  Eigen::VectorXd p = def.default_parameters();
+  CHECK_THAT(error_of([&] { apply_assignment(def, p, "k_nope=3"); }),
+             Catch::Contains("--set k_nope=3: unknown parameter 'k_nope'"));
+  CHECK_THAT(error_of([&] { apply_assignment(def, p, "k_sf=fast"); }),
+             Catch::Contains("'fast' is not a finite number"));
+  CHECK_THAT(error_of([&] { apply_assignment(def, p, "k_sf=nan"); }),
+             Catch::Contains("not a finite number"));
+  const fs::path file = fs::temp_directory_path() / "bumpwave-bad-params.txt";
+  std::ofstream(file) << "# overrides\nk_sf = 3e5\nm_z = 4\n";
+  CHECK_THAT(error_of([&] { apply_parameter_file(def, p, file.string()); }),
+             Catch::Contains(file.string() + ":3: unknown parameter 'm_z'"));
+}
+
+TEST_CASE("negative masses and impossible inertia tensors are refused, naming the body") {
+  const VehicleDescription d = vehicles::fl6_planar();
+  CHECK_THAT(error_of([&] {
+               build_vehicle(d, testing::with(d.model, {{"m_s", -10}}));
+             }),
+             Catch::Contains("body 'chassis': mass -10 kg"));
+  CHECK_THAT(error_of([&] {
+               build_vehicle(d, testing::with(d.model, {{"Iyy_c", -5}}));
+             }),
+             Catch::Contains("body 'cab': inertia tensor is not positive definite"));
+  // Principal moments 1, 1, 5 break the triangle inequality.
+  CHECK_THAT(
+      error_of([&] {
+        build_vehicle(d, testing::with(d.model, {{"Ixx_c", 1}, {"Iyy_c", 1}, {"Izz_c", 5}}));
+      }),
+      Catch::Contains("body 'cab': inertia tensor is not positive definite or not physical"));
+}
+
+TEST_CASE("a state that becomes NaN and an integrator that gives up are reported") {
+  const auto& def = generated::pendulum::definition();
+  VehicleDescription poisoned{def, [](const ModelDefinition&, const Eigen::VectorXd&) {
+                                ForceElements e;
+                                e.push_back(std::make_unique<PoisonAfter>());
+                                return e;
+                              }};
+  const VehicleModel model = build_vehicle(poisoned, def.default_parameters());
+  Workspace ws(model);
+  IntegrationOptions o;
+  o.duration = 1;
+  auto run = [&] {
+    integrate(model, ws, Eigen::VectorXd::Constant(1, 0.3), Eigen::VectorXd::Zero(1), o,
+              [](double, auto&, auto&, auto&, auto&) {});
+  };
+  CHECK_THAT(error_of(run), Catch::Contains("non-finite at t = 0.1"));
+
+  const VehicleModel healthy = build_vehicle(testing::free_body(def), def.default_parameters());
+  Workspace ws2(healthy);
+  o.max_steps = 3;
+  CHECK_THAT(error_of([&] {
+               integrate(healthy, ws2, Eigen::VectorXd::Constant(1, 0.3), Eigen::VectorXd::Zero(1),
+                         o, [](double, auto&, auto&, auto&, auto&) {});
+             }),
+             Catch::Contains("integration failed at t = ") && Catch::Contains("IDA_TOO_MUCH_WORK"));
+}
+
+TEST_CASE("fl6-sim: bad input exits non-zero with a message and leaves no output file") {
+  const fs::path dir = fs::temp_directory_path() / ("bumpwave-fl6-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const fs::path out = dir / "history.csv", err = dir / "stderr";
+  auto run = [&](const std::string& args) {
+    const std::string command =
+        std::string(FL6_SIM) + " " + args + " --out " + out.string() + " 2>" + err.string();
+    const int status = std::system(command.c_str());
+    std::ifstream in(err);
+    std::stringstream text;
+    text << in.rdbuf();
+    return std::pair(WEXITSTATUS(status), text.str());
+  };
+  auto [code, message] = run("--set nope=1");
+  CHECK(code == 1);
+  CHECK_THAT(message, Catch::Contains("fl6-sim: error: --set nope=1: unknown parameter 'nope'"));
+  std::tie(code, message) = run("--set m_c=-1");
+  CHECK(code == 1);
+  CHECK_THAT(message, Catch::Contains("body 'cab': mass -1 kg"));
+  std::tie(code, message) = run("--duration 2 --init z_s=0.05 --no-settle --max-steps 5");
+  CHECK(code == 1);
+  CHECK_THAT(message, Catch::Contains("integration failed"));
+  CHECK_FALSE(fs::exists(out));
+  std::tie(code, message) = run("--duration 0.5 --quiet");
+  CHECK(code == 0);
+  CHECK(fs::exists(out));
+  fs::remove_all(dir);
+}
