@@ -1,7 +1,9 @@
 // Force elements of the FL6-class truck (data: shared/reference/fl6-class-truck.md, all
 // values parameters of models/fl6_planar.mbs): suspension struts and cab mounts along the
-// chassis z axis, and a tyre on each wheel track (half the axle's tyre stiffness each).
+// chassis z axis, and a tyre on each wheel track (half the axle's tyre stiffness each),
+// after Fromm by default or a point contact.
 #include "elements/axial_element.h"
+#include "elements/fromm_tyre.h"
 #include "elements/point_contact_tyre.h"
 #include "fl6_planar_model.h"
 #include "vehicle_model.h"
@@ -34,7 +36,8 @@ std::unique_ptr<AxialElement> strut(const std::string& name, FrameRef a, FrameRe
                                   std::make_unique<LinearSpringDamper>(k, c, preload));
 }
 
-ForceElements make_elements(const ModelDefinition& def, const Eigen::VectorXd& p) {
+ForceElements make_elements(const ModelDefinition& def, const VehicleSetup& setup) {
+  const Eigen::VectorXd& p = setup.parameters;
   const Preloads pre = static_shares(p);
   auto point = [&](int index) { return FrameRef::of_point(def, index); };
   auto body = [](int index) { return FrameRef::of_body(index); };
@@ -51,17 +54,29 @@ ForceElements make_elements(const ModelDefinition& def, const Eigen::VectorXd& p
                     +1, p[P::k_mf], p[P::c_mf], pre.front_mount));
   e.push_back(strut("rear_cab_mount", point(pt::rear_mount_lower), point(pt::rear_mount_upper), +1,
                     p[P::k_mr], p[P::c_mr], pre.rear_mount));
-  const auto road = std::make_shared<FlatRoad>();
-  const PointContactTyreData front{p[P::r0], p[P::k_tf] / 2, p[P::c_tf] / 2};
-  const PointContactTyreData rear{p[P::r0], p[P::k_tr] / 2, p[P::c_tr] / 2};
-  e.push_back(std::make_unique<PointContactTyre>("front_left_tyre", point(pt::front_left_wheel),
-                                                 front, road));
-  e.push_back(std::make_unique<PointContactTyre>("front_right_tyre", point(pt::front_right_wheel),
-                                                 front, road));
-  e.push_back(
-      std::make_unique<PointContactTyre>("rear_left_tyre", point(pt::rear_left_wheel), rear, road));
-  e.push_back(std::make_unique<PointContactTyre>("rear_right_tyre", point(pt::rear_right_wheel),
-                                                 rear, road));
+  // One tyre per wheel track, each with half the axle's tyre stiffness and damping.
+  struct Wheel {
+    const char* name;
+    int point;
+    bool front, left;
+  };
+  const Wheel wheels[] = {{"front_left_tyre", pt::front_left_wheel, true, true},
+                          {"front_right_tyre", pt::front_right_wheel, true, false},
+                          {"rear_left_tyre", pt::rear_left_wheel, false, true},
+                          {"rear_right_tyre", pt::rear_right_wheel, false, false}};
+  for (const Wheel& w : wheels) {
+    const double k = (w.front ? p[P::k_tf] : p[P::k_tr]) / 2,
+                 c = (w.front ? p[P::c_tf] : p[P::c_tr]) / 2;
+    const auto& road = w.left ? setup.left_track : setup.right_track;
+    if (setup.tyre == TyreModel::point_contact) {
+      e.push_back(std::make_unique<PointContactTyre>(w.name, point(w.point),
+                                                     PointContactTyreData{p[P::r0], k, c}, road));
+    } else {
+      const FrommTyreData data{p[P::r0],   k,          c,        w.front ? p[P::w_tf] : p[P::w_tr],
+                               p[P::c_px], p[P::c_py], p[P::mu], p[P::v0]};
+      e.push_back(std::make_unique<FrommTyre>(w.name, point(w.point), data, road));
+    }
+  }
   return e;
 }
 

@@ -9,12 +9,18 @@ find_package(SUNDIALS 6 REQUIRED)
 add_library(bumpwave_runtime STATIC
   elements/axial_element.cpp
   elements/axial_law.cpp
+  elements/fromm_tyre.cpp
   elements/point_contact_tyre.cpp
+  contact_load_file.cpp
   equations_of_motion.cpp
   integrator.cpp
   mass_properties_check.cpp
   modes.cpp
   parameter_overrides.cpp
+  road/iso8608_roughness.cpp
+  road/measured_profile.cpp
+  road/profile_shapes.cpp
+  road/road_spec.cpp
   statics.cpp
   time_history_file.cpp
   vehicle_cli.cpp

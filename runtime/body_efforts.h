@@ -36,8 +36,13 @@ struct BodyEfforts {
 
   // A force F (ground axes) acting at the origin of `at`.
   void add_force(const Kinematics& k, const FrameRef& at, const Eigen::Vector3d& F) {
-    force[at.body] += F;
-    moment[at.body] += (at.in(k).p - k.bodies[at.body].p).cross(F);
+    add_force_at(k, at.body, at.in(k).p, F);
+  }
+  // A force F acting on `body` at the ground position `point`.
+  void add_force_at(const Kinematics& k, int body, const Eigen::Vector3d& point,
+                    const Eigen::Vector3d& F) {
+    force[body] += F;
+    moment[body] += (point - k.bodies[body].p).cross(F);
   }
 };
 

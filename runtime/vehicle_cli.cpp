@@ -6,9 +6,12 @@
 #include <filesystem>
 #include <iostream>
 
+#include "contact_load_file.h"
+#include "equations_of_motion.h"
 #include "integrator.h"
 #include "modes.h"
 #include "parameter_overrides.h"
+#include "road/road_spec.h"
 #include "statics.h"
 #include "time_history_file.h"
 
@@ -17,9 +20,11 @@ namespace {
 
 struct Options {
   std::vector<std::string> parameter_files, assignments, initial;
-  double duration = 5, rate = 1000, rtol = 1e-6, atol = 1e-8;
+  double duration = 5, rate = 1000, rtol = 1e-5, atol = 1e-8;
   long max_steps = 500000;
-  std::string out;
+  std::string out, loads, pressures, bump, bump_left, bump_right, tyre = "fromm";
+  double speed_kmh = -1;
+  bool duration_given = false;
   bool statics = false, modes = false, no_settle = false, list_parameters = false, quiet = false;
 };
 
@@ -71,18 +76,118 @@ void print_modes(const VehicleModel& model, const std::vector<Mode>& modes) {
                describe_shape(*model.definition, modes[i].shape));
 }
 
-int run(const Options& o, const VehicleDescription& vehicle) {
-  Eigen::VectorXd parameters = vehicle.model.default_parameters();
-  for (const auto& file : o.parameter_files) apply_parameter_file(vehicle.model, parameters, file);
-  for (const auto& a : o.assignments) apply_assignment(vehicle.model, parameters, a);
-  const VehicleModel model = build_vehicle(vehicle, parameters);
-  if (o.list_parameters) return list_parameters(model), 0;
+int optional_parameter(const ModelDefinition& model, const char* name) {
+  for (std::size_t i = 0; i < model.parameters.size(); ++i)
+    if (model.parameters[i].name == name) return static_cast<int>(i);
+  return -1;
+}
 
-  Workspace ws(model);
+// Where the tyres touch the road at the start: the front and rear edges of all contacts.
+std::pair<double, double> contact_extent(const VehicleModel& model, Workspace& ws,
+                                         const Eigen::VectorXd& q) {
+  Eigen::VectorXd f(model.free_count()), zero = Eigen::VectorXd::Zero(model.free_count());
+  residual(model, ws, 0.0, q, zero, zero, f);
+  double front = -1e300, rear = 1e300;
+  for (const auto& [name, tyre] : ContactLoadFile::tyres(model)) {
+    const ContactPatch p = tyre->contact(ws.kinematics, 0.0);
+    front = std::max(front, p.centre.x() + p.half_length);
+    rear = std::min(rear, p.centre.x() - p.half_length);
+  }
+  return {front, rear};
+}
+
+struct Roads {
+  RoadSpec left, right;
+  bool any = false;
+  double start() const { return std::min(left.start, right.start); }
+  double end() const { return std::max(left.end, right.end); }
+};
+
+Roads parse_roads(const Options& o, double default_start) {
+  Roads r;
+  const std::string both = o.bump.empty() ? "flat" : o.bump;
+  r.left = parse_road(o.bump_left.empty() ? both : o.bump_left, default_start);
+  r.right = parse_road(o.bump_right.empty() ? both : o.bump_right, default_start);
+  r.any = !o.bump.empty() || !o.bump_left.empty() || !o.bump_right.empty();
+  return r;
+}
+
+LoadFileHeader header_of(const VehicleModel& model, const Options& o, const Roads& roads,
+                         double speed) {
+  LoadFileHeader h;
+  const ModelDefinition& def = *model.definition;
+  h.lines.push_back(fmt::format("model: {} ({})", def.name, def.description));
+  std::string changed;
+  for (std::size_t i = 0; i < def.parameters.size(); ++i) {
+    const double value = model.parameters[static_cast<Eigen::Index>(i)];
+    if (value != def.parameters[i].default_value)
+      changed += fmt::format("{}{} = {:.6g} {}", changed.empty() ? "" : ", ",
+                             def.parameters[i].name, value, def.parameters[i].unit);
+  }
+  h.lines.push_back("parameters changed from defaults: " +
+                    (changed.empty() ? std::string("none") : changed));
+  h.lines.push_back(fmt::format("speed: {:.6g} m/s ({:.6g} km/h)", speed, speed * 3.6));
+  h.lines.push_back(fmt::format("road, left track: {}", roads.left.text));
+  h.lines.push_back(fmt::format("road, right track: {}", roads.right.text));
+  h.lines.push_back(fmt::format("tyre model: {}", o.tyre));
+  h.lines.push_back(fmt::format("output rate: {:.6g} Hz", o.rate));
+  return h;
+}
+
+int run(const Options& o, const VehicleDescription& vehicle) {
+  const ModelDefinition& def = vehicle.model;
+  VehicleSetup setup;
+  setup.parameters = def.default_parameters();
+  for (const auto& file : o.parameter_files) apply_parameter_file(def, setup.parameters, file);
+  for (const auto& a : o.assignments) apply_assignment(def, setup.parameters, a);
+  const int v0 = optional_parameter(def, "v0");
+  if (o.speed_kmh >= 0) {
+    if (v0 < 0) throw std::invalid_argument("--speed-kmh: this vehicle has no speed parameter v0");
+    if (!(o.speed_kmh > 0)) throw std::invalid_argument("--speed-kmh: the speed must be positive");
+    setup.parameters[v0] = o.speed_kmh / 3.6;
+  }
+  if (o.tyre != "fromm" && o.tyre != "point")
+    throw std::invalid_argument(fmt::format("--tyre {}: expected fromm or point", o.tyre));
+  setup.tyre = o.tyre == "point" ? TyreModel::point_contact : TyreModel::fromm;
+
+  // Settle on a flat road first, to see where the tyres stand and place the bump ahead.
+  VehicleModel model = build_vehicle(vehicle, setup);
+  if (o.list_parameters) return list_parameters(model), 0;
+  Workspace flat_ws(model);
   const int n = model.free_count();
   Eigen::VectorXd q = Eigen::VectorXd::Zero(n), v = Eigen::VectorXd::Zero(n);
-  apply_initial(vehicle.model, o.initial, q, v);
-  if (!o.no_settle || o.statics || o.modes) {
+  apply_initial(def, o.initial, q, v);
+  const bool settle = !o.no_settle || o.statics || o.modes;
+  if (settle) q = solve_statics(model, flat_ws, 0.0, q).q;
+  const auto [front, rear] = ContactLoadFile::tyres(model).empty()
+                                 ? std::pair(0.0, 0.0)
+                                 : contact_extent(model, flat_ws, q);
+  const Roads roads = parse_roads(o, front + 3.0);
+  double duration = o.duration;
+  if (roads.any) {
+    if (v0 < 0 || !(setup.parameters[v0] > 0))
+      throw std::invalid_argument(
+          "--bump: needs a vehicle that moves forward (a positive speed v0)");
+    const double speed = setup.parameters[v0];
+    if (roads.start() < front + 0.5)
+      throw std::invalid_argument(fmt::format(
+          "--bump: the road profile starts at s = {:.3g} m, under or just ahead of the front tyre "
+          "(its "
+          "contact reaches x = {:.3g} m at t = 0); place it at {:.3g} m or further with at=",
+          roads.start(), front, front + 0.5));
+    // Until the rear contact has left the bump, and 2 s more for the body modes to decay.
+    if (!o.duration_given) duration = (roads.end() - rear + 0.5) / speed + 2.0;
+    if (front + speed * duration < roads.start())
+      throw std::invalid_argument(
+          fmt::format("--bump: the profile at s = {:.3g} m lies beyond the simulated road (the "
+                      "front tyre reaches "
+                      "x = {:.3g} m in {:.3g} s)",
+                      roads.start(), front + speed * duration, duration));
+    setup.left_track = roads.left.profile, setup.right_track = roads.right.profile;
+    model = build_vehicle(vehicle, setup);
+  }
+  Workspace ws(model);
+  if (settle) {
     const StaticsResult s = solve_statics(model, ws, 0.0, q);
     q = s.q;
     if (o.statics) return print_statics(model, ws, s), 0;
@@ -90,22 +195,31 @@ int run(const Options& o, const VehicleDescription& vehicle) {
   if (o.modes) return print_modes(model, modes(linearise(model, ws, 0.0, q))), 0;
 
   IntegrationOptions options;
-  options.duration = o.duration, options.output_rate = o.rate;
+  options.duration = duration, options.output_rate = o.rate;
   options.relative_tolerance = o.rtol, options.absolute_tolerance = o.atol;
   options.progress = !o.quiet;
   options.max_steps = o.max_steps;
-  std::unique_ptr<TimeHistoryFile> file;
-  if (!o.out.empty()) file = std::make_unique<TimeHistoryFile>(o.out, model);
+  std::unique_ptr<TimeHistoryFile> history;
+  std::unique_ptr<ContactLoadFile> loads;
+  if (!o.out.empty()) history = std::make_unique<TimeHistoryFile>(o.out, model);
+  if (!o.loads.empty())
+    loads = std::make_unique<ContactLoadFile>(
+        o.loads, o.pressures, model,
+        header_of(model, o, roads, v0 < 0 ? 0.0 : setup.parameters[v0]));
+  else if (!o.pressures.empty())
+    throw std::invalid_argument("--pressures goes with --loads");
   const IntegrationStatistics stats =
       integrate(model, ws, q, v, options, [&](double t, auto&, auto&, auto&, const Workspace& w) {
-        if (file) file->write(t, w);
+        if (history) history->write(t, w);
+        if (loads) loads->write(t, w);
       });
-  if (file) file->commit();
+  if (history) history->commit();
+  if (loads) loads->commit();
   if (!o.quiet)
     std::cerr << fmt::format(
         "{}: {:.3f} s simulated in {:.3f} s: {} steps, {} residual evaluations, {} Jacobians, "
         "{} Newton iterations, {} error test failures\n",
-        vehicle.model.name, o.duration, stats.wall_seconds, stats.steps, stats.residual_evaluations,
+        def.name, duration, stats.wall_seconds, stats.steps, stats.residual_evaluations,
         stats.jacobian_evaluations, stats.nonlinear_iterations, stats.error_test_failures);
   return 0;
 }
@@ -120,7 +234,20 @@ int run_vehicle_cli(int argc, char** argv, const VehicleDescription& vehicle) {
   app.add_option("--param", o.parameter_files, "parameter file of name = value lines (repeatable)");
   app.add_option("--set", o.assignments, "override one parameter: name=value (repeatable)");
   app.add_option("--init", o.initial, "initial free coordinate or rate: name=value, name_d=value");
-  app.add_option("--duration", o.duration, "simulated time [s]")->check(CLI::PositiveNumber);
+  app.add_option("--duration", o.duration,
+                 "simulated time [s] (default 5, or with --bump: until the rear tyres have "
+                 "crossed, plus 2 s)")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--speed-kmh", o.speed_kmh, "forward speed [km/h] (sets parameter v0)");
+  app.add_option(
+      "--bump", o.bump,
+      "road profile under both tracks, e.g. trapezoid:height=0.054,length=1.7,ramp=0.4 "
+      "(kinds: trapezoid, halfsine, arc, step, cleat, profile, iso8608, flat; join with +)");
+  app.add_option("--bump-left", o.bump_left, "road profile under the left track only");
+  app.add_option("--bump-right", o.bump_right, "road profile under the right track only");
+  app.add_option("--tyre", o.tyre, "tyre model: fromm (default) or point");
+  app.add_option("--loads", o.loads, "load file for soilfe (docs/load-format.md)");
+  app.add_option("--pressures", o.pressures, "companion file: contact pressure along each patch");
   app.add_option("--rate", o.rate, "output rate [Hz]")->check(CLI::PositiveNumber);
   app.add_option("--out", o.out,
                  "time history CSV: t, coordinates with rates and accelerations, element forces");
@@ -138,6 +265,7 @@ int run_vehicle_cli(int argc, char** argv, const VehicleDescription& vehicle) {
   app.add_flag("--list-parameters", o.list_parameters, "print parameters with values and units");
   app.add_flag("--quiet", o.quiet, "no progress line or statistics");
   CLI11_PARSE(app, argc, argv);
+  o.duration_given = app.count("--duration") > 0;
   try {
     return run(o, vehicle);
   } catch (const std::exception& e) {

@@ -5,16 +5,23 @@
 namespace bumpwave {
 
 VehicleModel build_vehicle(const VehicleDescription& description, Eigen::VectorXd parameters) {
+  return build_vehicle(description,
+                       VehicleSetup{std::move(parameters), nullptr, nullptr, TyreModel::fromm});
+}
+
+VehicleModel build_vehicle(const VehicleDescription& description, VehicleSetup setup) {
+  if (!setup.left_track) setup.left_track = std::make_shared<FlatRoad>();
+  if (!setup.right_track) setup.right_track = std::make_shared<FlatRoad>();
   VehicleModel model;
   model.definition = &description.model;
-  model.parameters = std::move(parameters);
+  model.parameters = setup.parameters;
   description.model.mass_properties(model.parameters, model.mass);
   check_mass_properties(description.model, model.mass);
   for (std::size_t i = 0; i < description.model.parameters.size(); ++i)
     if (description.model.parameters[i].name == "g")
       model.gravity = {0, 0, -model.parameters[static_cast<Eigen::Index>(i)]};
   if (description.make_elements)
-    model.elements = description.make_elements(description.model, model.parameters);
+    model.elements = description.make_elements(description.model, setup);
   return model;
 }
 

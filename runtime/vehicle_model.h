@@ -8,17 +8,27 @@
 
 #include "force_element.h"
 #include "model_interface.h"
+#include "road/road_profile.h"
 
 namespace bumpwave {
 
 using ForceElements = std::vector<std::unique_ptr<ForceElement>>;
 
+enum class TyreModel { point_contact, fromm };
+
+// Everything a run chooses beyond the model: parameter values, the road under each wheel
+// track, and the tyre model.
+struct VehicleSetup {
+  Eigen::VectorXd parameters;
+  std::shared_ptr<const RoadProfile> left_track, right_track;  // flat when null
+  TyreModel tyre = TyreModel::fromm;
+};
+
 // What a vehicle's sources give the runtime: its generated model and how to build its force
-// elements from parameter values (so a parameter sweep never needs regeneration).
+// elements for a setup (so a parameter sweep never needs regeneration).
 struct VehicleDescription {
   const ModelDefinition& model;
-  std::function<ForceElements(const ModelDefinition&, const Eigen::VectorXd& parameters)>
-      make_elements;
+  std::function<ForceElements(const ModelDefinition&, const VehicleSetup&)> make_elements;
 };
 
 struct VehicleModel {
@@ -33,6 +43,8 @@ struct VehicleModel {
 
 // Checks the mass properties and builds the elements; gravity is -g z when the model has a
 // parameter named g, none otherwise.
+VehicleModel build_vehicle(const VehicleDescription& description, VehicleSetup setup);
+// The same on a flat road with Fromm tyres.
 VehicleModel build_vehicle(const VehicleDescription& description, Eigen::VectorXd parameters);
 
 struct Workspace {

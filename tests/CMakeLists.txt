@@ -68,3 +68,11 @@ target_compile_definitions(runtime_tests PRIVATE FL6_SIM="$<TARGET_FILE:fl6-sim>
 add_dependencies(runtime_tests fl6-sim)
 bumpwave_warnings(runtime_tests)
 catch_discover_tests(runtime_tests TEST_PREFIX "runtime: ")
+
+# tyre: the Fromm tyre and road profiles.
+add_executable(tyre_tests tyre/fromm_tyre_test.cpp tyre/road_test.cpp tyre/fl6_bump_test.cpp)
+target_link_libraries(tyre_tests PRIVATE bumpwave_test_main bumpwave_runtime vehicle_fl6)
+target_compile_definitions(tyre_tests PRIVATE FL6_SIM="$<TARGET_FILE:fl6-sim>")
+add_dependencies(tyre_tests fl6-sim)
+bumpwave_warnings(tyre_tests)
+catch_discover_tests(tyre_tests TEST_PREFIX "tyre: ")

@@ -11,7 +11,7 @@ namespace {
 
 [[maybe_unused]] inline double square(double x) { return x * x; }
 
-constexpr std::array<bumpwave::ParameterInfo, 37> parameters{{
+constexpr std::array<bumpwave::ParameterInfo, 42> parameters{{
     {"x0", 0.0, "m", "front axle position at t = 0"},
     {"v0", 8.333333333333334, "m/s", "constant forward speed (30 km/h)"},
     {"x_s", -3.0, "m", "chassis centre of gravity, x"},
@@ -49,6 +49,11 @@ constexpr std::array<bumpwave::ParameterInfo, 37> parameters{{
     {"k_tr", 3600000.0, "N/m", "rear tyres (4, twin), radial stiffness"},
     {"c_tr", 4000.0, "N s/m", "rear tyres (4, twin), damping"},
     {"r0", 0.48, "m", "tyre unloaded radius"},
+    {"w_tf", 0.3, "m", "front tyre contact width"},
+    {"w_tr", 0.6, "m", "rear twin tyres contact width (both tyres)"},
+    {"c_px", 6e+06, "N/m^2", "tyre longitudinal brush stiffness per unit contact area"},
+    {"c_py", 4e+06, "N/m^2", "tyre lateral brush stiffness per unit contact area"},
+    {"mu", 0.8, "-", "tyre/road friction coefficient"},
 }};
 
 constexpr std::array<bumpwave::CoordinateInfo, 7> coordinates{{

@@ -45,6 +45,11 @@ inline constexpr int c_tf = 33;
 inline constexpr int k_tr = 34;
 inline constexpr int c_tr = 35;
 inline constexpr int r0 = 36;
+inline constexpr int w_tf = 37;
+inline constexpr int w_tr = 38;
+inline constexpr int c_px = 39;
+inline constexpr int c_py = 40;
+inline constexpr int mu = 41;
 }  // namespace parameter_index
 
 // Index of each coordinate in Kinematics::q, qd, qdd.

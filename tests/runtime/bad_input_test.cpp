@@ -75,7 +75,7 @@ TEST_CASE("negative masses and impossible inertia tensors are refused, naming th
 
 TEST_CASE("a state that becomes NaN and an integrator that gives up are reported") {
   const auto& def = generated::pendulum::definition();
-  VehicleDescription poisoned{def, [](const ModelDefinition&, const Eigen::VectorXd&) {
+  VehicleDescription poisoned{def, [](const ModelDefinition&, const VehicleSetup&) {
                                 ForceElements e;
                                 e.push_back(std::make_unique<PoisonAfter>());
                                 return e;
