@@ -52,7 +52,8 @@ if(CLANG_FORMAT)
     ${PROJECT_SOURCE_DIR}/runtime/*.cpp ${PROJECT_SOURCE_DIR}/runtime/*.h
     ${PROJECT_SOURCE_DIR}/soil/*.cpp ${PROJECT_SOURCE_DIR}/soil/*.h
     ${PROJECT_SOURCE_DIR}/tests/*.cpp ${PROJECT_SOURCE_DIR}/tests/*.h
-    ${PROJECT_SOURCE_DIR}/models/*.cpp ${PROJECT_SOURCE_DIR}/tools/*.cpp)
+    ${PROJECT_SOURCE_DIR}/models/*.cpp ${PROJECT_SOURCE_DIR}/tools/*/*.cpp
+    ${PROJECT_SOURCE_DIR}/runtime/*/*.cpp ${PROJECT_SOURCE_DIR}/runtime/*/*.h)
   add_test(NAME "format: sources follow .clang-format"
     COMMAND ${CLANG_FORMAT} --dry-run --Werror ${formatted_sources})
 endif()

@@ -146,8 +146,10 @@ std::pair<double, double> FrommTyre::equivalent_deflection(double area) const {
 double FrommTyre::spoke_length_to_road(const Spoke& s, const Eigen::Vector3d& c) const {
   const double r0 = data_.radius;
   auto gap = [&](double rho) { return c.z() - rho * s.cos - road_->height(c.x() + rho * s.sin); };
-  if (gap(r0) > 0) return r0;
-  if (gap(0) <= 0) return 0;  // the centre is under the road: the spoke is fully compressed
+  const double g_end = gap(r0);
+  if (g_end > 0) return r0;
+  // Newton from the free end; the bracket [0, r0] guards against kinks and steps (and a
+  // centre under the road, where the spoke is fully compressed: rho -> 0).
   double lo = 0, hi = r0, rho = r0;
   for (int iteration = 0; iteration < 60; ++iteration) {
     const double g = gap(rho);

@@ -33,7 +33,7 @@ struct FrommTyreData {
   double lateral_brush;       // [N/m^2]
   double friction;            // coefficient mu
   double reference_speed;     // free-rolling speed [m/s]
-  int spokes = 151;           // over +-sector
+  int spokes = 81;            // over +-sector
   double sector = 0.75;       // half angle [rad] of the discretised circumference
 };
 

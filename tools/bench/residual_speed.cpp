@@ -11,15 +11,18 @@ namespace bumpwave::vehicles {
 VehicleDescription fl6_planar();
 }
 
-int main() {
+namespace {
+
+void measure(bumpwave::TyreModel tyre, const char* label) {
   using namespace bumpwave;
   const VehicleDescription d = vehicles::fl6_planar();
-  const VehicleModel model = build_vehicle(d, d.model.default_parameters());
+  const VehicleModel model =
+      build_vehicle(d, VehicleSetup{d.model.default_parameters(), nullptr, nullptr, tyre});
   Workspace ws(model);
   const int n = model.free_count();
   Eigen::VectorXd q = Eigen::VectorXd::Constant(n, -0.01), qd = Eigen::VectorXd::Constant(n, 0.1),
                   qdd = Eigen::VectorXd::Constant(n, 0.5), f(n);
-  const long evaluations = 2'000'000;
+  const long evaluations = tyre == TyreModel::fromm ? 100'000 : 2'000'000;
   double checksum = 0;
   const auto start = std::chrono::steady_clock::now();
   for (long i = 0; i < evaluations; ++i) {
@@ -29,6 +32,13 @@ int main() {
   }
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  fmt::print("{:.1f} ns per residual evaluation, {:.2f} million per second (checksum {:.3g})\n",
-             1e9 * seconds / evaluations, evaluations / seconds / 1e6, checksum);
+  fmt::print("{}: {:.1f} ns per residual evaluation, {:.3f} million per second (checksum {:.3g})\n",
+             label, 1e9 * seconds / evaluations, evaluations / seconds / 1e6, checksum);
+}
+
+}  // namespace
+
+int main() {
+  measure(bumpwave::TyreModel::point_contact, "point-contact tyres (bar: under 1 us)");
+  measure(bumpwave::TyreModel::fromm, "Fromm tyres in contact on a flat road");
 }

@@ -1,0 +1,66 @@
+// Reads a load file (docs/load-format.md) and writes, for plotting, the axle loads (the sum
+// over each axle's wheel tracks, by the wheel name's first word) against time, and the
+// amplitude spectrum of their dynamic part (load minus its value at t = 0), as in the
+// reference study's Figs. 4-5. Usage: axle_loads LOADS.csv HISTORY.csv SPECTRUM.csv
+#include <fmt/format.h>
+
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <numbers>
+#include <sstream>
+#include <vector>
+
+int main(int argc, char** argv) {
+  if (argc != 4) {
+    std::cerr << "usage: axle_loads LOADS.csv HISTORY.csv SPECTRUM.csv\n";
+    return 2;
+  }
+  std::ifstream in(argv[1]);
+  if (!in) return std::cerr << argv[1] << ": cannot read\n", 1;
+  std::vector<double> times;
+  std::map<std::string, std::vector<double>> axles;  // axle -> load per sample
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#' || line.starts_with("t,")) continue;
+    std::stringstream row(line);
+    std::string t, wheel, x, y, fz;
+    std::getline(row, t, ','), std::getline(row, wheel, ','), std::getline(row, x, ','),
+        std::getline(row, y, ','), std::getline(row, fz, ',');
+    const double time = std::stod(t);
+    if (times.empty() || time > times.back()) times.push_back(time);
+    auto& a = axles[wheel.substr(0, wheel.find('_'))];
+    a.resize(times.size(), 0.0);
+    a.back() += std::stod(fz);
+  }
+  if (times.size() < 4) return std::cerr << argv[1] << ": too few samples\n", 1;
+  std::ofstream history(argv[2]), spectrum(argv[3]);
+  history << "t";
+  for (const auto& [name, loads] : axles) history << "," << name << "_kN";
+  history << "\n";
+  for (std::size_t i = 0; i < times.size(); ++i) {
+    history << fmt::format("{:.4f}", times[i]);
+    for (const auto& [name, loads] : axles) history << fmt::format(",{:.4f}", loads[i] / 1e3);
+    history << "\n";
+  }
+  // Amplitude spectrum |F(f)| dt of the dynamic load, by direct Fourier sums up to 100 Hz.
+  const double dt = times[1] - times[0], duration = dt * static_cast<double>(times.size());
+  spectrum << "f_Hz";
+  for (const auto& [name, loads] : axles) spectrum << "," << name << "_N_s";
+  spectrum << "\n";
+  for (double f = 0; f <= 100.0; f += 0.5 / duration) {
+    spectrum << fmt::format("{:.4f}", f);
+    for (const auto& [name, loads] : axles) {
+      double re = 0, im = 0;
+      for (std::size_t i = 0; i < times.size(); ++i) {
+        const double phase = 2 * std::numbers::pi * f * times[i];
+        re += (loads[i] - loads[0]) * std::cos(phase),
+            im -= (loads[i] - loads[0]) * std::sin(phase);
+      }
+      spectrum << fmt::format(",{:.6g}", std::hypot(re, im) * dt);
+    }
+    spectrum << "\n";
+  }
+  return 0;
+}
