@@ -34,6 +34,7 @@ add_subdirectory(generator)
 add_subdirectory(runtime)
 add_subdirectory(generated)
 add_subdirectory(models)
+add_subdirectory(soil)
 
 enable_testing()
 add_subdirectory(tests)

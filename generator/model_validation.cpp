@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <functional>
 #include <map>
-#include <regex>
 #include <set>
 #include <tuple>
 
@@ -23,10 +22,10 @@ bool is_reserved(const std::string& name) {
       "operator", "private", "public", "return", "short", "signed", "sizeof", "static", "struct",
       "switch", "template", "this", "throw", "try", "typedef", "union", "unsigned", "using",
       "virtual", "void", "volatile", "while", "and", "or", "not", "xor", "register", "friend"};
-  static const std::regex temporary("t[0-9]+");
-  return reserved.count(name) || function_arity(name).has_value() ||
-         std::regex_match(name, temporary) || name.front() == '_' || name.back() == '_' ||
-         name.find("__") != std::string::npos;
+  const bool temporary = name.size() > 1 && name[0] == 't' &&
+                         name.find_first_not_of("0123456789", 1) == std::string::npos;
+  return reserved.count(name) || function_arity(name).has_value() || temporary ||
+         name.front() == '_' || name.back() == '_' || name.find("__") != std::string::npos;
 }
 
 class NameTable {

@@ -7,6 +7,7 @@ target_link_libraries(bumpwave_model_interface INTERFACE Eigen3::Eigen)
 find_package(SUNDIALS 6 REQUIRED)
 
 add_library(bumpwave_runtime STATIC
+  atomic_output_file.cpp
   elements/axial_element.cpp
   elements/axial_law.cpp
   elements/fromm_tyre.cpp

@@ -2,11 +2,12 @@
 // The load file, the interface between the vehicle step and soilfe (docs/load-format.md):
 // per output sample and tyre, the contact centre, the forces on the road in ground axes
 // and the contact half-length and half-width. Optionally a companion file with the
-// discretised pressure along each patch. Both written to temporaries and renamed at the end.
-#include <fstream>
+// discretised pressure along each patch. Each complete or absent (AtomicOutputFile).
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "atomic_output_file.h"
 #include "elements/tyre_contact.h"
 #include "vehicle_model.h"
 
@@ -20,21 +21,15 @@ class ContactLoadFile {
  public:
   ContactLoadFile(const std::string& path, const std::string& pressures_path,
                   const VehicleModel& model, const LoadFileHeader& header);
-  ~ContactLoadFile();
   void write(double t, const Workspace& ws);
   void commit();
 
   static std::vector<std::pair<std::string, const TyreContact*>> tyres(const VehicleModel& model);
 
  private:
-  struct Output {
-    std::string path, temporary;
-    std::ofstream stream;
-  };
-  Output loads_, pressures_;
   std::vector<std::pair<std::string, const TyreContact*>> tyres_;
-  bool committed_ = false;
-  void open(Output& o, const std::string& path);
+  AtomicOutputFile loads_;
+  std::unique_ptr<AtomicOutputFile> pressures_;
 };
 
 }  // namespace bumpwave

@@ -44,10 +44,13 @@ struct PointInfo {
 
 // Kinematics of one frame (a body's G frame or a named point) relative to ground.
 struct FrameKinematics {
-  Eigen::Matrix3d R;                               // orientation R0F
-  Eigen::Vector3d p, v, a;                         // origin position, velocity, acceleration
-  Eigen::Vector3d w, wd;                           // angular velocity and its time derivative
-  Eigen::Matrix<double, 3, Eigen::Dynamic> d, th;  // column j: dv/dqd_j and dw/dqd_j
+  Eigen::Matrix3d R = Eigen::Matrix3d::Identity();  // orientation R0F
+  Eigen::Vector3d p = Eigen::Vector3d::Zero();      // origin position
+  Eigen::Vector3d v = Eigen::Vector3d::Zero();      // origin velocity
+  Eigen::Vector3d a = Eigen::Vector3d::Zero();      // origin acceleration
+  Eigen::Vector3d w = Eigen::Vector3d::Zero();      // angular velocity
+  Eigen::Vector3d wd = Eigen::Vector3d::Zero();     // its time derivative
+  Eigen::Matrix<double, 3, Eigen::Dynamic> d, th;   // column j: dv/dqd_j and dw/dqd_j
 };
 
 struct Kinematics {

@@ -134,14 +134,14 @@ LoadFileHeader header_of(const VehicleModel& model, const Options& o, const Road
   return h;
 }
 
-int run(const Options& o, const VehicleDescription& vehicle) {
-  const ModelDefinition& def = vehicle.model;
+// Parameters, speed and tyre model from the options.
+VehicleSetup setup_from(const Options& o, const ModelDefinition& def) {
   VehicleSetup setup;
   setup.parameters = def.default_parameters();
   for (const auto& file : o.parameter_files) apply_parameter_file(def, setup.parameters, file);
   for (const auto& a : o.assignments) apply_assignment(def, setup.parameters, a);
-  const int v0 = optional_parameter(def, "v0");
   if (o.speed_kmh >= 0) {
+    const int v0 = optional_parameter(def, "v0");
     if (v0 < 0) throw std::invalid_argument("--speed-kmh: this vehicle has no speed parameter v0");
     if (!(o.speed_kmh > 0)) throw std::invalid_argument("--speed-kmh: the speed must be positive");
     setup.parameters[v0] = o.speed_kmh / 3.6;
@@ -149,65 +149,51 @@ int run(const Options& o, const VehicleDescription& vehicle) {
   if (o.tyre != "fromm" && o.tyre != "point")
     throw std::invalid_argument(fmt::format("--tyre {}: expected fromm or point", o.tyre));
   setup.tyre = o.tyre == "point" ? TyreModel::point_contact : TyreModel::fromm;
+  return setup;
+}
 
-  // Settle on a flat road first, to see where the tyres stand and place the bump ahead.
-  VehicleModel model = build_vehicle(vehicle, setup);
-  if (o.list_parameters) return list_parameters(model), 0;
-  Workspace flat_ws(model);
-  const int n = model.free_count();
-  Eigen::VectorXd q = Eigen::VectorXd::Zero(n), v = Eigen::VectorXd::Zero(n);
-  apply_initial(def, o.initial, q, v);
-  const bool settle = !o.no_settle || o.statics || o.modes;
-  if (settle) q = solve_statics(model, flat_ws, 0.0, q).q;
-  const auto [front, rear] = ContactLoadFile::tyres(model).empty()
-                                 ? std::pair(0.0, 0.0)
-                                 : contact_extent(model, flat_ws, q);
-  const Roads roads = parse_roads(o, front + 3.0);
-  double duration = o.duration;
-  if (roads.any) {
-    if (v0 < 0 || !(setup.parameters[v0] > 0))
-      throw std::invalid_argument(
-          "--bump: needs a vehicle that moves forward (a positive speed v0)");
-    const double speed = setup.parameters[v0];
-    if (roads.start() < front + 0.5)
-      throw std::invalid_argument(fmt::format(
-          "--bump: the road profile starts at s = {:.3g} m, under or just ahead of the front tyre "
-          "(its "
-          "contact reaches x = {:.3g} m at t = 0); place it at {:.3g} m or further with at=",
-          roads.start(), front, front + 0.5));
-    // Until the rear contact has left the bump, and 2 s more for the body modes to decay.
-    if (!o.duration_given) duration = (roads.end() - rear + 0.5) / speed + 2.0;
-    if (front + speed * duration < roads.start())
-      throw std::invalid_argument(
-          fmt::format("--bump: the profile at s = {:.3g} m lies beyond the simulated road (the "
-                      "front tyre reaches "
-                      "x = {:.3g} m in {:.3g} s)",
-                      roads.start(), front + speed * duration, duration));
-    setup.left_track = roads.left.profile, setup.right_track = roads.right.profile;
-    model = build_vehicle(vehicle, setup);
-  }
-  Workspace ws(model);
-  if (settle) {
-    const StaticsResult s = solve_statics(model, ws, 0.0, q);
-    q = s.q;
-    if (o.statics) return print_statics(model, ws, s), 0;
-  }
-  if (o.modes) return print_modes(model, modes(linearise(model, ws, 0.0, q))), 0;
+double speed_of(const VehicleSetup& setup, const ModelDefinition& def) {
+  const int v0 = optional_parameter(def, "v0");
+  return v0 < 0 ? 0.0 : setup.parameters[v0];
+}
 
+// Places the road under the settled vehicle's tyres (whose contacts span [rear, front] at
+// t = 0) and returns the duration: the one asked for, or until the rear tyres have left the
+// profile plus 2 s for the body modes to decay.
+double place_road(const Options& o, const Roads& roads, double speed, double front, double rear) {
+  if (!roads.any) return o.duration;
+  if (!(speed > 0))
+    throw std::invalid_argument("--bump: needs a vehicle that moves forward (a positive speed v0)");
+  if (roads.start() < front + 0.5)
+    throw std::invalid_argument(fmt::format(
+        "--bump: the road profile starts at s = {:.3g} m, under or just ahead of the front tyre "
+        "(its "
+        "contact reaches x = {:.3g} m at t = 0); place it at {:.3g} m or further with at=",
+        roads.start(), front, front + 0.5));
+  const double duration = o.duration_given ? o.duration : (roads.end() - rear + 0.5) / speed + 2.0;
+  if (front + speed * duration < roads.start())
+    throw std::invalid_argument(
+        fmt::format("--bump: the profile at s = {:.3g} m lies beyond the simulated road (the front "
+                    "tyre reaches "
+                    "x = {:.3g} m in {:.3g} s)",
+                    roads.start(), front + speed * duration, duration));
+  return duration;
+}
+
+void simulate(const Options& o, const VehicleModel& model, Workspace& ws, const Eigen::VectorXd& q,
+              const Eigen::VectorXd& v, double duration, const LoadFileHeader& header) {
   IntegrationOptions options;
   options.duration = duration, options.output_rate = o.rate;
   options.relative_tolerance = o.rtol, options.absolute_tolerance = o.atol;
   options.progress = !o.quiet;
   options.max_steps = o.max_steps;
+  if (!o.pressures.empty() && o.loads.empty())
+    throw std::invalid_argument("--pressures goes with --loads");
   std::unique_ptr<TimeHistoryFile> history;
   std::unique_ptr<ContactLoadFile> loads;
   if (!o.out.empty()) history = std::make_unique<TimeHistoryFile>(o.out, model);
   if (!o.loads.empty())
-    loads = std::make_unique<ContactLoadFile>(
-        o.loads, o.pressures, model,
-        header_of(model, o, roads, v0 < 0 ? 0.0 : setup.parameters[v0]));
-  else if (!o.pressures.empty())
-    throw std::invalid_argument("--pressures goes with --loads");
+    loads = std::make_unique<ContactLoadFile>(o.loads, o.pressures, model, header);
   const IntegrationStatistics stats =
       integrate(model, ws, q, v, options, [&](double t, auto&, auto&, auto&, const Workspace& w) {
         if (history) history->write(t, w);
@@ -219,8 +205,39 @@ int run(const Options& o, const VehicleDescription& vehicle) {
     std::cerr << fmt::format(
         "{}: {:.3f} s simulated in {:.3f} s: {} steps, {} residual evaluations, {} Jacobians, "
         "{} Newton iterations, {} error test failures\n",
-        def.name, duration, stats.wall_seconds, stats.steps, stats.residual_evaluations,
-        stats.jacobian_evaluations, stats.nonlinear_iterations, stats.error_test_failures);
+        model.definition->name, duration, stats.wall_seconds, stats.steps,
+        stats.residual_evaluations, stats.jacobian_evaluations, stats.nonlinear_iterations,
+        stats.error_test_failures);
+}
+
+int run(const Options& o, const VehicleDescription& vehicle) {
+  const ModelDefinition& def = vehicle.model;
+  VehicleSetup setup = setup_from(o, def);
+  // Settle on a flat road first, to see where the tyres stand and place the road ahead.
+  VehicleModel model = build_vehicle(vehicle, setup);
+  if (o.list_parameters) return list_parameters(model), 0;
+  const int n = model.free_count();
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(n), v = Eigen::VectorXd::Zero(n);
+  apply_initial(def, o.initial, q, v);
+  const bool settle = !o.no_settle || o.statics || o.modes;
+  Workspace flat(model);
+  if (settle) q = solve_statics(model, flat, 0.0, q).q;
+  const auto [front, rear] =
+      ContactLoadFile::tyres(model).empty() ? std::pair(0.0, 0.0) : contact_extent(model, flat, q);
+  const Roads roads = parse_roads(o, front + 3.0);
+  const double duration = place_road(o, roads, speed_of(setup, def), front, rear);
+  if (roads.any) {
+    setup.left_track = roads.left.profile, setup.right_track = roads.right.profile;
+    model = build_vehicle(vehicle, setup);
+  }
+  Workspace ws(model);
+  if (settle) {
+    const StaticsResult s = solve_statics(model, ws, 0.0, q);
+    q = s.q;
+    if (o.statics) return print_statics(model, ws, s), 0;
+  }
+  if (o.modes) return print_modes(model, modes(linearise(model, ws, 0.0, q))), 0;
+  simulate(o, model, ws, q, v, duration, header_of(model, o, roads, speed_of(setup, def)));
   return 0;
 }
 

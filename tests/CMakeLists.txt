@@ -62,7 +62,8 @@ endif()
 add_executable(runtime_tests
   runtime/conservation_test.cpp
   runtime/vehicle_test.cpp
-  runtime/bad_input_test.cpp)
+  runtime/bad_input_test.cpp
+  runtime/axial_element_test.cpp)
 target_link_libraries(runtime_tests PRIVATE bumpwave_test_main bumpwave_runtime
   vehicle_quarter_car vehicle_fl6 model_pendulum model_spinning_top model_double_pendulum)
 target_compile_definitions(runtime_tests PRIVATE FL6_SIM="$<TARGET_FILE:fl6-sim>")
@@ -77,3 +78,9 @@ target_compile_definitions(tyre_tests PRIVATE FL6_SIM="$<TARGET_FILE:fl6-sim>")
 add_dependencies(tyre_tests fl6-sim)
 bumpwave_warnings(tyre_tests)
 catch_discover_tests(tyre_tests TEST_PREFIX "tyre: ")
+
+# soil: soilfe's input and the physics it derives.
+add_executable(soil_tests soil/soil_input_test.cpp)
+target_link_libraries(soil_tests PRIVATE bumpwave_test_main soil_core)
+bumpwave_warnings(soil_tests)
+catch_discover_tests(soil_tests TEST_PREFIX "soil: ")

@@ -15,6 +15,8 @@ class MeasuredProfile final : public RoadProfile {
   MeasuredProfile(std::vector<double> distance, std::vector<double> height);
   double height(double s) const override;
   double slope(double s) const override;
+  double first() const { return s_.front(); }
+  double last() const { return s_.back(); }
 
  private:
   std::vector<double> s_, z_;

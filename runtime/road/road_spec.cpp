@@ -107,7 +107,7 @@ RoadSpec part(const std::string& text, double default_start) {
     auto p = std::make_shared<MeasuredProfile>(
         MeasuredProfile::from_file(f.text("file"), f.number("at", default_start)));
     r.profile = p;
-    r.start = f.number("at", default_start), r.end = r.start;  // refined by the caller's duration
+    r.start = p->first(), r.end = p->last();
   } else if (kind == "iso8608") {
     const Fields f(kind, rest, {"class", "seed", "at", "length"});
     const std::string c = f.text("class");

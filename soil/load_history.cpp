@@ -1,0 +1,111 @@
+#include "load_history.h"
+
+#include <fmt/format.h>
+
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <stdexcept>
+
+namespace soil {
+namespace {
+
+const char* const columns[] = {"t", "wheel", "x", "y", "fz", "fx", "fy", "a", "b"};
+
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> fields;
+  std::size_t start = 0;
+  for (std::size_t i = 0; i <= line.size(); ++i)
+    if (i == line.size() || line[i] == ',')
+      fields.push_back(line.substr(start, i - start)), start = i + 1;
+  return fields;
+}
+
+}  // namespace
+
+double LoadHistory::reach() const {
+  double r = 0;
+  for (const auto& t : tyres)
+    for (const auto& s : t.samples)
+      r = std::max(r, std::hypot(std::abs(s.x) + s.a, std::abs(s.y) + s.b));
+  return r;
+}
+
+LoadHistory read_load_history(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::invalid_argument(path + ": cannot open load file");
+  LoadHistory h;
+  std::string line;
+  int number = 0;
+  bool header_seen = false;
+  std::size_t tyre_in_sample = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty()) continue;
+    if (line[0] == '#') {
+      h.header.push_back(line.substr(1));
+      continue;
+    }
+    const std::vector<std::string> f = split(line);
+    if (!header_seen) {
+      if (f.size() != 9)
+        throw std::invalid_argument(
+            fmt::format("{}:{}: expected the columns t,wheel,x,y,fz,fx,fy,a,b", path, number));
+      for (std::size_t i = 0; i < 9; ++i)
+        if (f[i] != columns[i])
+          throw std::invalid_argument(fmt::format("{}:{}: column {} is '{}', expected '{}'", path,
+                                                  number, i + 1, f[i], columns[i]));
+      header_seen = true;
+      continue;
+    }
+    if (f.size() != 9)
+      throw std::invalid_argument(
+          fmt::format("{}:{}: expected 9 fields, got {}", path, number, f.size()));
+    double v[9] = {};
+    for (std::size_t i = 0; i < 9; ++i) {
+      if (i == 1) continue;
+      const auto [end, ec] = std::from_chars(f[i].data(), f[i].data() + f[i].size(), v[i]);
+      if (ec != std::errc() || end != f[i].data() + f[i].size() || !std::isfinite(v[i]))
+        throw std::invalid_argument(
+            fmt::format("{}:{}: {} '{}' is not a finite number", path, number, columns[i], f[i]));
+    }
+    if (v[7] < 0 || v[8] < 0)
+      throw std::invalid_argument(
+          fmt::format("{}:{}: contact half-lengths must not be negative", path, number));
+    // A new sample starts when the first tyre's name comes round again.
+    if (h.times.empty() ||
+        (!h.tyres.empty() && f[1] == h.tyres.front().name && tyre_in_sample > 0)) {
+      if (!h.times.empty()) {
+        if (tyre_in_sample != h.tyres.size())
+          throw std::invalid_argument(fmt::format("{}:{}: the sample at t = {} lacks some tyres",
+                                                  path, number, h.times.back()));
+        if (!(v[0] > h.times.back()))
+          throw std::invalid_argument(
+              fmt::format("{}:{}: time {} does not follow {} (times must increase)", path, number,
+                          v[0], h.times.back()));
+      }
+      h.times.push_back(v[0]);
+      tyre_in_sample = 0;
+    } else if (v[0] != h.times.back()) {
+      throw std::invalid_argument(fmt::format(
+          "{}:{}: time {} within the sample at t = {} (rows of one sample must share their time)",
+          path, number, v[0], h.times.back()));
+    }
+    if (h.times.size() == 1) {
+      h.tyres.push_back({f[1], {}});
+    } else if (tyre_in_sample >= h.tyres.size() || h.tyres[tyre_in_sample].name != f[1]) {
+      throw std::invalid_argument(
+          fmt::format("{}:{}: tyre '{}' out of the order of the first sample", path, number, f[1]));
+    }
+    h.tyres[tyre_in_sample].samples.push_back({v[2], v[3], v[4], v[5], v[6], v[7], v[8]});
+    ++tyre_in_sample;
+  }
+  if (!header_seen || h.times.size() < 2)
+    throw std::invalid_argument(path + ": no load samples (need at least two)");
+  if (tyre_in_sample != h.tyres.size())
+    throw std::invalid_argument(fmt::format("{}: the last sample lacks some tyres", path));
+  return h;
+}
+
+}  // namespace soil

@@ -1,0 +1,31 @@
+#pragma once
+// The vehicle's tyre loads over time, read from a load file (docs/load-format.md): per tyre,
+// samples at one fixed rate. Problems are reported with the file, line and column name.
+#include <string>
+#include <vector>
+
+namespace soil {
+
+struct ContactSample {
+  double x, y;        // contact centre [m]
+  double fz, fx, fy;  // forces on the road [N], fz pressing down
+  double a, b;        // contact half-length and half-width [m]
+};
+
+struct TyreHistory {
+  std::string name;
+  std::vector<ContactSample> samples;  // at times[i]
+};
+
+struct LoadHistory {
+  std::vector<double> times;
+  std::vector<TyreHistory> tyres;
+  std::vector<std::string> header;  // the file's comment lines
+
+  // The furthest any contact patch reaches from the origin, for the domain check.
+  double reach() const;
+};
+
+LoadHistory read_load_history(const std::string& path);
+
+}  // namespace soil

@@ -1,0 +1,78 @@
+// soilfe: the soil step. Reads a run file (docs/soil-run-format.md), checks it and the load
+// file, and reports the resolution the physics asks for. The time-domain finite element
+// solver itself is under construction (the soilfe issue): without --check, soilfe says so.
+#include <fmt/format.h>
+
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "load_history.h"
+#include "rayleigh_damping.h"
+#include "resolution.h"
+#include "run_description.h"
+
+namespace {
+
+void report(const soil::RunDescription& run, const soil::Resolution& r) {
+  fmt::print("site ({} layer{} over a half-space)\n", run.site.layers().size(),
+             run.site.layers().size() == 1 ? "" : "s");
+  fmt::print("  {:>10} {:>8} {:>8} {:>8} {:>8} {:>6} {:>6}\n", "thickness", "c_s", "c_p", "c_R",
+             "rho", "nu", "xi");
+  auto row = [](const std::string& thickness, const soil::Material& m) {
+    fmt::print("  {:>10} {:>8.1f} {:>8.1f} {:>8.1f} {:>8.0f} {:>6.3f} {:>6.3f}\n", thickness,
+               m.shear_wave_speed, m.pressure_wave_speed, m.rayleigh_wave_speed(), m.density,
+               m.poisson_ratio(), m.damping_ratio);
+  };
+  for (const auto& l : run.site.layers()) row(fmt::format("{:.2f} m", l.thickness), l.material);
+  row("half-space", run.site.half_space());
+  const auto rayleigh =
+      soil::fit_rayleigh_damping(run.site.half_space().damping_ratio, 1.0, run.max_frequency);
+  fmt::print("Rayleigh damping over 1-{:.0f} Hz: alpha = {:.4g} 1/s, beta = {:.4g} s\n",
+             run.max_frequency, rayleigh.alpha, rayleigh.beta);
+  fmt::print("element size {:.3f} m ({:.1f} per shortest wavelength {:.2f} m){}\n", r.element_size,
+             r.shortest_wavelength / r.element_size, r.shortest_wavelength,
+             r.under_resolved ? "  WARNING: under-resolved" : "");
+  fmt::print("time step {:.3g} s ({} scheme; explicit stable step {:.3g} s), {} steps\n",
+             r.time_step, run.scheme == soil::Scheme::newmark ? "Newmark" : "explicit",
+             r.explicit_stable_step, static_cast<long>(std::ceil(run.duration / r.time_step)));
+  fmt::print("hemisphere of radius {:.1f} m{}: about {:.3g} elements, {:.3g} DOFs\n",
+             run.domain_radius, run.use_symmetry ? " (half, by symmetry)" : "",
+             r.estimated_elements, r.estimated_dofs);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string run_file, out_dir;
+  bool check = false;
+  CLI::App app{"soilfe: time-domain finite element model of the ground under moving tyre loads"};
+  app.add_option("run", run_file, "run file (JSON, docs/soil-run-format.md)")->required();
+  app.add_option("--out", out_dir, "output directory");
+  app.add_flag("--check", check,
+               "check the run and load files and report the resolution; compute nothing");
+  CLI11_PARSE(app, argc, argv);
+  try {
+    const soil::RunDescription run = soil::read_run_description(run_file);
+    if (!run.load_file.empty()) {
+      const soil::LoadHistory loads = soil::read_load_history(run.load_file);
+      if (loads.reach() >= run.domain_radius)
+        throw std::invalid_argument(fmt::format(
+            "{}: the loads reach {:.2f} m from the origin, outside the domain of radius {:.2f} m",
+            run.load_file, loads.reach(), run.domain_radius));
+      fmt::print("loads: {} tyres, {} samples from {:.3f} s to {:.3f} s\n", loads.tyres.size(),
+                 loads.times.size(), loads.times.front(), loads.times.back());
+    }
+    const soil::Resolution r = soil::resolve(run);
+    report(run, r);
+    if (r.under_resolved)
+      std::cerr
+          << "soilfe: warning: the element size resolves the shortest wavelength with fewer than "
+          << run.elements_per_wavelength << " elements\n";
+    if (check) return 0;
+    std::cerr << "soilfe: error: the time-domain solver is not implemented yet; use --check\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "soilfe: error: " << e.what() << "\n";
+    return 1;
+  }
+}

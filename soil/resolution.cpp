@@ -1,0 +1,27 @@
+#include "resolution.h"
+
+#include <cmath>
+#include <numbers>
+
+namespace soil {
+
+Resolution resolve(const RunDescription& run) {
+  Resolution r{};
+  r.shortest_wavelength = run.site.slowest_shear_speed() / run.max_frequency;
+  const double wanted = r.shortest_wavelength / run.elements_per_wavelength;
+  r.element_size = run.element_size.value_or(wanted);
+  r.under_resolved = r.element_size > wanted * (1 + 1e-12);
+  // Trilinear hexahedra with lumped mass: dt <= h / (c_p sqrt(3)), with a safety factor.
+  r.explicit_stable_step =
+      0.9 * r.element_size / (run.site.fastest_pressure_speed() * std::sqrt(3.0));
+  r.implicit_step = 1.0 / (20.0 * run.max_frequency);
+  r.time_step = run.time_step.value_or(
+      run.scheme == Scheme::explicit_central ? r.explicit_stable_step : r.implicit_step);
+  const double volume = 2.0 / 3.0 * std::numbers::pi * std::pow(run.domain_radius, 3) *
+                        (run.use_symmetry ? 0.5 : 1.0);
+  r.estimated_elements = volume / std::pow(r.element_size, 3);
+  r.estimated_dofs = 3 * r.estimated_elements;
+  return r;
+}
+
+}  // namespace soil

@@ -1,0 +1,195 @@
+#include "run_description.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+namespace soil {
+namespace {
+
+using nlohmann::json;
+
+// A JSON object with its path, for messages; every key it has must be one it knows.
+class Object {
+ public:
+  Object(const json& j, std::string path, const std::string& file, std::set<std::string> allowed)
+      : j_(j), path_(std::move(path)), file_(file) {
+    if (!j.is_object()) fail("", "must be an object");
+    for (const auto& [key, value] : j.items())
+      if (!allowed.count(key)) {
+        std::string list;
+        for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+        fail(key, "unknown field (expected one of: " + list + ")");
+      }
+  }
+  [[noreturn]] void fail(const std::string& key, const std::string& message) const {
+    const std::string where = path_.empty() ? key : (key.empty() ? path_ : path_ + "." + key);
+    throw std::invalid_argument(fmt::format("{}: {}: {}", file_, where, message));
+  }
+  bool has(const std::string& key) const { return j_.contains(key) && !j_.at(key).is_null(); }
+  const json& at(const std::string& key) const {
+    if (!has(key)) fail(key, "missing");
+    return j_.at(key);
+  }
+  double number(const std::string& key) const {
+    const json& v = at(key);
+    if (!v.is_number() || !std::isfinite(v.get<double>())) fail(key, "must be a finite number");
+    return v.get<double>();
+  }
+  double positive(const std::string& key) const {
+    const double v = number(key);
+    if (!(v > 0)) fail(key, fmt::format("must be positive (got {})", v));
+    return v;
+  }
+  double in_range(const std::string& key, double lo, double hi, const char* what) const {
+    const double v = number(key);
+    if (!(v >= lo && v < hi)) fail(key, fmt::format("{} (got {})", what, v));
+    return v;
+  }
+  std::string text(const std::string& key) const {
+    if (!at(key).is_string()) fail(key, "must be a string");
+    return at(key).get<std::string>();
+  }
+  Object object(const std::string& key, std::set<std::string> allowed) const {
+    return Object(at(key), path_.empty() ? key : path_ + "." + key, file_, std::move(allowed));
+  }
+  const std::string& path() const { return path_; }
+
+ private:
+  const json& j_;
+  std::string path_;
+  const std::string& file_;
+};
+
+Material material(const Object& o) {
+  Material m{};
+  m.shear_wave_speed = o.positive("cs");
+  if (o.has("cp") == o.has("nu")) o.fail("", "give either cp or nu");
+  if (o.has("nu")) {
+    m.pressure_wave_speed = Material::pressure_speed_from(
+        m.shear_wave_speed, o.in_range("nu", 0, 0.5, "must be in [0, 0.5)"));
+  } else {
+    m.pressure_wave_speed = o.positive("cp");
+    if (!(m.pressure_wave_speed > m.shear_wave_speed * std::sqrt(2.0)))
+      o.fail("cp", "must exceed sqrt(2) cs (Poisson's ratio >= 0)");
+  }
+  m.density = o.positive("rho");
+  m.damping_ratio = o.in_range("damping", 0, 0.5, "must be in [0, 0.5)");
+  return m;
+}
+
+}  // namespace
+
+RunDescription parse_run_description(const std::string& text, const std::string& file) {
+  json j;
+  try {
+    j = json::parse(text);
+  } catch (const json::parse_error& e) {
+    throw std::invalid_argument(fmt::format("{}: not valid JSON: {}", file, e.what()));
+  }
+  RunDescription r;
+  r.file = file;
+  const Object root(j, "", file, {"site", "domain", "resolution", "time", "load", "receivers"});
+  // Site: layers over a half-space.
+  const Object s = root.object("site", {"layers", "halfspace"});
+  std::vector<Layer> layers;
+  if (s.has("layers")) {
+    if (!s.at("layers").is_array()) s.fail("layers", "must be an array");
+    for (std::size_t i = 0; i < s.at("layers").size(); ++i) {
+      const Object l(s.at("layers")[i], fmt::format("site.layers[{}]", i), file,
+                     {"thickness", "cs", "cp", "nu", "rho", "damping"});
+      layers.push_back({l.positive("thickness"), material(l)});
+    }
+  }
+  r.site = SoilProfile(std::move(layers),
+                       material(s.object("halfspace", {"cs", "cp", "nu", "rho", "damping"})));
+  // Domain and resolution.
+  const Object d = root.object("domain", {"radius", "symmetry"});
+  r.domain_radius = d.positive("radius");
+  if (d.has("symmetry")) {
+    if (!d.at("symmetry").is_boolean()) d.fail("symmetry", "must be true or false");
+    r.use_symmetry = d.at("symmetry").get<bool>();
+  }
+  const Object res = root.object("resolution", {"fmax", "elements_per_wavelength", "element_size"});
+  r.max_frequency = res.positive("fmax");
+  if (res.has("elements_per_wavelength"))
+    r.elements_per_wavelength = res.positive("elements_per_wavelength");
+  if (res.has("element_size")) r.element_size = res.positive("element_size");
+  // Time.
+  const Object t = root.object("time", {"duration", "step", "scheme"});
+  r.duration = t.positive("duration");
+  if (t.has("step")) r.time_step = t.positive("step");
+  if (t.has("scheme")) {
+    const std::string scheme = t.text("scheme");
+    if (scheme != "newmark" && scheme != "explicit")
+      t.fail("scheme", "must be newmark or explicit");
+    r.scheme = scheme == "explicit" ? Scheme::explicit_central : Scheme::newmark;
+  }
+  // Load: a vehicle's load file or a test pulse.
+  const Object l = root.object("load", {"file", "pulse"});
+  if (l.has("file") == l.has("pulse")) l.fail("", "give either file or pulse");
+  if (l.has("file")) {
+    r.load_file =
+        (std::filesystem::path(file).parent_path() / l.text("file")).lexically_normal().string();
+  } else {
+    const Object p =
+        l.object("pulse", {"kind", "amplitude", "duration", "frequency", "x", "y", "half_size"});
+    TestPulse pulse;
+    const std::string kind = p.text("kind");
+    if (kind == "hann")
+      pulse.kind = PulseKind::hann, pulse.duration = p.positive("duration");
+    else if (kind == "ricker")
+      pulse.kind = PulseKind::ricker, pulse.frequency = p.positive("frequency");
+    else if (kind == "step")
+      pulse.kind = PulseKind::smoothed_step, pulse.duration = p.positive("duration");
+    else
+      p.fail("kind", "must be hann, ricker or step");
+    pulse.amplitude = p.number("amplitude");
+    if (p.has("x")) pulse.x = p.number("x");
+    if (p.has("y")) pulse.y = p.number("y");
+    if (p.has("half_size")) pulse.half_size = p.positive("half_size");
+    if (std::hypot(pulse.x, pulse.y) + pulse.half_size >= r.domain_radius)
+      p.fail("x", "the load lies outside the domain");
+    r.pulse = pulse;
+  }
+  // Receivers: points, or a line across the road at given distances.
+  const Object rc = root.object("receivers", {"points", "line"});
+  if (rc.has("points")) {
+    for (const auto& point : rc.at("points")) {
+      if (!point.is_array() || point.size() != 2 || !point[0].is_number() || !point[1].is_number())
+        rc.fail("points", "each point must be [x, y]");
+      r.receivers.push_back({point[0].get<double>(), point[1].get<double>()});
+    }
+  }
+  if (rc.has("line")) {
+    const Object line = rc.object("line", {"x", "distances"});
+    const double x = line.has("x") ? line.number("x") : 0.0;
+    for (const auto& distance : line.at("distances")) {
+      if (!distance.is_number() || !(distance.get<double>() >= 0))
+        line.fail("distances", "must be non-negative numbers");
+      r.receivers.push_back({x, distance.get<double>()});
+    }
+  }
+  if (r.receivers.empty()) rc.fail("", "give points or a line");
+  for (const auto& [x, y] : r.receivers)
+    if (std::hypot(x, y) >= r.domain_radius)
+      rc.fail("", fmt::format("receiver ({}, {}) lies outside the domain of radius {} m", x, y,
+                              r.domain_radius));
+  return r;
+}
+
+RunDescription read_run_description(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::invalid_argument(path + ": cannot open run file");
+  std::stringstream text;
+  text << in.rdbuf();
+  return parse_run_description(text.str(), path);
+}
+
+}  // namespace soil

@@ -1,0 +1,44 @@
+#pragma once
+// A soilfe run, read from a JSON run file (docs/soil-run-format.md). Every problem names the
+// file and the offending field, e.g. "run.json: site.layers[1].thickness: must be positive".
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "soil_profile.h"
+
+namespace soil {
+
+enum class Scheme { newmark, explicit_central };
+enum class PulseKind { hann, ricker, smoothed_step };
+
+struct TestPulse {  // a vertical load on a small square patch, for validation runs
+  PulseKind kind = PulseKind::hann;
+  double amplitude = 0;  // [N], pressing down
+  double duration = 0;   // Hann: T of P sin^2(pi t / T); smoothed step: rise time [s]
+  double frequency = 0;  // Ricker: centre frequency f0 [Hz]
+  double x = 0, y = 0, half_size = 0.1;
+};
+
+struct RunDescription {
+  std::string file;  // where it was read from
+  SoilProfile site{{}, {}};
+  double domain_radius = 0;
+  bool use_symmetry = true;  // the vehicle's centre line y = 0 as a plane of symmetry
+  double max_frequency = 0;
+  double elements_per_wavelength = 8;
+  std::optional<double> element_size;
+  double duration = 0;
+  std::optional<double> time_step;
+  Scheme scheme = Scheme::newmark;
+  std::string load_file;                         // a vehicle's load file, relative to the run file
+  std::optional<TestPulse> pulse;                // or a test load
+  std::vector<std::array<double, 2>> receivers;  // surface points (x, y)
+};
+
+// Throws std::invalid_argument with "file: field: message".
+RunDescription read_run_description(const std::string& path);
+RunDescription parse_run_description(const std::string& json_text, const std::string& file);
+
+}  // namespace soil

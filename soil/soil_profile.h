@@ -1,0 +1,44 @@
+#pragma once
+// The ground: horizontal layers over a half-space, each linear elastic with hysteretic
+// damping ratio xi. Depth is measured downwards from the surface (z = 0, z up).
+#include <string>
+#include <vector>
+
+namespace soil {
+
+struct Material {
+  double shear_wave_speed;     // c_s [m/s]
+  double pressure_wave_speed;  // c_p [m/s]
+  double density;              // rho [kg/m^3]
+  double damping_ratio;        // xi [-]
+
+  double poisson_ratio() const;
+  double shear_modulus() const { return density * shear_wave_speed * shear_wave_speed; }
+  double lame_lambda() const;
+  // c_p from c_s and nu; throws std::invalid_argument unless 0 <= nu < 0.5.
+  static double pressure_speed_from(double shear_wave_speed, double poisson_ratio);
+  // Rayleigh wave speed of a half-space of this material (root of the Rayleigh equation).
+  double rayleigh_wave_speed() const;
+};
+
+struct Layer {
+  double thickness;  // [m]
+  Material material;
+};
+
+class SoilProfile {
+ public:
+  SoilProfile(std::vector<Layer> layers, Material half_space);
+  const Material& at_depth(double depth) const;
+  const std::vector<Layer>& layers() const { return layers_; }
+  const Material& half_space() const { return half_space_; }
+  double slowest_shear_speed() const;
+  double fastest_pressure_speed() const;
+  std::vector<double> interface_depths() const;  // tops of layers 2.. and of the half-space
+
+ private:
+  std::vector<Layer> layers_;
+  Material half_space_;
+};
+
+}  // namespace soil

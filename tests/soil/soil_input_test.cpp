@@ -1,0 +1,127 @@
+// soilfe's input: run files and load files with field-level errors, and the physics it
+// derives before building anything, against hand values and closed forms.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "load_history.h"
+#include "rayleigh_damping.h"
+#include "resolution.h"
+#include "run_description.h"
+
+using namespace soil;
+namespace fs = std::filesystem;
+
+namespace {
+
+const char* reference_run = R"({
+  "site": {"halfspace": {"cs": 200, "nu": 0.3333333333333333, "rho": 1800, "damping": 0.02}},
+  "domain": {"radius": 20},
+  "resolution": {"fmax": 50, "elements_per_wavelength": 8},
+  "time": {"duration": 1.5},
+  "load": {"pulse": {"kind": "hann", "amplitude": 1000, "duration": 0.02}},
+  "receivers": {"line": {"distances": [2, 4, 8, 16]}}
+})";
+
+std::string error_of(const std::string& json) {
+  try {
+    parse_run_description(json, "run.json");
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+std::string with(const std::string& from, const std::string& to) {
+  std::string s = reference_run;
+  const auto at = s.find(from);
+  REQUIRE(at != std::string::npos);
+  return s.replace(at, from.size(), to);
+}
+
+}  // namespace
+
+TEST_CASE("the reference half-space: wave speeds and derived resolution") {
+  const RunDescription run = parse_run_description(reference_run, "run.json");
+  const Material& m = run.site.half_space();
+  CHECK(m.pressure_wave_speed == Approx(400));  // nu = 1/3: c_p = 2 c_s
+  CHECK(m.poisson_ratio() == Approx(1.0 / 3.0));
+  CHECK(run.receivers.size() == 4);
+  CHECK(run.receivers[3][1] == 16);
+  const Resolution r = resolve(run);
+  CHECK(r.shortest_wavelength == Approx(4.0));  // 200 m/s / 50 Hz
+  CHECK(r.element_size == Approx(0.5));
+  CHECK_FALSE(r.under_resolved);
+  CHECK(r.implicit_step == Approx(1e-3));
+  CHECK(r.explicit_stable_step == Approx(0.9 * 0.5 / (400 * std::sqrt(3.0))));
+}
+
+TEST_CASE("Rayleigh wave speed: the classic ratio for nu = 1/4") {
+  Material m{100, Material::pressure_speed_from(100, 0.25), 2000, 0};
+  CHECK(m.pressure_wave_speed == Approx(100 * std::sqrt(3.0)));
+  CHECK(m.rayleigh_wave_speed() == Approx(91.940).epsilon(1e-4));  // sqrt(2 - 2/sqrt(3)) c_s
+}
+
+TEST_CASE("Rayleigh damping matches the ratio at both ends of the band and stays below") {
+  const RayleighDamping d = fit_rayleigh_damping(0.02, 1.0, 50.0);
+  CHECK(d.ratio_at(1.0) == Approx(0.02));
+  CHECK(d.ratio_at(50.0) == Approx(0.02));
+  for (double f : {2.0, 7.0, 20.0, 40.0}) CHECK(d.ratio_at(f) < 0.02);
+  CHECK_THROWS(fit_rayleigh_damping(0.02, 10, 5));
+}
+
+TEST_CASE("bad run files name the field") {
+  CHECK_THAT(error_of(with("\"nu\": 0.3333333333333333", "\"nu\": 0.5")),
+             Catch::Contains("run.json: site.halfspace.nu: must be in [0, 0.5)"));
+  CHECK_THAT(error_of(with("\"site\": {",
+                           "\"site\": {\"layers\": [{\"thickness\": -2, \"cs\": 150, \"nu\": 0.3, "
+                           "\"rho\": 1700, \"damping\": 0.02}], ")),
+             Catch::Contains("site.layers[0].thickness: must be positive (got -2)"));
+  CHECK_THAT(error_of(with("\"radius\": 20", "\"radius\": 20, \"radious\": 3")),
+             Catch::Contains("domain.radious: unknown field"));
+  CHECK_THAT(error_of(with("[2, 4, 8, 16]", "[2, 4, 8, 26]")),
+             Catch::Contains("receiver (0, 26) lies outside the domain"));
+  CHECK_THAT(error_of(with("\"duration\": 0.02}", "\"duration\": 0.02, \"x\": 30}")),
+             Catch::Contains("the load lies outside the domain"));
+  CHECK_THAT(error_of("{"), Catch::Contains("run.json: not valid JSON"));
+  CHECK_THAT(error_of(with("\"elements_per_wavelength\": 8", "\"element_size\": 1.0")),
+             Catch::Contains("no error"));
+  const RunDescription coarse =
+      parse_run_description(with("\"elements_per_wavelength\": 8", "\"element_size\": 1.0"), "r");
+  CHECK(resolve(coarse).under_resolved);
+}
+
+TEST_CASE("load files: read per tyre; unsorted times and malformed rows are errors") {
+  const fs::path dir = fs::temp_directory_path() / ("bumpwave-soil-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::string header = "# bumpwave load file, format 1\nt,wheel,x,y,fz,fx,fy,a,b\n";
+  std::ofstream(dir / "good.csv")
+      << header << "0.000,front,0,1,24000,0,0,0.16,0.15\n0.000,rear,-4.5,1,40000,0,0,0.14,0.3\n"
+      << "0.001,front,0.01,1,24100,0,0,0.16,0.15\n0.001,rear,-4.49,1,40100,0,0,0.14,0.3\n";
+  const LoadHistory h = read_load_history((dir / "good.csv").string());
+  REQUIRE(h.tyres.size() == 2);
+  CHECK(h.times.size() == 2);
+  CHECK(h.tyres[1].name == "rear");
+  CHECK(h.tyres[1].samples[1].fz == 40100);
+  CHECK(h.reach() == Approx(std::hypot(4.5 + 0.14, 1 + 0.3)));
+  auto error = [&](const std::string& name, const std::string& rows) {
+    std::ofstream(dir / name) << header << rows;
+    try {
+      read_load_history((dir / name).string());
+    } catch (const std::exception& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  CHECK_THAT(
+      error("unsorted.csv", "0.001,front,0,1,1,0,0,0.1,0.1\n0.000,front,0,1,1,0,0,0.1,0.1\n"),
+      Catch::Contains("unsorted.csv:4: time 0 does not follow 0.001 (times must increase)"));
+  CHECK_THAT(error("nan.csv", "0,front,0,1,nan,0,0,0.1,0.1\n0.001,front,0,1,1,0,0,0.1,0.1\n"),
+             Catch::Contains("nan.csv:3: fz 'nan' is not a finite number"));
+  CHECK_THAT(
+      error("missing.csv",
+            "0,front,0,1,1,0,0,0.1,0.1\n0,rear,0,1,1,0,0,0.1,0.1\n0.001,front,0,1,1,0,0,0.1,0.1\n"),
+      Catch::Contains("the last sample lacks some tyres"));
+  fs::remove_all(dir);
+}
