@@ -3,13 +3,15 @@
 find_package(nlohmann_json 3 REQUIRED)
 
 add_library(soil_core STATIC
+  hex8_element.cpp
   load_history.cpp
   rayleigh_damping.cpp
   resolution.cpp
   run_description.cpp
-  soil_profile.cpp)
+  soil_profile.cpp
+  surface_load.cpp)
 target_include_directories(soil_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(soil_core PUBLIC fmt::fmt PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(soil_core PUBLIC fmt::fmt Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json)
 bumpwave_warnings(soil_core)
 
 add_executable(soilfe main.cpp)

@@ -1,0 +1,46 @@
+#pragma once
+// Tyre loads onto the ground surface: a contact patch (a rectangle |x - xc| <= a,
+// |y - yc| <= b) with a pressure parabolic along the travel and uniform across, plus uniform
+// horizontal tractions, integrated consistently onto the nodes of the surface faces under
+// it. Patches are smaller than elements and move continuously: quadrature points are placed
+// on the patch, each locates its face, so nodal forces change smoothly with the position
+// (shape functions are continuous across faces) and never jump from node to node.
+#include <Eigen/Dense>
+#include <array>
+#include <vector>
+
+namespace soil {
+
+struct SurfaceFace {
+  std::array<int, 4> nodes;               // counter-clockwise seen from above
+  std::array<Eigen::Vector2d, 4> corner;  // their (x, y) on the surface z = 0
+};
+
+struct PatchLoad {
+  double x, y;        // centre [m]
+  double a, b;        // half-length along x, half-width along y [m]
+  double fz, fx, fy;  // resultant forces on the ground [N], fz > 0 pressing down
+};
+
+class SurfaceLoadIntegrator {
+ public:
+  explicit SurfaceLoadIntegrator(std::vector<SurfaceFace> faces, int points_per_direction = 8);
+
+  // Adds the patch's nodal forces to `forces` (ux, uy, uz per node; z up). Throws
+  // std::invalid_argument if part of the patch lies outside the surface mesh.
+  void add(const PatchLoad& load, Eigen::Ref<Eigen::VectorXd> forces) const;
+
+  // The face under (x, y) and the natural coordinates there; -1 when outside.
+  int locate(const Eigen::Vector2d& point, double& xi, double& eta) const;
+
+ private:
+  std::vector<SurfaceFace> faces_;
+  std::vector<double> gauss_points_, gauss_weights_;  // on [-1, 1]
+  // A uniform bucket grid over the faces' bounding box, for locating points.
+  Eigen::Vector2d origin_;
+  double cell_ = 1;
+  int columns_ = 1, rows_ = 1;
+  std::vector<std::vector<int>> buckets_;
+};
+
+}  // namespace soil
