@@ -2,7 +2,14 @@
 # file. So far: input, checks and the resolution report; the solver is under construction.
 find_package(nlohmann_json 3 REQUIRED)
 
+# SuiteSparse 5 in Debian 12 ships neither CMake nor pkg-config files for CHOLMOD.
+find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
+find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
+
 add_library(soil_core STATIC
+  far_field_boundary.cpp
+  finite_element_model.cpp
+  hemisphere_mesh.cpp
   hex8_element.cpp
   load_history.cpp
   rayleigh_damping.cpp
@@ -11,7 +18,8 @@ add_library(soil_core STATIC
   soil_profile.cpp
   surface_load.cpp)
 target_include_directories(soil_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(soil_core PUBLIC fmt::fmt Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(soil_core PUBLIC fmt::fmt Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json ${CHOLMOD_LIBRARY})
+target_include_directories(soil_core PRIVATE ${CHOLMOD_INCLUDE_DIR})
 bumpwave_warnings(soil_core)
 
 add_executable(soilfe main.cpp)

@@ -1,0 +1,71 @@
+// The hemisphere mesh and the assembled ground model against checks by hand.
+#include <catch2/catch.hpp>
+#include <numbers>
+
+#include "finite_element_model.h"
+#include "hex8_element.h"
+#include "surface_load.h"
+
+using namespace soil;
+
+TEST_CASE("hemisphere mesh: a half-ball with a flat top and positive elements") {
+  const HemisphereMesh mesh = make_hemisphere_mesh(10.0, 16);
+  double surface = 0;
+  for (const auto& f : mesh.surface) {
+    const Eigen::Vector2d a = f.corner[2] - f.corner[0], b = f.corner[3] - f.corner[1];
+    surface += 0.5 * std::abs(a.x() * b.y() - a.y() * b.x());
+  }
+  // A disk of radius R at the middle of the cube's faces, bulging to 1.07 R at its corners.
+  CHECK(surface > std::numbers::pi * 100);
+  CHECK(surface < std::numbers::pi * 100 * 1.075 * 1.075);
+  for (const auto& p : mesh.nodes) CHECK(p.norm() <= 10.0 * 1.075);
+  for (const auto& f : mesh.border)
+    for (int n : f.nodes) {
+      CHECK(mesh.nodes[n].norm() >= 10.0 * (1 - 1e-12));
+      CHECK(mesh.nodes[n].norm() <= 10.0 * 1.075);
+    }
+  // Every cell is a proper hexahedron, at every size (det J > 0 at the Gauss points).
+  for (int n : {4, 8, 16, 32, 64}) {
+    const HemisphereMesh m = make_hemisphere_mesh(10.0, n);
+    double volume = 0;
+    for (const auto& e : m.elements) {
+      ElementNodes x;
+      for (int i = 0; i < 8; ++i) x.row(i) = m.nodes[e[i]];
+      volume += hex8_lumped_mass(x, 1.0).sum();  // throws on an inverted cell
+    }
+    INFO(n << " cells across");
+    CHECK(volume > 2.0 / 3.0 * std::numbers::pi * 1000 * 0.9);
+  }
+}
+
+TEST_CASE("assembly: mass is the ground's, and a rigid shift meets only the border springs") {
+  const Material m{200, 400, 1800, 0.02};
+  const FiniteElementModel model = assemble(make_hemisphere_mesh(6.0, 8), SoilProfile({}, m));
+  double volume = 0;
+  for (const auto& e : model.mesh.elements) {
+    ElementNodes x;
+    for (int i = 0; i < 8; ++i) x.row(i) = model.mesh.nodes[e[i]];
+    volume += hex8_lumped_mass(x, 1.0).sum();
+  }
+  CHECK(model.lumped_mass.sum() == Approx(3 * 1800 * volume));
+  // Elements carry no force in a rigid translation: the resultant is the border springs'.
+  Eigen::VectorXd u(model.dofs());
+  for (int i = 0; i < model.dofs(); ++i) u[i] = i % 3 == 2 ? 1e-3 : 0.0;
+  const Eigen::VectorXd f = model.stiffness * u;
+  double expected = 0, total = 0;
+  for (const BorderNode& b : model.border)
+    expected += (b.stiffness() * Eigen::Vector3d(0, 0, 1e-3)).z();
+  for (int i = 2; i < model.dofs(); i += 3) total += f[i];
+  CHECK(total == Approx(expected).epsilon(1e-9));
+  CHECK((Eigen::MatrixXd(model.stiffness) - Eigen::MatrixXd(model.stiffness).transpose()).norm() <
+        1e-9 * Eigen::MatrixXd(model.stiffness).norm());
+  // The border's areas add up to the curved surface's (between the hemisphere's 2 pi R^2
+  // and the cube-like bulge's), and its normals point outwards.
+  double area = 0;
+  for (const BorderNode& b : model.border) {
+    area += b.area;
+    CHECK(b.normal.dot(model.mesh.nodes[b.node]) > 0);
+  }
+  CHECK(area > 2 * std::numbers::pi * 36 * 0.98);
+  CHECK(area < 2 * std::numbers::pi * 36 * 1.25);
+}
