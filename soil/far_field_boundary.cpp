@@ -34,7 +34,7 @@ std::vector<BorderNode> far_field_boundary(const HemisphereMesh& mesh, const Soi
         const Eigen::Vector3d n = ds.cross(dt);
         for (int k = 0; k < 4; ++k) {
           area[f.nodes[k]] += N[k] * n.norm();
-          auto [it, fresh] = normal.emplace(f.nodes[k], Eigen::Vector3d::Zero());
+          auto it = normal.emplace(f.nodes[k], Eigen::Vector3d::Zero()).first;
           // Outward: away from the centre whichever way the face is numbered.
           it->second += N[k] * (n.dot(mesh.nodes[f.nodes[k]]) >= 0 ? n : Eigen::Vector3d(-n));
         }
@@ -45,9 +45,8 @@ std::vector<BorderNode> far_field_boundary(const HemisphereMesh& mesh, const Soi
     const Eigen::Vector3d& p = mesh.nodes[node];
     const Material& m = site.at_depth(-p.z());
     const double rho = m.density, G = m.shear_modulus();
-    border.push_back({node, p.normalized(), a, rho * m.pressure_wave_speed * a,
-                      rho * m.shear_wave_speed * a, 1.33 * G / mesh.radius * a,
-                      0.67 * G / mesh.radius * a});
+    border.push_back({node, normal.at(node).normalized(), a, rho * m.pressure_wave_speed * a,
+                      rho * m.shear_wave_speed * a, 2 * G / mesh.radius * a, G / mesh.radius * a});
   }
   return border;
 }

@@ -69,3 +69,26 @@ TEST_CASE("assembly: mass is the ground's, and a rigid shift meets only the bord
   CHECK(area > 2 * std::numbers::pi * 36 * 0.98);
   CHECK(area < 2 * std::numbers::pi * 36 * 1.25);
 }
+
+TEST_CASE("static settlement under a surface load follows Boussinesq within 5 %") {
+  // w(r) = P (1 - nu) / (2 pi G r) on the surface of an elastic half-space under a point load.
+  const double cs = 200, nu = 1.0 / 3.0, rho = 1800;
+  const Material m{cs, Material::pressure_speed_from(cs, nu), rho, 0.02};
+  const FiniteElementModel model = assemble(make_hemisphere_mesh(8.0, 32), SoilProfile({}, m));
+  Eigen::VectorXd f = Eigen::VectorXd::Zero(model.dofs());
+  const double P = 10e3;
+  SurfaceLoadIntegrator(model.mesh.surface).add({0, 0, 0.15, 0.15, P, 0, 0}, f);
+  const Eigen::VectorXd u = solve_static(model, f);
+  const double G = rho * cs * cs;
+  for (double r : {1.0, 2.0, 3.0}) {
+    int node = -1;  // the surface node at (r, 0): cells are exactly 0.5 m along the axes
+    for (std::size_t i = 0; i < model.mesh.nodes.size(); ++i)
+      if ((model.mesh.nodes[i] - Eigen::Vector3d(r, 0, 0)).norm() < 1e-9)
+        node = static_cast<int>(i);
+    REQUIRE(node >= 0);
+    const double expected = P * (1 - nu) / (2 * std::numbers::pi * G * r);
+    INFO("r = " << r << " m: settlement " << -u[3 * node + 2] << " m, Boussinesq " << expected
+                << " m");
+    CHECK(-u[3 * node + 2] == Approx(expected).epsilon(0.05));
+  }
+}
