@@ -7,6 +7,7 @@ find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
 find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
 
 add_library(soil_core STATIC
+  explicit_stepper.cpp
   far_field_boundary.cpp
   finite_element_model.cpp
   hemisphere_mesh.cpp

@@ -43,6 +43,7 @@ FiniteElementModel assemble(HemisphereMesh mesh, const SoilProfile& site) {
   model.border_damping.resize(dofs, dofs);
   model.border_damping.setFromTriplets(c.begin(), c.end());
   model.mesh = std::move(mesh);
+  model.site = site;
   return model;
 }
 

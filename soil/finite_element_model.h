@@ -12,6 +12,7 @@ namespace soil {
 
 struct FiniteElementModel {
   HemisphereMesh mesh;
+  SoilProfile site{{}, {}};
   std::vector<BorderNode> border;
   Eigen::SparseMatrix<double> stiffness;  // 3 DOFs per node (ux, uy, uz)
   Eigen::SparseMatrix<double> border_damping;

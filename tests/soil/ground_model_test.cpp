@@ -2,6 +2,7 @@
 #include <catch2/catch.hpp>
 #include <numbers>
 
+#include "explicit_stepper.h"
 #include "finite_element_model.h"
 #include "hex8_element.h"
 #include "surface_load.h"
@@ -90,5 +91,48 @@ TEST_CASE("static settlement under a surface load follows Boussinesq within 5 %"
     INFO("r = " << r << " m: settlement " << -u[3 * node + 2] << " m, Boussinesq " << expected
                 << " m");
     CHECK(-u[3 * node + 2] == Approx(expected).epsilon(0.05));
+  }
+}
+
+TEST_CASE(
+    "explicit scheme: Lamb's problem gives the Rayleigh wave speed, nothing before the P wave") {
+  // A vertical Hann pulse P sin^2(pi t / T) on a small patch of a homogeneous half-space with
+  // nu = 1/4, where c_R = 0.9194 c_s in closed form. The Rayleigh pulse's peak moves from 4 m to
+  // 7 m at c_R; no receiver moves before the P wave can reach it.
+  const Material m{100, Material::pressure_speed_from(100, 0.25), 2000, 0.0};
+  const FiniteElementModel model = assemble(make_hemisphere_mesh(10.0, 40), SoilProfile({}, m));
+  const RayleighDamping undamped{0, 0};
+  const double dt = stable_time_step(model, undamped), T = 0.1;
+  Eigen::VectorXd pulse = Eigen::VectorXd::Zero(model.dofs());
+  SurfaceLoadIntegrator(model.mesh.surface).add({0, 0, 0.25, 0.25, 1000, 0, 0}, pulse);
+  std::vector<int> receivers;
+  for (double r : {4.0, 7.0})
+    for (std::size_t i = 0; i < model.mesh.nodes.size(); ++i)
+      if ((model.mesh.nodes[i] - Eigen::Vector3d(r, 0, 0)).norm() < 1e-9)
+        receivers.push_back(static_cast<int>(i));
+  REQUIRE(receivers.size() == 2);
+  std::vector<double> peak(2, 0), peak_time(2, 0), first_motion(2, -1), largest(2, 0);
+  std::vector<std::vector<std::pair<double, double>>> history(2);
+  run_explicit(
+      model, undamped, dt, 0.17,
+      [&](double t, Eigen::VectorXd& f) {
+        if (t < T) f = pulse * std::pow(std::sin(std::numbers::pi * t / T), 2);
+      },
+      [&](const ExplicitState& s) {
+        for (int k = 0; k < 2; ++k) {
+          const double uz = s.u[3 * receivers[k] + 2];
+          history[k].emplace_back(s.t, uz);
+          if (uz < peak[k]) peak[k] = uz, peak_time[k] = s.t;
+        }
+      });
+  const double c_rayleigh = 0.919402 * 100;  // root of the Rayleigh equation for nu = 1/4
+  const double speed = 3.0 / (peak_time[1] - peak_time[0]);
+  INFO("Rayleigh peak at " << peak_time[0] << " s (4 m) and " << peak_time[1]
+                           << " s (7 m): " << speed << " m/s");
+  CHECK(speed == Approx(c_rayleigh).epsilon(0.02));
+  for (int k = 0; k < 2; ++k) {
+    const double r = k == 0 ? 4.0 : 7.0, p_arrival = (r - 0.25) / m.pressure_wave_speed;
+    for (const auto& [t, uz] : history[k])
+      if (t < 0.9 * p_arrival) CHECK(std::abs(uz) < 1e-3 * std::abs(peak[k]));
   }
 }

@@ -1,0 +1,71 @@
+#include "explicit_stepper.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "hex8_element.h"
+
+namespace soil {
+
+double stable_time_step(const FiniteElementModel& model, const RayleighDamping& damping) {
+  // w_max^2 of the assembled mesh is at most the largest of its elements' (Irons' bound),
+  // each from the element's stiffness and lumped mass: a safe step, and a tight one.
+  double w2 = 0;
+  for (const auto& e : model.mesh.elements) {
+    ElementNodes x;
+    Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+    for (int i = 0; i < 8; ++i)
+      x.row(i) = model.mesh.nodes[e[i]], centroid += model.mesh.nodes[e[i]] / 8;
+    const Material& m = model.site.at_depth(-centroid.z());
+    const ElementMatrix K =
+        hex8_stiffness(x, isotropic_elasticity(m.lame_lambda(), m.shear_modulus()));
+    Eigen::Matrix<double, 24, 1> s;
+    const auto me = hex8_lumped_mass(x, m.density);
+    for (int i = 0; i < 24; ++i) s[i] = 1 / std::sqrt(me[i / 3]);
+    const ElementMatrix scaled = s.asDiagonal() * K * s.asDiagonal();
+    w2 = std::max(w2, Eigen::SelfAdjointEigenSolver<ElementMatrix>(scaled, Eigen::EigenvaluesOnly)
+                          .eigenvalues()
+                          .maxCoeff());
+  }
+  // The damping ratio at w_max: stiffness-proportional damping and the strongest dashpot.
+  double dashpot = 0;
+  for (int k = 0; k < model.border_damping.outerSize(); ++k)
+    for (Eigen::SparseMatrix<double>::InnerIterator it(model.border_damping, k); it; ++it)
+      dashpot = std::max(dashpot, std::abs(it.value()) / model.lumped_mass[it.row()]);
+  const double w = std::sqrt(w2);
+  const double xi = damping.beta * w / 2 + dashpot / (2 * w);
+  return 0.95 * 2 / w * (std::sqrt(1 + xi * xi) - xi);
+}
+
+void run_explicit(const FiniteElementModel& model, const RayleighDamping& damping, double dt,
+                  double duration, const std::function<void(double t, Eigen::VectorXd& f)>& forces,
+                  const std::function<void(const ExplicitState&)>& sample) {
+  if (!(dt > 0) || !(duration > 0))
+    throw std::invalid_argument("explicit scheme: dt and duration must be positive");
+  const int n = model.dofs();
+  const Eigen::VectorXd inverse_mass = model.lumped_mass.cwiseInverse();
+  ExplicitState s{0, Eigen::VectorXd::Zero(n), Eigen::VectorXd::Zero(n)};
+  Eigen::VectorXd half_velocity = Eigen::VectorXd::Zero(n), f(n), r(n);
+  const long steps = std::lround(std::ceil(duration / dt));
+  for (long step = 0; step < steps; ++step) {
+    f.setZero();
+    forces(s.t, f);
+    // Residual force with the damping of the last half step's velocity.
+    r = f - model.stiffness * (s.u + damping.beta * half_velocity) -
+        model.border_damping * half_velocity -
+        damping.alpha * model.lumped_mass.cwiseProduct(half_velocity);
+    const Eigen::VectorXd previous = half_velocity;
+    half_velocity += dt * inverse_mass.cwiseProduct(r);
+    s.v = 0.5 * (previous + half_velocity);  // at t_n, like u
+    if (!s.v.allFinite())
+      throw std::runtime_error(
+          fmt::format("explicit scheme: the solution diverged at t = {:.4g} s", s.t));
+    sample(s);
+    s.u += dt * half_velocity;
+    s.t += dt;
+  }
+}
+
+}  // namespace soil
