@@ -13,7 +13,9 @@ add_library(soil_core STATIC
   hemisphere_mesh.cpp
   hex8_element.cpp
   load_history.cpp
+  moving_loads.cpp
   rayleigh_damping.cpp
+  receivers.cpp
   resolution.cpp
   run_description.cpp
   soil_profile.cpp

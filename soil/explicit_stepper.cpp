@@ -29,35 +29,49 @@ double stable_time_step(const FiniteElementModel& model, const RayleighDamping& 
                           .eigenvalues()
                           .maxCoeff());
   }
-  // The damping ratio at w_max: stiffness-proportional damping and the strongest dashpot.
-  double dashpot = 0;
-  for (int k = 0; k < model.border_damping.outerSize(); ++k)
-    for (Eigen::SparseMatrix<double>::InnerIterator it(model.border_damping, k); it; ++it)
-      dashpot = std::max(dashpot, std::abs(it.value()) / model.lumped_mass[it.row()]);
+  // The damping ratio at w_max of the stiffness-proportional damping (the border's dashpots
+  // are integrated implicitly and do not limit the step).
   const double w = std::sqrt(w2);
-  const double xi = damping.beta * w / 2 + dashpot / (2 * w);
+  const double xi = damping.beta * w / 2;
   return 0.95 * 2 / w * (std::sqrt(1 + xi * xi) - xi);
 }
 
 void run_explicit(const FiniteElementModel& model, const RayleighDamping& damping, double dt,
                   double duration, const std::function<void(double t, Eigen::VectorXd& f)>& forces,
-                  const std::function<void(const ExplicitState&)>& sample) {
+                  const std::function<void(const ExplicitState&)>& sample,
+                  const Eigen::VectorXd& initial) {
   if (!(dt > 0) || !(duration > 0))
     throw std::invalid_argument("explicit scheme: dt and duration must be positive");
   const int n = model.dofs();
   const Eigen::VectorXd inverse_mass = model.lumped_mass.cwiseInverse();
-  ExplicitState s{0, Eigen::VectorXd::Zero(n), Eigen::VectorXd::Zero(n)};
+  // The border's dashpots, 3x3 per node, by the trapezoidal rule over the step:
+  // (M + dt/2 C) v+ = (M - dt/2 C) v- + dt r, solved node by node.
+  struct Dashpot {
+    int node;
+    Eigen::Matrix3d implicit_inverse, explicit_part;
+  };
+  std::vector<Dashpot> dashpots;
+  for (const BorderNode& b : model.border) {
+    const Eigen::Matrix3d M = model.lumped_mass.segment<3>(3 * b.node).asDiagonal(),
+                          C = b.damping();
+    dashpots.push_back({b.node, (M + 0.5 * dt * C).inverse(), M - 0.5 * dt * C});
+  }
+  ExplicitState s{0, initial.size() == n ? initial : Eigen::VectorXd::Zero(n),
+                  Eigen::VectorXd::Zero(n)};
   Eigen::VectorXd half_velocity = Eigen::VectorXd::Zero(n), f(n), r(n);
   const long steps = std::lround(std::ceil(duration / dt));
   for (long step = 0; step < steps; ++step) {
     f.setZero();
     forces(s.t, f);
-    // Residual force with the damping of the last half step's velocity.
+    // The force of the springs and of the Rayleigh damping with the last half step's velocity.
     r = f - model.stiffness * (s.u + damping.beta * half_velocity) -
-        model.border_damping * half_velocity -
         damping.alpha * model.lumped_mass.cwiseProduct(half_velocity);
     const Eigen::VectorXd previous = half_velocity;
     half_velocity += dt * inverse_mass.cwiseProduct(r);
+    for (const Dashpot& d : dashpots)
+      half_velocity.segment<3>(3 * d.node) =
+          d.implicit_inverse *
+          (d.explicit_part * previous.segment<3>(3 * d.node) + dt * r.segment<3>(3 * d.node));
     s.v = 0.5 * (previous + half_velocity);  // at t_n, like u
     if (!s.v.allFinite())
       throw std::runtime_error(

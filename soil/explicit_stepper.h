@@ -2,8 +2,8 @@
 // Explicit central differences with the lumped mass, the fast scheme of soilfe:
 //   M a_n = F(t_n) - K u_n - C v_(n-1/2),  v_(n+1/2) = v_(n-1/2) + dt a_n,  u_(n+1) = u_n + dt
 //   v_(n+1/2)
-// with C the border's dashpots plus Rayleigh damping alpha M + beta K. Stable for dt below
-// the estimate of stable_time_step(); the stepper refuses a larger one.
+// with Rayleigh damping alpha M + beta K in C, and the border's dashpots by the trapezoidal
+// rule node by node (so they do not limit the step). Stable below stable_time_step().
 #include <Eigen/Sparse>
 #include <functional>
 
@@ -18,12 +18,14 @@ struct ExplicitState {
 };
 
 // dt = 0.95 * 2 / w_max (sqrt(1 + xi^2) - xi), with a guaranteed bound on w_max and xi the
-// damping ratio of the stiffness-proportional damping and the strongest dashpot there.
+// ratio of the stiffness-proportional damping there.
 double stable_time_step(const FiniteElementModel& model, const RayleighDamping& damping);
 
-// Steps from rest to `duration`, calling `sample` after every step. `forces(t, f)` sets f.
+// Steps from rest at `initial` displacement (empty: zero) to `duration`, calling `sample` at
+// every step. `forces(t, f)` sets f.
 void run_explicit(const FiniteElementModel& model, const RayleighDamping& damping, double dt,
                   double duration, const std::function<void(double t, Eigen::VectorXd& f)>& forces,
-                  const std::function<void(const ExplicitState&)>& sample);
+                  const std::function<void(const ExplicitState&)>& sample,
+                  const Eigen::VectorXd& initial = Eigen::VectorXd());
 
 }  // namespace soil

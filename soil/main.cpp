@@ -1,13 +1,19 @@
-// soilfe: the soil step. Reads a run file (docs/soil-run-format.md), checks it and the load
-// file, and reports the resolution the physics asks for. The time-domain finite element
-// solver itself is under construction (the soilfe issue): without --check, soilfe says so.
+// soilfe: the soil step. Reads a run file (docs/soil-run-format.md) and the load file,
+// reports the resolution the physics asks for, builds the hemisphere of finite elements and
+// steps it in time (explicit central differences so far; Newmark is under construction),
+// writing receivers.csv and ppv.csv.
 #include <fmt/format.h>
 
 #include <CLI/CLI.hpp>
+#include <chrono>
 #include <iostream>
 
+#include "explicit_stepper.h"
+#include "finite_element_model.h"
 #include "load_history.h"
+#include "moving_loads.h"
 #include "rayleigh_damping.h"
+#include "receivers.h"
 #include "resolution.h"
 #include "run_description.h"
 
@@ -40,6 +46,50 @@ void report(const soil::RunDescription& run, const soil::Resolution& r) {
              r.estimated_elements, r.estimated_dofs);
 }
 
+void simulate(const soil::RunDescription& run, const soil::Resolution& r,
+              const std::string& out_dir) {
+  const auto start = std::chrono::steady_clock::now();
+  const int cells = soil::cells_for(run.domain_radius, r.element_size);
+  const soil::FiniteElementModel model =
+      soil::assemble(soil::make_hemisphere_mesh(run.domain_radius, cells), run.site);
+  const soil::SurfaceLoadIntegrator surface(model.mesh.surface);
+  const soil::MovingLoads loads(surface, run);
+  soil::Receivers receivers(surface, model.mesh.surface, run.receivers);
+  const auto damping =
+      soil::fit_rayleigh_damping(run.site.half_space().damping_ratio, 1.0, run.max_frequency);
+  const double stable = soil::stable_time_step(model, damping);
+  const double dt = std::min(run.time_step.value_or(stable), stable);
+  fmt::print(
+      "mesh: {} elements, {} nodes, {} DOFs, {} nonzeros in K; stable step {:.3g} s, using {:.3g} "
+      "s\n",
+      model.mesh.elements.size(), model.mesh.nodes.size(), model.dofs(), model.stiffness.nonZeros(),
+      stable, dt);
+  // Start from the static equilibrium under the initial loads: no start-up shock.
+  Eigen::VectorXd f0(model.dofs());
+  loads.at(0.0, f0);
+  const Eigen::VectorXd u0 = soil::solve_static(model, f0);
+  const double output_interval = std::max(dt, 1e-3);
+  double next_output = 0, last_progress = 0;
+  soil::run_explicit(
+      model, damping, dt, run.duration, [&](double t, Eigen::VectorXd& f) { loads.at(t, f); },
+      [&](const soil::ExplicitState& s) {
+        if (s.t + 1e-12 >= next_output)
+          receivers.record(s.t, s.u, s.v), next_output += output_interval;
+        const double wall =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        if (wall > last_progress + 1.0) {
+          last_progress = wall;
+          std::fprintf(stderr, "\r  stepping: t = %.3f s of %.3f s (%3.0f%%)", s.t, run.duration,
+                       100 * s.t / run.duration);
+        }
+      },
+      u0);
+  if (last_progress > 0) std::fprintf(stderr, "\n");
+  receivers.write(out_dir);
+  fmt::print("wrote {}/receivers.csv and {}/ppv.csv in {:.1f} s\n", out_dir, out_dir,
+             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -69,8 +119,12 @@ int main(int argc, char** argv) {
           << "soilfe: warning: the element size resolves the shortest wavelength with fewer than "
           << run.elements_per_wavelength << " elements\n";
     if (check) return 0;
-    std::cerr << "soilfe: error: the time-domain solver is not implemented yet; use --check\n";
-    return 2;
+    if (run.scheme == soil::Scheme::newmark)
+      throw std::invalid_argument(
+          run.file + ": time.scheme: the Newmark scheme is not implemented yet; use \"explicit\"");
+    if (out_dir.empty()) throw std::invalid_argument("--out DIR is required for a run");
+    simulate(run, r, out_dir);
+    return 0;
   } catch (const std::exception& e) {
     std::cerr << "soilfe: error: " << e.what() << "\n";
     return 1;

@@ -1,5 +1,8 @@
 // The hemisphere mesh and the assembled ground model against checks by hand.
 #include <catch2/catch.hpp>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <numbers>
 
 #include "explicit_stepper.h"
@@ -135,4 +138,33 @@ TEST_CASE(
     for (const auto& [t, uz] : history[k])
       if (t < 0.9 * p_arrival) CHECK(std::abs(uz) < 1e-3 * std::abs(peak[k]));
   }
+}
+
+TEST_CASE("soilfe runs a pulse end to end: PPV falls with distance, files complete") {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("bumpwave-soilfe-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "run.json") << R"({
+    "site": {"halfspace": {"cs": 200, "nu": 0.3333333333333333, "rho": 1800, "damping": 0.02}},
+    "domain": {"radius": 10},
+    "resolution": {"fmax": 20},
+    "time": {"duration": 0.12, "scheme": "explicit"},
+    "load": {"pulse": {"kind": "hann", "amplitude": 10000, "duration": 0.04}},
+    "receivers": {"line": {"distances": [2, 4, 8]}}
+  })";
+  const std::string command = std::string(SOILFE) + " " + (dir / "run.json").string() + " --out " +
+                              (dir / "out").string() + " >/dev/null 2>&1";
+  REQUIRE(WEXITSTATUS(std::system(command.c_str())) == 0);
+  std::ifstream in(dir / "out" / "ppv.csv");
+  std::string line;
+  std::getline(in, line);
+  CHECK(line == "receiver,x,y,distance,ppv_x,ppv_y,ppv_z,ppv");
+  std::vector<double> ppv;
+  while (std::getline(in, line)) ppv.push_back(std::stod(line.substr(line.rfind(',') + 1)));
+  REQUIRE(ppv.size() == 3);
+  CHECK(ppv[0] > ppv[1]);
+  CHECK(ppv[1] > ppv[2]);
+  CHECK(ppv[2] > 0);
+  CHECK(std::filesystem::file_size(dir / "out" / "receivers.csv") > 1000);
+  std::filesystem::remove_all(dir);
 }

@@ -1,0 +1,26 @@
+#pragma once
+// The loads on the ground surface at any time: a vehicle's tyre loads (linear between the
+// load file's samples, each tyre's patch moving with its contact centre) or a test pulse.
+#include <Eigen/Dense>
+
+#include "load_history.h"
+#include "run_description.h"
+#include "surface_load.h"
+
+namespace soil {
+
+class MovingLoads {
+ public:
+  MovingLoads(const SurfaceLoadIntegrator& surface, const RunDescription& run);
+  // Sets `forces` (3 per node) to the nodal forces at time t.
+  void at(double t, Eigen::VectorXd& forces) const;
+  double end_time() const;  // of the load history (the pulse: its duration)
+
+ private:
+  const SurfaceLoadIntegrator& surface_;
+  std::optional<TestPulse> pulse_;
+  LoadHistory history_;
+  double pulse_shape(double t) const;
+};
+
+}  // namespace soil

@@ -1,0 +1,34 @@
+#pragma once
+// Surface receivers: motion interpolated from the face under each point, recorded over
+// time, and the peak particle velocity of each (the seed's Eq. 5, per component and of the
+// vector).
+#include <Eigen/Dense>
+#include <array>
+#include <string>
+#include <vector>
+
+#include "surface_load.h"
+
+namespace soil {
+
+class Receivers {
+ public:
+  Receivers(const SurfaceLoadIntegrator& surface, const std::vector<SurfaceFace>& faces,
+            const std::vector<std::array<double, 2>>& points);
+  void record(double t, const Eigen::VectorXd& u, const Eigen::VectorXd& v);
+  // receivers.csv (t, receiver, x, y, ux, uy, uz, vx, vy, vz) and ppv.csv; complete or absent.
+  void write(const std::string& directory) const;
+  Eigen::Vector4d ppv(std::size_t receiver) const;  // x, y, z, vector
+
+ private:
+  struct Point {
+    std::array<double, 2> at;
+    std::array<int, 4> nodes;
+    Eigen::Vector4d weights;
+  };
+  std::vector<Point> points_;
+  std::vector<double> times_;
+  std::vector<std::vector<Eigen::Matrix<double, 6, 1>>> motion_;  // per receiver: u, v
+};
+
+}  // namespace soil
