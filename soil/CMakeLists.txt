@@ -14,6 +14,7 @@ add_library(soil_core STATIC
   hex8_element.cpp
   load_history.cpp
   moving_loads.cpp
+  newmark_stepper.cpp
   rayleigh_damping.cpp
   receivers.cpp
   resolution.cpp

@@ -1,7 +1,7 @@
 // soilfe: the soil step. Reads a run file (docs/soil-run-format.md) and the load file,
 // reports the resolution the physics asks for, builds the hemisphere of finite elements and
-// steps it in time (explicit central differences so far; Newmark is under construction),
-// writing receivers.csv and ppv.csv.
+// steps it in time (Newmark average acceleration with CHOLMOD, or explicit central
+// differences), writing receivers.csv and ppv.csv.
 #include <fmt/format.h>
 
 #include <CLI/CLI.hpp>
@@ -12,6 +12,7 @@
 #include "finite_element_model.h"
 #include "load_history.h"
 #include "moving_loads.h"
+#include "newmark_stepper.h"
 #include "rayleigh_damping.h"
 #include "receivers.h"
 #include "resolution.h"
@@ -57,10 +58,12 @@ void simulate(const soil::RunDescription& run, const soil::Resolution& r,
   soil::Receivers receivers(surface, model.mesh.surface, run.receivers);
   const auto damping =
       soil::fit_rayleigh_damping(run.site.half_space().damping_ratio, 1.0, run.max_frequency);
-  const double stable = soil::stable_time_step(model, damping);
-  const double dt = std::min(run.time_step.value_or(stable), stable);
+  const bool implicit = run.scheme == soil::Scheme::newmark;
+  const double stable = implicit ? r.implicit_step : soil::stable_time_step(model, damping);
+  const double dt = implicit ? run.time_step.value_or(r.implicit_step)
+                             : std::min(run.time_step.value_or(stable), stable);
   fmt::print(
-      "mesh: {} elements, {} nodes, {} DOFs, {} nonzeros in K; stable step {:.3g} s, using {:.3g} "
+      "mesh: {} elements, {} nodes, {} DOFs, {} nonzeros in K; step limit {:.3g} s, using {:.3g} "
       "s\n",
       model.mesh.elements.size(), model.mesh.nodes.size(), model.dofs(), model.stiffness.nonZeros(),
       stable, dt);
@@ -70,7 +73,7 @@ void simulate(const soil::RunDescription& run, const soil::Resolution& r,
   const Eigen::VectorXd u0 = soil::solve_static(model, f0);
   const double output_interval = std::max(dt, 1e-3);
   double next_output = 0, last_progress = 0;
-  soil::run_explicit(
+  (implicit ? soil::run_newmark : soil::run_explicit)(
       model, damping, dt, run.duration, [&](double t, Eigen::VectorXd& f) { loads.at(t, f); },
       [&](const soil::ExplicitState& s) {
         if (s.t + 1e-12 >= next_output)
@@ -119,9 +122,6 @@ int main(int argc, char** argv) {
           << "soilfe: warning: the element size resolves the shortest wavelength with fewer than "
           << run.elements_per_wavelength << " elements\n";
     if (check) return 0;
-    if (run.scheme == soil::Scheme::newmark)
-      throw std::invalid_argument(
-          run.file + ": time.scheme: the Newmark scheme is not implemented yet; use \"explicit\"");
     if (out_dir.empty()) throw std::invalid_argument("--out DIR is required for a run");
     simulate(run, r, out_dir);
     return 0;

@@ -8,6 +8,7 @@
 #include "explicit_stepper.h"
 #include "finite_element_model.h"
 #include "hex8_element.h"
+#include "newmark_stepper.h"
 #include "surface_load.h"
 
 using namespace soil;
@@ -97,15 +98,20 @@ TEST_CASE("static settlement under a surface load follows Boussinesq within 5 %"
   }
 }
 
-TEST_CASE(
-    "explicit scheme: Lamb's problem gives the Rayleigh wave speed, nothing before the P wave") {
+namespace {
+
+using Stepper = void (*)(const FiniteElementModel&, const RayleighDamping&, double, double,
+                         const std::function<void(double, Eigen::VectorXd&)>&,
+                         const std::function<void(const ExplicitState&)>&, const Eigen::VectorXd&);
+
+void check_lamb(Stepper run, bool implicit) {
   // A vertical Hann pulse P sin^2(pi t / T) on a small patch of a homogeneous half-space with
   // nu = 1/4, where c_R = 0.9194 c_s in closed form. The Rayleigh pulse's peak moves from 4 m to
   // 7 m at c_R; no receiver moves before the P wave can reach it.
   const Material m{100, Material::pressure_speed_from(100, 0.25), 2000, 0.0};
   const FiniteElementModel model = assemble(make_hemisphere_mesh(10.0, 40), SoilProfile({}, m));
   const RayleighDamping undamped{0, 0};
-  const double dt = stable_time_step(model, undamped), T = 0.1;
+  const double dt = implicit ? 1e-3 : stable_time_step(model, undamped), T = 0.1;
   Eigen::VectorXd pulse = Eigen::VectorXd::Zero(model.dofs());
   SurfaceLoadIntegrator(model.mesh.surface).add({0, 0, 0.25, 0.25, 1000, 0, 0}, pulse);
   std::vector<int> receivers;
@@ -114,9 +120,9 @@ TEST_CASE(
       if ((model.mesh.nodes[i] - Eigen::Vector3d(r, 0, 0)).norm() < 1e-9)
         receivers.push_back(static_cast<int>(i));
   REQUIRE(receivers.size() == 2);
-  std::vector<double> peak(2, 0), peak_time(2, 0), first_motion(2, -1), largest(2, 0);
+  std::vector<double> peak(2, 0), peak_time(2, 0);
   std::vector<std::vector<std::pair<double, double>>> history(2);
-  run_explicit(
+  run(
       model, undamped, dt, 0.17,
       [&](double t, Eigen::VectorXd& f) {
         if (t < T) f = pulse * std::pow(std::sin(std::numbers::pi * t / T), 2);
@@ -127,7 +133,8 @@ TEST_CASE(
           history[k].emplace_back(s.t, uz);
           if (uz < peak[k]) peak[k] = uz, peak_time[k] = s.t;
         }
-      });
+      },
+      Eigen::VectorXd());
   const double c_rayleigh = 0.919402 * 100;  // root of the Rayleigh equation for nu = 1/4
   const double speed = 3.0 / (peak_time[1] - peak_time[0]);
   INFO("Rayleigh peak at " << peak_time[0] << " s (4 m) and " << peak_time[1]
@@ -138,6 +145,16 @@ TEST_CASE(
     for (const auto& [t, uz] : history[k])
       if (t < 0.9 * p_arrival) CHECK(std::abs(uz) < 1e-3 * std::abs(peak[k]));
   }
+}
+
+}  // namespace
+
+TEST_CASE("explicit scheme: Lamb's problem gives the Rayleigh wave speed, no motion before P") {
+  check_lamb(run_explicit, false);
+}
+
+TEST_CASE("Newmark scheme: Lamb's problem gives the Rayleigh wave speed, no motion before P") {
+  check_lamb(run_newmark, true);
 }
 
 TEST_CASE("soilfe runs a pulse end to end: PPV falls with distance, files complete") {

@@ -1,0 +1,58 @@
+#include "newmark_stepper.h"
+
+#include <fmt/format.h>
+
+#include <Eigen/CholmodSupport>
+#include <cmath>
+#include <stdexcept>
+
+namespace soil {
+
+void run_newmark(const FiniteElementModel& model, const RayleighDamping& damping, double dt,
+                 double duration, const std::function<void(double t, Eigen::VectorXd& f)>& forces,
+                 const std::function<void(const ExplicitState&)>& sample,
+                 const Eigen::VectorXd& initial) {
+  if (!(dt > 0) || !(duration > 0))
+    throw std::invalid_argument("Newmark scheme: dt and duration must be positive");
+  const int n = model.dofs();
+  const double gamma = 0.5, beta = 0.25;
+  const Eigen::SparseMatrix<double>& K = model.stiffness;
+  Eigen::SparseMatrix<double> M(n, n);
+  M.reserve(Eigen::VectorXi::Constant(n, 1));
+  for (int i = 0; i < n; ++i) M.insert(i, i) = model.lumped_mass[i];
+  const Eigen::SparseMatrix<double> C = damping.alpha * M + damping.beta * K + model.border_damping;
+  const Eigen::SparseMatrix<double> effective =
+      K + (gamma / (beta * dt)) * C + (1 / (beta * dt * dt)) * M;
+  Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>> solver(effective);
+  if (solver.info() != Eigen::Success)
+    throw std::runtime_error("Newmark scheme: the effective stiffness is not positive definite");
+
+  ExplicitState s{0, initial.size() == n ? initial : Eigen::VectorXd::Zero(n),
+                  Eigen::VectorXd::Zero(n)};
+  Eigen::VectorXd f(n), a(n);
+  // Initial acceleration from equilibrium: M a0 = F0 - K u0 - C v0.
+  f.setZero();
+  forces(0.0, f);
+  a = (f - K * s.u).cwiseQuotient(model.lumped_mass);
+  const double a0 = 1 / (beta * dt * dt), a1 = gamma / (beta * dt), a2 = 1 / (beta * dt),
+               a3 = 1 / (2 * beta) - 1, a4 = gamma / beta - 1, a5 = dt / 2 * (gamma / beta - 2);
+  const long steps = std::lround(std::ceil(duration / dt));
+  sample(s);
+  for (long step = 0; step < steps; ++step) {
+    const double t = s.t + dt;
+    f.setZero();
+    forces(t, f);
+    const Eigen::VectorXd rhs =
+        f + M * (a0 * s.u + a2 * s.v + a3 * a) + C * (a1 * s.u + a4 * s.v + a5 * a);
+    const Eigen::VectorXd u = solver.solve(rhs);
+    const Eigen::VectorXd a_new = a0 * (u - s.u) - a2 * s.v - a3 * a;
+    s.v += dt * ((1 - gamma) * a + gamma * a_new);
+    s.u = u, a = a_new, s.t = t;
+    if (!s.u.allFinite())
+      throw std::runtime_error(
+          fmt::format("Newmark scheme: the solution diverged at t = {:.4g} s", t));
+    sample(s);
+  }
+}
+
+}  // namespace soil
