@@ -20,6 +20,7 @@ add_library(soil_core STATIC
   resolution.cpp
   run_description.cpp
   soil_profile.cpp
+  spectra.cpp
   surface_load.cpp)
 target_include_directories(soil_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(soil_core PUBLIC fmt::fmt Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json ${CHOLMOD_LIBRARY})

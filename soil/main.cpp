@@ -88,8 +88,9 @@ void simulate(const soil::RunDescription& run, const soil::Resolution& r,
       },
       u0);
   if (last_progress > 0) std::fprintf(stderr, "\n");
-  receivers.write(out_dir);
-  fmt::print("wrote {}/receivers.csv and {}/ppv.csv in {:.1f} s\n", out_dir, out_dir,
+  receivers.write(out_dir, run.max_frequency);
+  fmt::print("wrote receivers.csv, ppv.csv, spectra.csv, third_octaves.csv to {} in {:.1f} s\n",
+             out_dir,
              std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
 }
 

@@ -9,6 +9,8 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "spectra.h"
+
 namespace soil {
 
 Receivers::Receivers(const SurfaceLoadIntegrator& surface, const std::vector<SurfaceFace>& faces,
@@ -58,7 +60,7 @@ void write_atomically(const std::filesystem::path& path, const std::string& text
 
 }  // namespace
 
-void Receivers::write(const std::string& directory) const {
+void Receivers::write(const std::string& directory, double max_frequency) const {
   std::filesystem::create_directories(directory);
   std::string history = "t,receiver,x,y,ux,uy,uz,vx,vy,vz\n";
   for (std::size_t i = 0; i < times_.size(); ++i)
@@ -75,6 +77,33 @@ void Receivers::write(const std::string& directory) const {
         fmt::format("{},{:.4f},{:.4f},{:.4f},{:.6e},{:.6e},{:.6e},{:.6e}\n", r, points_[r].at[0],
                     points_[r].at[1], std::abs(points_[r].at[1]), p[0], p[1], p[2], p[3]);
   }
+  // Spectra of each velocity component.
+  const double dt = times_.size() > 1 ? times_[1] - times_[0] : 1.0;
+  std::vector<double> frequencies;
+  for (double f = 0; f <= max_frequency + 1e-9; f += 0.25) frequencies.push_back(f);
+  std::string spectra = "receiver,f,vx,vy,vz\n",
+              octaves = "receiver,centre,lower,upper,rms_x,rms_y,rms_z\n";
+  for (std::size_t r = 0; r < points_.size(); ++r) {
+    std::vector<std::vector<double>> amplitude, bands_rms;
+    std::vector<Band> bands;
+    for (int c = 0; c < 3; ++c) {
+      std::vector<double> signal;
+      for (const auto& m : motion_[r]) signal.push_back(m[3 + c]);
+      amplitude.push_back(amplitude_spectrum(signal, dt, frequencies));
+      bands = third_octave_bands(signal, dt, 1.0, max_frequency);
+      bands_rms.emplace_back();
+      for (const Band& b : bands) bands_rms.back().push_back(b.rms);
+    }
+    for (std::size_t i = 0; i < frequencies.size(); ++i)
+      spectra += fmt::format("{},{:.2f},{:.6e},{:.6e},{:.6e}\n", r, frequencies[i], amplitude[0][i],
+                             amplitude[1][i], amplitude[2][i]);
+    for (std::size_t i = 0; i < bands.size(); ++i)
+      octaves += fmt::format("{},{:.3f},{:.3f},{:.3f},{:.6e},{:.6e},{:.6e}\n", r, bands[i].centre,
+                             bands[i].lower, bands[i].upper, bands_rms[0][i], bands_rms[1][i],
+                             bands_rms[2][i]);
+  }
+  write_atomically(std::filesystem::path(directory) / "spectra.csv", spectra);
+  write_atomically(std::filesystem::path(directory) / "third_octaves.csv", octaves);
   write_atomically(std::filesystem::path(directory) / "receivers.csv", history);
   write_atomically(std::filesystem::path(directory) / "ppv.csv", table);
 }

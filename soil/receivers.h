@@ -16,8 +16,9 @@ class Receivers {
   Receivers(const SurfaceLoadIntegrator& surface, const std::vector<SurfaceFace>& faces,
             const std::vector<std::array<double, 2>>& points);
   void record(double t, const Eigen::VectorXd& u, const Eigen::VectorXd& v);
-  // receivers.csv (t, receiver, x, y, ux, uy, uz, vx, vy, vz) and ppv.csv; complete or absent.
-  void write(const std::string& directory) const;
+  // receivers.csv (t, receiver, x, y, ux, uy, uz, vx, vy, vz), ppv.csv, spectra.csv (amplitude
+  // spectra of the velocity up to f_max) and third_octaves.csv; each complete or absent.
+  void write(const std::string& directory, double max_frequency) const;
   Eigen::Vector4d ppv(std::size_t receiver) const;  // x, y, z, vector
 
  private:

@@ -183,5 +183,7 @@ TEST_CASE("soilfe runs a pulse end to end: PPV falls with distance, files comple
   CHECK(ppv[1] > ppv[2]);
   CHECK(ppv[2] > 0);
   CHECK(std::filesystem::file_size(dir / "out" / "receivers.csv") > 1000);
+  CHECK(std::filesystem::file_size(dir / "out" / "spectra.csv") > 1000);
+  CHECK(std::filesystem::file_size(dir / "out" / "third_octaves.csv") > 100);
   std::filesystem::remove_all(dir);
 }

@@ -1,0 +1,50 @@
+#include "spectra.h"
+
+#include <cmath>
+#include <complex>
+#include <numbers>
+#include <stdexcept>
+
+namespace soil {
+
+std::vector<double> amplitude_spectrum(const std::vector<double>& signal, double dt,
+                                       const std::vector<double>& frequencies) {
+  std::vector<double> amplitude;
+  for (double f : frequencies) {
+    // A rotating phasor, renormalised now and then, instead of a sine and cosine per sample.
+    const std::complex<double> step = std::polar(1.0, -2 * std::numbers::pi * f * dt);
+    std::complex<double> phase = 1, sum = 0;
+    for (std::size_t i = 0; i < signal.size(); ++i) {
+      sum += signal[i] * phase;
+      phase *= step;
+      if (i % 256 == 255) phase /= std::abs(phase);
+    }
+    amplitude.push_back(std::abs(sum) * dt);
+  }
+  return amplitude;
+}
+
+std::vector<Band> third_octave_bands(const std::vector<double>& signal, double dt, double f_low,
+                                     double f_high) {
+  if (signal.size() < 2 || !(dt > 0))
+    throw std::invalid_argument("third-octave bands: need a sampled signal");
+  const double duration = dt * static_cast<double>(signal.size());
+  const double df = 1 / duration;  // DFT bin spacing
+  std::vector<Band> bands;
+  for (int k = static_cast<int>(std::lround(10 * std::log10(f_low)));
+       std::pow(10.0, (k - 0.5) / 10.0) <= f_high; ++k) {
+    const double centre = std::pow(10.0, k / 10.0);
+    Band b{centre, centre * std::pow(10.0, -0.05), centre * std::pow(10.0, 0.05), 0};
+    // Parseval: mean square = (2 / T^2) sum over positive bins of |V(f)|^2, with |V| in m.
+    std::vector<double> bins;
+    for (double f = std::ceil(b.lower / df) * df; f < b.upper; f += df) bins.push_back(f);
+    double energy = 0;
+    for (double a : amplitude_spectrum(signal, dt, bins))
+      energy += 2 * a * a / (duration * duration);
+    b.rms = std::sqrt(energy);
+    bands.push_back(b);
+  }
+  return bands;
+}
+
+}  // namespace soil

@@ -1,0 +1,22 @@
+#pragma once
+// Frequency content of a receiver's velocity: the amplitude spectrum |V(f)| (a direct
+// Fourier sum at the given frequencies, [m/s * s]) and the RMS velocity in 1/3-octave bands
+// (IEC 61260 base-10 centres 10^(k/10) Hz), from Parseval's theorem over the record.
+#include <vector>
+
+namespace soil {
+
+struct Band {
+  double centre, lower, upper;  // [Hz]
+  double rms;                   // RMS velocity in the band over the record [m/s]
+};
+
+// |sum v(t_i) exp(-2 pi i f t_i) dt| at each frequency; samples at a fixed step dt.
+std::vector<double> amplitude_spectrum(const std::vector<double>& signal, double dt,
+                                       const std::vector<double>& frequencies);
+
+// 1/3-octave bands from the one holding f_low to the one holding f_high.
+std::vector<Band> third_octave_bands(const std::vector<double>& signal, double dt, double f_low,
+                                     double f_high);
+
+}  // namespace soil
