@@ -80,6 +80,13 @@ struct ModelDefinition {
     return n;
   }
 
+  // Index of a parameter by name, -1 if the model has none of that name.
+  int find_parameter(std::string_view name) const {
+    for (std::size_t i = 0; i < parameters.size(); ++i)
+      if (parameters[i].name == name) return static_cast<int>(i);
+    return -1;
+  }
+
   Eigen::VectorXd default_parameters() const {
     Eigen::VectorXd p(parameters.size());
     for (std::size_t i = 0; i < parameters.size(); ++i) p[i] = parameters[i].default_value;

@@ -38,8 +38,7 @@ double parse_number(const std::string& text, const std::string& context) {
 
 int parameter_index(const ModelDefinition& model, const std::string& name,
                     const std::string& context) {
-  for (std::size_t i = 0; i < model.parameters.size(); ++i)
-    if (model.parameters[i].name == name) return static_cast<int>(i);
+  if (const int i = model.find_parameter(name); i >= 0) return i;
   throw std::invalid_argument(
       fmt::format("{}: unknown parameter '{}' (model {} has: see --list-parameters)", context, name,
                   model.name));

@@ -76,12 +76,6 @@ void print_modes(const VehicleModel& model, const std::vector<Mode>& modes) {
                describe_shape(*model.definition, modes[i].shape));
 }
 
-int optional_parameter(const ModelDefinition& model, const char* name) {
-  for (std::size_t i = 0; i < model.parameters.size(); ++i)
-    if (model.parameters[i].name == name) return static_cast<int>(i);
-  return -1;
-}
-
 // Where the tyres touch the road at the start: the front and rear edges of all contacts.
 std::pair<double, double> contact_extent(const VehicleModel& model, Workspace& ws,
                                          const Eigen::VectorXd& q) {
@@ -141,7 +135,7 @@ VehicleSetup setup_from(const Options& o, const ModelDefinition& def) {
   for (const auto& file : o.parameter_files) apply_parameter_file(def, setup.parameters, file);
   for (const auto& a : o.assignments) apply_assignment(def, setup.parameters, a);
   if (o.speed_kmh >= 0) {
-    const int v0 = optional_parameter(def, "v0");
+    const int v0 = def.find_parameter("v0");
     if (v0 < 0) throw std::invalid_argument("--speed-kmh: this vehicle has no speed parameter v0");
     if (!(o.speed_kmh > 0)) throw std::invalid_argument("--speed-kmh: the speed must be positive");
     setup.parameters[v0] = o.speed_kmh / 3.6;
@@ -153,7 +147,7 @@ VehicleSetup setup_from(const Options& o, const ModelDefinition& def) {
 }
 
 double speed_of(const VehicleSetup& setup, const ModelDefinition& def) {
-  const int v0 = optional_parameter(def, "v0");
+  const int v0 = def.find_parameter("v0");
   return v0 < 0 ? 0.0 : setup.parameters[v0];
 }
 

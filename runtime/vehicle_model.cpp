@@ -17,9 +17,8 @@ VehicleModel build_vehicle(const VehicleDescription& description, VehicleSetup s
   model.parameters = setup.parameters;
   description.model.mass_properties(model.parameters, model.mass);
   check_mass_properties(description.model, model.mass);
-  for (std::size_t i = 0; i < description.model.parameters.size(); ++i)
-    if (description.model.parameters[i].name == "g")
-      model.gravity = {0, 0, -model.parameters[static_cast<Eigen::Index>(i)]};
+  if (const int g = description.model.find_parameter("g"); g >= 0)
+    model.gravity = {0, 0, -model.parameters[g]};
   if (description.make_elements)
     model.elements = description.make_elements(description.model, setup);
   return model;

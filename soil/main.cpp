@@ -42,9 +42,9 @@ void report(const soil::RunDescription& run, const soil::Resolution& r) {
   fmt::print("time step {:.3g} s ({} scheme; explicit stable step {:.3g} s), {} steps\n",
              r.time_step, run.scheme == soil::Scheme::newmark ? "Newmark" : "explicit",
              r.explicit_stable_step, static_cast<long>(std::ceil(run.duration / r.time_step)));
-  fmt::print("hemisphere of radius {:.1f} m{}: about {:.3g} elements, {:.3g} DOFs\n",
-             run.domain_radius, run.use_symmetry ? " (half, by symmetry)" : "",
-             r.estimated_elements, r.estimated_dofs);
+  fmt::print("hemisphere of radius {:.1f} m: {:.0f} elements, {:.0f} DOFs{}\n", run.domain_radius,
+             r.estimated_elements, r.estimated_dofs,
+             run.use_symmetry ? " (the symmetry plane is not used yet)" : "");
 }
 
 void simulate(const soil::RunDescription& run, const soil::Resolution& r,

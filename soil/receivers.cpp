@@ -54,7 +54,13 @@ namespace {
 
 void write_atomically(const std::filesystem::path& path, const std::string& text) {
   const std::filesystem::path temporary = path.string() + ".tmp" + std::to_string(::getpid());
-  std::ofstream(temporary) << text;
+  std::ofstream out(temporary);
+  out << text;
+  out.close();
+  if (!out) {
+    std::filesystem::remove(temporary);
+    throw std::runtime_error(path.string() + ": cannot write");
+  }
   std::filesystem::rename(temporary, path);
 }
 

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "hemisphere_mesh.h"
+
 namespace soil {
 
 Resolution resolve(const RunDescription& run) {
@@ -17,10 +19,11 @@ Resolution resolve(const RunDescription& run) {
   r.implicit_step = 1.0 / (20.0 * run.max_frequency);
   r.time_step = run.time_step.value_or(
       run.scheme == Scheme::explicit_central ? r.explicit_stable_step : r.implicit_step);
-  const double volume = 2.0 / 3.0 * std::numbers::pi * std::pow(run.domain_radius, 3) *
-                        (run.use_symmetry ? 0.5 : 1.0);
-  r.estimated_elements = volume / std::pow(r.element_size, 3);
-  r.estimated_dofs = 3 * r.estimated_elements;
+  // The mesh that make_hemisphere_mesh builds: n x n x n/2 cells (the symmetry plane is not
+  // used yet, so this is the whole hemisphere).
+  const double n = cells_for(run.domain_radius, r.element_size);
+  r.estimated_elements = n * n * n / 2;
+  r.estimated_dofs = 3 * (n + 1) * (n + 1) * (n / 2 + 1);
   return r;
 }
 

@@ -13,7 +13,7 @@ struct Resolution {
   double explicit_stable_step;  // [s], Courant limit of trilinear hexahedra with lumped mass
   double implicit_step;         // [s], 1 / (20 f_max): 20 steps per shortest period
   double time_step;             // the one the run uses
-  double estimated_elements;    // finite elements in the (half) hemisphere
+  double estimated_elements;    // of the mesh soilfe builds for this run
   double estimated_dofs;
 };
 
