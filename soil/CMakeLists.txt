@@ -11,9 +11,11 @@ find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
 add_library(soil_core STATIC
   atomic_write.cpp
   domain_layout.cpp
+  elastic_operator.cpp
   explicit_stepper.cpp
   far_field_boundary.cpp
   finite_element_model.cpp
+  gll_basis.cpp
   hemisphere_mesh.cpp
   hex8_element.cpp
   infinite_element.cpp
@@ -27,13 +29,23 @@ add_library(soil_core STATIC
   soil_profile.cpp
   soil_simulation.cpp
   sparse_product.cpp
+  spectral_kernel.cpp
+  spectral_mesh.cpp
+  spectral_model.cpp
   spectra.cpp
   surface_load.cpp
-  surface_snapshots.cpp)
+  surface_snapshots.cpp
+  viscoelastic_damping.cpp)
 target_include_directories(soil_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(soil_core PUBLIC fmt::fmt Eigen3::Eigen PRIVATE OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json ${CHOLMOD_LIBRARY})
 target_include_directories(soil_core PRIVATE ${CHOLMOD_INCLUDE_DIR})
 bumpwave_warnings(soil_core)
+# The spectral elements' kernel is compute-bound: the machine's own vector instructions
+# (AVX2 / AVX-512, FMA) make it about twice as fast; the binaries are built where they run.
+option(BUMPWAVE_NATIVE "Build the soil kernel for this machine's instruction set" ON)
+if(BUMPWAVE_NATIVE)
+  set_source_files_properties(spectral_kernel.cpp PROPERTIES COMPILE_OPTIONS "-march=native")
+endif()
 
 add_executable(soilfe main.cpp)
 target_link_libraries(soilfe PRIVATE soil_core CLI11::CLI11)

@@ -20,7 +20,7 @@ Eigen::Vector2d default_centre(const RunDescription& run, const std::vector<Load
   return {0.5 * (lo + hi), 0.0};
 }
 
-// Loads must stay an element clear of the border, receivers inside it.
+// Loads must stay clear of the border, receivers inside it.
 void check_inside(const RunDescription& run, const Eigen::Vector2d& c, double clearance,
                   const std::vector<LoadHistory>& loads) {
   const double R = run.domain_radius;
@@ -62,11 +62,13 @@ DomainLayout plan_domain(const RunDescription& run, const Resolution& resolution
                          const std::vector<LoadHistory>& loads) {
   DomainLayout layout;
   const Eigen::Vector2d c = default_centre(run, loads);
-  check_inside(run, c, resolution.element_size, loads);
+  // Loads an element clear of the border (spectral elements: a node spacing, p per element).
+  check_inside(run, c, resolution.element_size / run.order, loads);
   layout.mesh.centre = c;
   layout.mesh.radius = run.domain_radius;
   layout.mesh.element_size = resolution.element_size;
   layout.mesh.interfaces = run.site.interface_depths();
+  if (run.core_fraction) layout.mesh.core_fraction = *run.core_fraction;
   if (run.use_symmetry) {
     layout.symmetry_note = symmetry_obstacle(run, c, loads);
     layout.mesh.half = layout.symmetry_note.empty();

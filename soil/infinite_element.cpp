@@ -71,4 +71,83 @@ Eigen::SparseMatrix<double> infinite_elements(const HemisphereMesh& mesh, const 
   return assembled;
 }
 
+Eigen::MatrixXd infinite_element_stiffness(const FaceNodes& face, const Eigen::Vector3d& pole,
+                                           const ElasticityAt& D, const GllBasis& basis) {
+  const int n = basis.order + 1, nodes = n * n;
+  const double g = 1 / std::sqrt(3.0);
+  Eigen::MatrixXd K = Eigen::MatrixXd::Zero(3 * nodes, 3 * nodes);
+  std::array<Eigen::Vector3d, 4> corners;
+  for (int a = 0; a < 4; ++a) corners[a] = face.row(a).transpose();
+  for (int qj = 0; qj < n; ++qj)
+    for (int qi = 0; qi < n; ++qi) {
+      Eigen::Vector3d w_xi, w_eta;
+      const Eigen::Vector3d w =
+          bilinear_point(corners, basis.points[qi], basis.points[qj], &w_xi, &w_eta) - pole;
+      Eigen::Matrix3d W;
+      W.row(0) = w_xi, W.row(1) = w_eta, W.row(2) = w;
+      const double det_w = W.determinant();
+      if (!(det_w > 0))
+        throw std::invalid_argument(
+            "infinite element: the face is not seen from the pole (or is numbered inward)");
+      // At the quadrature node (qi, qj): N_a = delta, dN_a/dxi = D(qi, i) delta(j, qj), ...
+      Eigen::MatrixXd natural = Eigen::MatrixXd::Zero(3, nodes);
+      for (int m = 0; m < n; ++m) {
+        natural(0, m + n * qj) += basis.derivative(qi, m);
+        natural(1, qi + n * m) += basis.derivative(qj, m);
+      }
+      natural(2, qi + n * qj) = -1;
+      const Eigen::Matrix3d W_inverse = W.inverse();
+      const double weight = basis.weights[qi] * basis.weights[qj];
+      for (double s : {-g, g}) {
+        const double rho = 2 / (1 - s), det_j = std::pow(rho, 4) / 2 * det_w;
+        const Eigen::MatrixXd grad = W_inverse * natural / (rho * rho);
+        Eigen::MatrixXd B = Eigen::MatrixXd::Zero(6, 3 * nodes);
+        for (int i = 0; i < nodes; ++i) {
+          const double dx = grad(0, i), dy = grad(1, i), dz = grad(2, i);
+          B(0, 3 * i) = dx, B(1, 3 * i + 1) = dy, B(2, 3 * i + 2) = dz;
+          B(3, 3 * i + 1) = dz, B(3, 3 * i + 2) = dy;
+          B(4, 3 * i) = dz, B(4, 3 * i + 2) = dx;
+          B(5, 3 * i) = dy, B(5, 3 * i + 1) = dx;
+        }
+        K.noalias() += B.transpose() * D(pole + rho * w) * B * (det_j * weight);
+      }
+    }
+  return 0.5 * (K + K.transpose());
+}
+
+Eigen::SparseMatrix<double> infinite_elements(const SpectralMesh& mesh, const SoilProfile& site) {
+  const ElasticityAt D = [&](const Eigen::Vector3d& p) {
+    const Material& m = site.at_depth(-p.z());
+    return isotropic_elasticity(m.lame_lambda(), m.shear_modulus());
+  };
+  const int n = mesh.order() + 1;
+  std::vector<Eigen::Triplet<double>> k;
+  for (std::size_t f = 0; f < mesh.hex.border.size(); ++f) {
+    // Numbered so that the face's normal points away from the centre: swapping corners 1 and 3
+    // swaps the face's coordinates, so node (i, j) becomes (j, i).
+    std::array<int, 4> c = mesh.hex.border[f].nodes;
+    const Eigen::Vector3d a = mesh.nodes[c[2]] - mesh.nodes[c[0]],
+                          b = mesh.nodes[c[3]] - mesh.nodes[c[1]],
+                          w = mesh.nodes[c[0]] - mesh.hex.centre;
+    const bool swapped = a.cross(b).dot(w) < 0;
+    if (swapped) std::swap(c[1], c[3]);
+    FaceNodes x;
+    for (int i = 0; i < 4; ++i) x.row(i) = mesh.nodes[c[i]];
+    const Eigen::MatrixXd K = infinite_element_stiffness(x, mesh.hex.centre, D, mesh.basis);
+    std::vector<int> ids(n * n);
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i)
+        ids[i + n * j] = mesh.border_nodes[f][swapped ? j + n * i : i + n * j];
+    for (int p = 0; p < n * n; ++p)
+      for (int q = 0; q < n * n; ++q)
+        for (int i = 0; i < 3; ++i)
+          for (int j = 0; j < 3; ++j)
+            k.emplace_back(3 * ids[p] + i, 3 * ids[q] + j, K(3 * p + i, 3 * q + j));
+  }
+  const int dofs = 3 * static_cast<int>(mesh.nodes.size());
+  Eigen::SparseMatrix<double> assembled(dofs, dofs);
+  assembled.setFromTriplets(k.begin(), k.end());
+  return assembled;
+}
+
 }  // namespace soil

@@ -15,9 +15,11 @@
 #include <Eigen/Sparse>
 #include <array>
 
+#include "gll_basis.h"
 #include "hemisphere_mesh.h"
 #include "hex8_element.h"
 #include "soil_profile.h"
+#include "spectral_mesh.h"
 
 namespace soil {
 
@@ -32,5 +34,14 @@ FaceMatrix infinite_element_stiffness(const FaceNodes& face, const Eigen::Vector
 // Every border face's infinite element, assembled on the mesh's DOFs (3 per node; pole at the
 // mesh's centre, each Gauss point with the material of its depth).
 Eigen::SparseMatrix<double> infinite_elements(const HemisphereMesh& mesh, const SoilProfile& site);
+
+// The same element on a spectral face: the displacement of the face's (p+1)^2 GLL nodes
+// (tensor Lagrange basis, quadrature on those nodes as in the volume), the geometry the
+// corners' bilinear map; node order i + (p+1) j at (x_i, x_j) of the corners' coordinates.
+Eigen::MatrixXd infinite_element_stiffness(const FaceNodes& face, const Eigen::Vector3d& pole,
+                                           const ElasticityAt& D, const GllBasis& basis);
+
+// Every border face's infinite element on the spectral mesh's DOFs.
+Eigen::SparseMatrix<double> infinite_elements(const SpectralMesh& mesh, const SoilProfile& site);
 
 }  // namespace soil

@@ -32,6 +32,10 @@ double MovingLoads::pulse_shape(double t) const {
 
 void MovingLoads::at(double t, Eigen::VectorXd& forces) const {
   forces.setZero();
+  add(t, forces);
+}
+
+void MovingLoads::add(double t, NodalForces forces) const {
   if (pulse_) {
     const double h = pulse_->half_size;
     surface_.add({pulse_->x, pulse_->y, h, h, pulse_->amplitude * pulse_shape(t), 0, 0}, forces);

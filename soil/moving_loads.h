@@ -15,6 +15,8 @@ class MovingLoads {
               LoadHistory history);
   // Sets `forces` (3 per node) to the nodal forces at time t.
   void at(double t, Eigen::VectorXd& forces) const;
+  // Adds them (to the few nodes under the patches: no pass over the others).
+  void add(double t, NodalForces forces) const;
 
  private:
   const SurfaceLoadIntegrator& surface_;

@@ -12,7 +12,7 @@
 
 namespace soil {
 
-Receivers::Receivers(const SurfaceLoadIntegrator& surface, const std::vector<SurfaceFace>& faces,
+Receivers::Receivers(const SurfaceLoadIntegrator& surface,
                      const std::vector<std::array<double, 2>>& points) {
   for (const auto& p : points) {
     double xi = 0, eta = 0;
@@ -20,9 +20,9 @@ Receivers::Receivers(const SurfaceLoadIntegrator& surface, const std::vector<Sur
     if (f < 0)
       throw std::invalid_argument(
           fmt::format("receiver ({}, {}) is not on the surface mesh", p[0], p[1]));
-    const Eigen::Vector4d w = 0.25 * Eigen::Vector4d((1 - xi) * (1 - eta), (1 + xi) * (1 - eta),
-                                                     (1 + xi) * (1 + eta), (1 - xi) * (1 + eta));
-    points_.push_back({p, faces[f].nodes, w});
+    Point point{p, {}, {}};
+    surface.shape(f, xi, eta, point.nodes, point.weights);
+    points_.push_back(std::move(point));
   }
   motion_.resize(points_.size());
 }
@@ -31,13 +31,25 @@ void Receivers::record(double t, const CaseMatrix& u, const CaseMatrix& v, Eigen
   times_.push_back(t);
   for (std::size_t r = 0; r < points_.size(); ++r) {
     Eigen::Matrix<double, 6, 1> m = Eigen::Matrix<double, 6, 1>::Zero();
-    for (int k = 0; k < 4; ++k) {
+    for (std::size_t k = 0; k < points_[r].nodes.size(); ++k) {
       const int n = points_[r].nodes[k];
       m.head<3>() += points_[r].weights[k] * u.block<3, 1>(3 * n, column);
       m.tail<3>() += points_[r].weights[k] * v.block<3, 1>(3 * n, column);
     }
     motion_[r].push_back(m);
   }
+}
+
+void Receivers::limit_band(double max_frequency) {
+  if (times_.size() < 2) return;
+  const double dt = times_[1] - times_[0];
+  for (auto& history : motion_)
+    for (int c = 0; c < 6; ++c) {
+      std::vector<double> signal;
+      for (const auto& m : history) signal.push_back(m[c]);
+      const std::vector<double> passed = low_pass(signal, dt, max_frequency);
+      for (std::size_t i = 0; i < history.size(); ++i) history[i][c] = passed[i];
+    }
 }
 
 Eigen::Vector4d Receivers::ppv(std::size_t r) const {

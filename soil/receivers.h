@@ -14,10 +14,13 @@ namespace soil {
 
 class Receivers {
  public:
-  Receivers(const SurfaceLoadIntegrator& surface, const std::vector<SurfaceFace>& faces,
-            const std::vector<std::array<double, 2>>& points);
+  Receivers(const SurfaceLoadIntegrator& surface, const std::vector<std::array<double, 2>>& points);
   // Records load case `column` of the stepped state (u, v: DOFs x cases).
   void record(double t, const CaseMatrix& u, const CaseMatrix& v, Eigen::Index column = 0);
+  // Low-passes every recorded history at f_max (spectra.h), once the run is done: the mesh
+  // resolves the ground's motion up to f_max only, and PPV is a peak, which content above that
+  // (the mesh's own, not the ground's) would set.
+  void limit_band(double max_frequency);
   // receivers.csv (t, receiver, x, y, ux, uy, uz, vx, vy, vz), ppv.csv, spectra.csv (amplitude
   // spectra of the velocity up to f_max) and third_octaves.csv; each complete or absent.
   void write(const std::string& directory, double max_frequency) const;
@@ -32,8 +35,8 @@ class Receivers {
  private:
   struct Point {
     std::array<double, 2> at;
-    std::array<int, 4> nodes;
-    Eigen::Vector4d weights;
+    std::vector<int> nodes;  // of the face under it, and their shape functions there
+    std::vector<double> weights;
   };
   std::vector<Point> points_;
   std::vector<double> times_;

@@ -111,8 +111,10 @@ RunDescription parse_run_description(const std::string& text, const std::string&
   r.site = SoilProfile(std::move(layers),
                        material(s.object("halfspace", {"cs", "cp", "nu", "rho", "damping"})));
   // Domain and resolution.
-  const Object d = root.object("domain", {"radius", "centre", "symmetry"});
+  const Object d = root.object("domain", {"radius", "centre", "symmetry", "core_fraction"});
   r.domain_radius = d.positive("radius");
+  if (d.has("core_fraction"))
+    r.core_fraction = d.in_range("core_fraction", 0.1, 0.55, "must lie in [0.1, 0.55)");
   if (d.has("centre")) {
     const auto& c = d.at("centre");
     if (!c.is_array() || c.size() != 2 || !c[0].is_number() || !c[1].is_number())
@@ -123,10 +125,23 @@ RunDescription parse_run_description(const std::string& text, const std::string&
     if (!d.at("symmetry").is_boolean()) d.fail("symmetry", "must be true or false");
     r.use_symmetry = d.at("symmetry").get<bool>();
   }
-  const Object res = root.object("resolution", {"fmax", "elements_per_wavelength", "element_size"});
+  const Object res = root.object("resolution", {"fmax", "order", "points_per_wavelength",
+                                                "elements_per_wavelength", "element_size"});
   r.max_frequency = res.positive("fmax");
-  if (res.has("elements_per_wavelength"))
+  if (res.has("order")) {
+    const double order = res.number("order");
+    if (!(order >= 1 && order <= 8 && order == std::floor(order)))
+      res.fail("order", fmt::format("must be a whole number from 1 to 8 (got {})", order));
+    r.order = static_cast<int>(order);
+  }
+  if (res.has("points_per_wavelength")) {
+    if (r.order == 1) res.fail("points_per_wavelength", "applies to order 2 and above");
+    r.points_per_wavelength = res.positive("points_per_wavelength");
+  }
+  if (res.has("elements_per_wavelength")) {
     r.elements_per_wavelength = res.positive("elements_per_wavelength");
+    r.elements_per_wavelength_given = true;
+  }
   if (res.has("element_size")) r.element_size = res.positive("element_size");
   // Time.
   const Object t = root.object("time", {"duration", "step", "scheme", "hht_alpha"});
@@ -144,6 +159,8 @@ RunDescription parse_run_description(const std::string& text, const std::string&
       t.fail("hht_alpha", fmt::format("must lie in [-1/3, 0] (got {})", r.hht_alpha));
     if (r.scheme != Scheme::newmark) t.fail("hht_alpha", "applies to the newmark scheme only");
   }
+  if (r.scheme == Scheme::newmark && r.order != 1)
+    t.fail("scheme", "newmark needs the trilinear hexahedra (resolution.order 1)");
   // Load: a vehicle's load file or a test pulse.
   const Object l = root.object("load", {"file", "cases", "pulse"});
   if (l.has("file") + l.has("cases") + l.has("pulse") != 1)

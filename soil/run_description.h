@@ -31,9 +31,16 @@ struct RunDescription {
   SoilProfile site{{}, {}};
   double domain_radius = 0;
   std::optional<std::array<double, 2>> domain_centre;  // default: the middle of the load path
-  bool use_symmetry = true;  // the vehicle's centre line y = 0 as a plane of symmetry
+  bool use_symmetry = true;             // the vehicle's centre line y = 0 as a plane of symmetry
+  std::optional<double> core_fraction;  // the core box's half-width over R (mesh default)
   double max_frequency = 0;
+  // Spectral elements of this order (GLL nodes, matrix-free); 1: the trilinear hexahedra.
+  int order = 4;
+  // Order >= 2: GLL intervals per shortest wavelength (element size p c_s,min / (n f_max)).
+  double points_per_wavelength = 5;
+  // Order 1 (or given): hexahedra per shortest wavelength.
   double elements_per_wavelength = 8;
+  bool elements_per_wavelength_given = false;
   std::optional<double> element_size;
   double duration = 0;
   std::optional<double> time_step;

@@ -13,6 +13,7 @@
 #include "moving_loads.h"
 #include "newmark_stepper.h"
 #include "rayleigh_damping.h"
+#include "spectral_model.h"
 #include "surface_snapshots.h"
 
 namespace soil {
@@ -104,25 +105,78 @@ void print_report(const PreparedRun& p) {
                         r.explicit_stable_step));
 }
 
-std::vector<Receivers> simulate(const PreparedRun& p, const SimulationOptions& options,
-                                SimulationSummary* summary) {
+namespace {
+
+// What both engines share while stepping: the loads of every case, the receivers, the
+// snapshots and the progress line.
+class CaseOutputs {
+ public:
+  CaseOutputs(const PreparedRun& p, const SurfaceLoadIntegrator& surface,
+              const HemisphereMesh& mesh, const SimulationOptions& options)
+      : run_(p.run), options_(options) {
+    if (run_.pulse) loads_.emplace_back(surface, run_.pulse, LoadHistory{});
+    for (const LoadHistory& h : p.loads) loads_.emplace_back(surface, std::nullopt, h);
+    receivers_.assign(loads_.size(), Receivers(surface, run_.receivers));
+    if (run_.snapshot_interval && !options.output_directory.empty())
+      for (std::size_t j = 0; j < loads_.size(); ++j)
+        snapshots_.emplace_back(mesh,
+                                case_directory(run_, options.output_directory, j) + "/snapshots",
+                                *run_.snapshot_interval);
+  }
+  long cases() const { return static_cast<long>(loads_.size()); }
+  // Every case's nodal forces at t, one column each, added to f.
+  void add_forces(double t, CaseMatrix& f) const {
+    for (long j = 0; j < cases(); ++j) loads_[j].add(t, f.col(j));
+  }
+  void start_stepping(double dt) {
+    stepping_ = std::chrono::steady_clock::now();
+    interval_ = std::max(dt, options_.output_interval);
+  }
+  void sample(const SteppingState& s) {
+    if (s.t + 1e-12 >= next_output_) {
+      for (long j = 0; j < cases(); ++j) receivers_[j].record(s.t, s.u, s.v, j);
+      for (std::size_t j = 0; j < snapshots_.size(); ++j) snapshots_[j].record(s.t, s.u, s.v, j);
+      next_output_ += interval_;
+    }
+    const double wall = seconds_since(stepping_);
+    if (options_.progress && wall > last_progress_ + 1.0) {
+      last_progress_ = wall;
+      const double done = s.t / run_.duration;
+      std::fprintf(stderr, "\r  stepping: t = %.3f s of %.3f s (%3.0f%%), %.0f s left   ", s.t,
+                   run_.duration, 100 * done, done > 0 ? wall * (1 - done) / done : 0.0);
+    }
+  }
+  std::vector<Receivers> finish() {
+    if (last_progress_ > 0) std::fprintf(stderr, "\n");
+    for (const SurfaceSnapshots& s : snapshots_) s.finish();
+    if (options_.limit_band)
+      for (Receivers& r : receivers_) r.limit_band(run_.max_frequency);
+    return std::move(receivers_);
+  }
+  double seconds_stepping() const { return seconds_since(stepping_); }
+
+ private:
+  const RunDescription& run_;
+  SimulationOptions options_;
+  std::vector<MovingLoads> loads_;
+  std::vector<Receivers> receivers_;
+  std::vector<SurfaceSnapshots> snapshots_;
+  std::chrono::steady_clock::time_point stepping_;
+  double interval_ = 0, next_output_ = 0, last_progress_ = 0;
+};
+
+std::optional<double> symmetry_plane(const PreparedRun& p) {
+  return p.layout.mesh.half ? std::optional<double>(p.mesh.centre.y()) : std::nullopt;
+}
+
+std::vector<Receivers> simulate_trilinear(const PreparedRun& p, const SimulationOptions& options,
+                                          SimulationSummary* summary) {
   const auto start = std::chrono::steady_clock::now();
   const RunDescription& run = p.run;
   const FiniteElementModel model = assemble(p.mesh, run.site);
-  const std::optional<double> plane =
-      p.layout.mesh.half ? std::optional<double>(p.mesh.centre.y()) : std::nullopt;
-  const SurfaceLoadIntegrator surface(model.mesh.surface, 8, plane);
-  std::vector<MovingLoads> loads;
-  if (run.pulse) loads.emplace_back(surface, run.pulse, LoadHistory{});
-  for (const LoadHistory& h : p.loads) loads.emplace_back(surface, std::nullopt, h);
-  const long cases = static_cast<long>(loads.size());
-  std::vector<Receivers> receivers(cases, Receivers(surface, model.mesh.surface, run.receivers));
-  std::vector<SurfaceSnapshots> snapshots;
-  if (run.snapshot_interval && !options.output_directory.empty())
-    for (long j = 0; j < cases; ++j)
-      snapshots.emplace_back(model.mesh,
-                             case_directory(run, options.output_directory, j) + "/snapshots",
-                             *run.snapshot_interval);
+  const SurfaceLoadIntegrator surface(model.mesh.surface, 8, symmetry_plane(p));
+  CaseOutputs outputs(p, surface, model.mesh, options);
+  const long cases = outputs.cases();
   const RayleighDamping damping = damping_of(run);
   const bool implicit = run.scheme == Scheme::newmark;
   const double limit = implicit ? p.resolution.implicit_step : stable_time_step(model, damping);
@@ -136,47 +190,125 @@ std::vector<Receivers> simulate(const PreparedRun& p, const SimulationOptions& o
       implicit ? "Newmark" : "stable", limit, steps);
   std::fflush(stdout);
   // Start from the static equilibrium under the initial loads: no start-up shock.
-  CaseMatrix u0(model.dofs(), cases);
-  Eigen::VectorXd f_case(model.dofs());
-  for (long j = 0; j < cases; ++j)
-    loads[j].at(0.0, f_case), u0.col(j) = solve_static(model, f_case);
+  CaseMatrix u0(model.dofs(), cases), f0 = CaseMatrix::Zero(model.dofs(), cases);
+  outputs.add_forces(0.0, f0);
+  for (long j = 0; j < cases; ++j) u0.col(j) = solve_static(model, f0.col(j));
   const CaseMatrix held = held_border_forces(model, u0);
   const double setup = seconds_since(start);
   fmt::print("static equilibrium under the initial loads: {:.1f} s\n", setup);
   std::fflush(stdout);
-  const auto stepping = std::chrono::steady_clock::now();
-  const double interval = std::max(dt, options.output_interval);
-  double next_output = 0, last_progress = 0;
+  outputs.start_stepping(dt);
   const CaseForces forces = [&](double t, CaseMatrix& f) {
-    for (long j = 0; j < cases; ++j) loads[j].at(t, f_case), f.col(j) = f_case;
+    outputs.add_forces(t, f);
     f += held;
   };
-  const StateSampler sample = [&](const SteppingState& s) {
-    if (s.t + 1e-12 >= next_output) {
-      for (long j = 0; j < cases; ++j) receivers[j].record(s.t, s.u, s.v, j);
-      for (std::size_t j = 0; j < snapshots.size(); ++j) snapshots[j].record(s.t, s.u, s.v, j);
-      next_output += interval;
-    }
-    const double wall = seconds_since(stepping);
-    if (options.progress && wall > last_progress + 1.0) {
-      last_progress = wall;
-      const double done = s.t / run.duration;
-      std::fprintf(stderr, "\r  stepping: t = %.3f s of %.3f s (%3.0f%%), %.0f s left   ", s.t,
-                   run.duration, 100 * done, done > 0 ? wall * (1 - done) / done : 0.0);
-    }
-  };
+  const StateSampler sample = [&](const SteppingState& s) { outputs.sample(s); };
   if (implicit)
     run_newmark(model, damping, dt, run.duration, forces, sample, u0, run.hht_alpha);
   else
     run_explicit(model, damping, dt, run.duration, forces, sample, u0);
-  if (last_progress > 0) std::fprintf(stderr, "\n");
-  for (const SurfaceSnapshots& s : snapshots) s.finish();
   if (summary) {
     summary->steps = steps, summary->time_step = dt, summary->dofs = model.dofs();
     summary->stiffness_nonzeros = model.stiffness.nonZeros();
-    summary->seconds_setup = setup, summary->seconds_stepping = seconds_since(stepping);
+    summary->seconds_setup = setup, summary->seconds_stepping = outputs.seconds_stepping();
   }
-  return receivers;
+  return outputs.finish();
+}
+
+// The initial loads' static state, when they are large enough to matter: a load of less than
+// 1e-6 of the case's peak (a pulse's start) starts from rest.
+CaseMatrix initial_state(const SpectralModel& model, const CaseMatrix& f0,
+                         const std::vector<double>& peaks, int* iterations) {
+  CaseMatrix u0 = CaseMatrix::Zero(f0.rows(), f0.cols());
+  std::vector<Eigen::Index> loaded;
+  for (Eigen::Index j = 0; j < f0.cols(); ++j)
+    if (f0.col(j).cwiseAbs().sum() > 1e-6 * peaks[j]) loaded.push_back(j);
+  *iterations = 0;
+  if (loaded.empty()) return u0;
+  CaseMatrix f(f0.rows(), static_cast<Eigen::Index>(loaded.size()));
+  for (std::size_t i = 0; i < loaded.size(); ++i) f.col(i) = f0.col(loaded[i]);
+  const CaseMatrix u = solve_static(model, f, 1e-8, iterations);
+  for (std::size_t i = 0; i < loaded.size(); ++i) u0.col(loaded[i]) = u.col(i);
+  return u0;
+}
+
+// The largest total vertical load each case applies (for the static state's threshold).
+std::vector<double> peak_loads(const PreparedRun& p) {
+  std::vector<double> peaks;
+  if (p.run.pulse) peaks.push_back(std::abs(p.run.pulse->amplitude));
+  for (const LoadHistory& h : p.loads) {
+    double peak = 0;
+    for (std::size_t i = 0; i < h.times.size(); ++i) {
+      double sum = 0;
+      for (const TyreHistory& t : h.tyres) sum += std::abs(t.samples[i].fz);
+      peak = std::max(peak, sum);
+    }
+    peaks.push_back(peak);
+  }
+  return peaks;
+}
+
+std::vector<Receivers> simulate_spectral(const PreparedRun& p, const SimulationOptions& options,
+                                         SimulationSummary* summary) {
+  const auto start = std::chrono::steady_clock::now();
+  const RunDescription& run = p.run;
+  const SpectralModel model(make_spectral_mesh(p.mesh, run.order), run.site, run.max_frequency);
+  SurfaceLoadIntegrator surface(p.mesh.surface, 8, symmetry_plane(p));
+  surface.use_spectral_faces(model.mesh().surface_nodes, model.mesh().basis);
+  CaseOutputs outputs(p, surface, p.mesh, options);
+  const double limit = stable_time_step(model);
+  const double dt = std::min(run.time_step.value_or(limit), limit);
+  const long steps = std::lround(std::ceil(run.duration / dt));
+  fmt::print(
+      "spectral elements of order {}: {} DOFs ({:.1f} s); time step {:.3g} s (stable limit "
+      "{:.3g} s), {} steps\n",
+      run.order, model.dofs(), seconds_since(start), dt, limit, steps);
+  if (model.damping().active()) {
+    std::string ratios;
+    for (double f : {1.0, 2.0, 5.0, 10.0, 20.0, 50.0, 100.0})
+      if (f <= run.max_frequency + 1e-9)
+        ratios += fmt::format(" {:.3g}% at {:g} Hz,", 100 * model.damping().ratio_at(f), f);
+    fmt::print("viscoelastic damping ({} mechanisms, speeds as given at {:.3g} Hz):{}\n",
+               model.damping().weights.size(), model.damping().reference_frequency,
+               ratios.substr(0, ratios.size() - 1));
+  }
+  std::fflush(stdout);
+  CaseMatrix f0 = CaseMatrix::Zero(model.dofs(), outputs.cases());
+  outputs.add_forces(0.0, f0);
+  int iterations = 0;
+  const CaseMatrix u0 = initial_state(model, f0, peak_loads(p), &iterations);
+  const double setup = seconds_since(start);
+  fmt::print("static equilibrium under the initial loads: {} ({:.1f} s set-up)\n",
+             iterations ? fmt::format("{} CG iterations", iterations)
+                        : std::string("not needed (at rest)"),
+             setup);
+  std::fflush(stdout);
+  // The border's held reaction, on the border's DOFs only (no pass over the others).
+  const CaseMatrix held = held_border_forces(model, u0);
+  std::vector<long> border_dofs;
+  for (const BorderNode& b : model.border())
+    for (int c = 0; c < 3; ++c) border_dofs.push_back(3L * b.node + c);
+  outputs.start_stepping(dt);
+  run_spectral_explicit(
+      model, dt, run.duration,
+      [&](double t, CaseMatrix& f) {
+        outputs.add_forces(t, f);
+        for (long d : border_dofs) f.row(d) += held.row(d);
+      },
+      [&](const SteppingState& s) { outputs.sample(s); }, u0);
+  if (summary) {
+    summary->steps = steps, summary->time_step = dt, summary->dofs = model.dofs();
+    summary->seconds_setup = setup, summary->seconds_stepping = outputs.seconds_stepping();
+  }
+  return outputs.finish();
+}
+
+}  // namespace
+
+std::vector<Receivers> simulate(const PreparedRun& p, const SimulationOptions& options,
+                                SimulationSummary* summary) {
+  return p.run.order == 1 ? simulate_trilinear(p, options, summary)
+                          : simulate_spectral(p, options, summary);
 }
 
 double peak_memory_mb() {

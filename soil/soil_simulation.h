@@ -33,6 +33,7 @@ struct SimulationOptions {
   bool progress = true;           // a progress line on stderr
   double output_interval = 1e-3;  // receiver samples [s], at least one step
   std::string output_directory;   // where snapshots go, if the run asks for them
+  bool limit_band = true;         // receivers low-passed at f_max (Receivers::limit_band)
 };
 
 struct SimulationSummary {

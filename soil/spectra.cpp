@@ -47,4 +47,23 @@ std::vector<Band> third_octave_bands(const std::vector<double>& signal, double d
   return bands;
 }
 
+std::vector<double> low_pass(const std::vector<double>& x, double dt, double cutoff) {
+  const std::size_t n = 2 * x.size();
+  const double pi = std::numbers::pi;
+  std::vector<double> y(x.size(), 0.0);
+  std::vector<std::complex<double>> turn(n);  // exp(2 pi i k / n)
+  for (std::size_t k = 0; k < n; ++k) turn[k] = std::polar(1.0, 2 * pi * k / n);
+  for (std::size_t m = 0; m <= n / 2; ++m) {
+    const double f = m / (n * dt);
+    if (f >= cutoff) break;
+    const double gain =
+        f <= 0.8 * cutoff ? 1.0 : 0.5 + 0.5 * std::cos(pi * (f - 0.8 * cutoff) / (0.2 * cutoff));
+    std::complex<double> X = 0;
+    for (std::size_t i = 0; i < x.size(); ++i) X += x[i] * std::conj(turn[(m * i) % n]);
+    const double weight = (m == 0 || 2 * m == n ? 1.0 : 2.0) * gain / n;
+    for (std::size_t i = 0; i < x.size(); ++i) y[i] += weight * std::real(X * turn[(m * i) % n]);
+  }
+  return y;
+}
+
 }  // namespace soil

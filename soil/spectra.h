@@ -15,6 +15,11 @@ struct Band {
 std::vector<double> amplitude_spectrum(const std::vector<double>& signal, double dt,
                                        const std::vector<double>& frequencies);
 
+// The signal low-passed without phase shift: padded with zeros to twice its length, its Fourier
+// sum kept below 0.8 f_c, cut above f_c, a cosine taper between. PPV is read from this (the
+// band the mesh resolves; content above it is the mesh's, not the ground's).
+std::vector<double> low_pass(const std::vector<double>& signal, double dt, double cutoff_hz);
+
 // 1/3-octave bands from the one holding f_low to the one holding f_high.
 std::vector<Band> third_octave_bands(const std::vector<double>& signal, double dt, double f_low,
                                      double f_high);

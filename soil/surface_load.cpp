@@ -94,13 +94,15 @@ int SurfaceLoadIntegrator::locate(const Eigen::Vector2d& p, double& xi, double& 
   return -1;
 }
 
-void SurfaceLoadIntegrator::add(const PatchLoad& load, Eigen::Ref<Eigen::VectorXd> forces) const {
+void SurfaceLoadIntegrator::add(const PatchLoad& load, NodalForces forces) const {
   if (!(load.a > 0) || !(load.b > 0))
     throw std::invalid_argument("surface load: patch sizes must be positive");
   // Pressure p(u) = p0 (1 - u^2) with u = (x - xc)/a: resultant (4/3) p0 a (2b) = fz.
   const double p0 = load.fz / (8.0 / 3.0 * load.a * load.b);
   const double tx = load.fx / (4 * load.a * load.b), ty = load.fy / (4 * load.a * load.b);
   const std::size_t n = gauss_points_.size();
+  std::vector<int> nodes;
+  std::vector<double> values;
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t j = 0; j < n; ++j) {
       const double u = gauss_points_[i], v = gauss_points_[j];
@@ -113,11 +115,43 @@ void SurfaceLoadIntegrator::add(const PatchLoad& load, Eigen::Ref<Eigen::VectorX
         throw std::invalid_argument(
             fmt::format("surface load: the patch at ({:.3f}, {:.3f}) m leaves the surface mesh",
                         load.x, load.y));
-      const Eigen::Vector4d N = bilinear(xi, eta);
+      shape(f, xi, eta, nodes, values);
       const Eigen::Vector3d traction(tx, ty, -p0 * (1 - u * u));  // on the ground, z up
-      for (int k = 0; k < 4; ++k)
-        forces.segment<3>(3 * faces_[f].nodes[k]) += N[k] * area * traction;
+      for (std::size_t k = 0; k < nodes.size(); ++k)
+        forces.segment<3>(3 * nodes[k]) += values[k] * area * traction;
     }
+}
+
+void SurfaceLoadIntegrator::use_spectral_faces(std::vector<std::vector<int>> face_nodes,
+                                               GllBasis basis) {
+  if (face_nodes.size() != faces_.size())
+    throw std::invalid_argument("surface load: one node list per face is needed");
+  spectral_nodes_ = std::move(face_nodes);
+  basis_ = std::move(basis);
+}
+
+void SurfaceLoadIntegrator::shape(int f, double xi, double eta, std::vector<int>& nodes,
+                                  std::vector<double>& values) const {
+  if (spectral_nodes_.empty()) {
+    const Eigen::Vector4d N = bilinear(xi, eta);
+    nodes.assign(faces_[f].nodes.begin(), faces_[f].nodes.end());
+    values.assign(N.data(), N.data() + 4);
+    return;
+  }
+  const int n = basis_.order + 1;
+  double a[11], b[11];  // the 1D Lagrange polynomials at xi and eta (order <= 10)
+  for (int j = 0; j < n; ++j) {
+    a[j] = b[j] = 1;
+    for (int m = 0; m < n; ++m)
+      if (m != j) {
+        const double span = basis_.points[j] - basis_.points[m];
+        a[j] *= (xi - basis_.points[m]) / span, b[j] *= (eta - basis_.points[m]) / span;
+      }
+  }
+  nodes.assign(spectral_nodes_[f].begin(), spectral_nodes_[f].end());
+  values.resize(n * n);
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) values[i + n * j] = a[i] * b[j];
 }
 
 }  // namespace soil

@@ -10,12 +10,17 @@
 #include <optional>
 #include <vector>
 
+#include "gll_basis.h"
+
 namespace soil {
 
 struct SurfaceFace {
   std::array<int, 4> nodes;               // counter-clockwise seen from above
   std::array<Eigen::Vector2d, 4> corner;  // their (x, y) on the surface z = 0
 };
+
+// Nodal forces (3 per node), possibly a column of a row-major matrix of load cases.
+using NodalForces = Eigen::Ref<Eigen::VectorXd, 0, Eigen::InnerStride<>>;
 
 struct PatchLoad {
   double x, y;        // centre [m]
@@ -32,10 +37,18 @@ class SurfaceLoadIntegrator {
 
   // Adds the patch's nodal forces to `forces` (ux, uy, uz per node; z up). Throws
   // std::invalid_argument if part of the patch lies outside the surface mesh.
-  void add(const PatchLoad& load, Eigen::Ref<Eigen::VectorXd> forces) const;
+  void add(const PatchLoad& load, NodalForces forces) const;
 
   // The face under (x, y) and the natural coordinates there; -1 when outside.
   int locate(const Eigen::Vector2d& point, double& xi, double& eta) const;
+
+  // Spectral elements: each face's (p+1)^2 GLL nodes (i + (p+1) j at the basis points
+  // (x_i, x_j) of the face's coordinates); loads and receivers then use the tensor Lagrange
+  // basis instead of the bilinear one.
+  void use_spectral_faces(std::vector<std::vector<int>> face_nodes, GllBasis basis);
+  // The nodes of face f and their shape functions' values at (xi, eta).
+  void shape(int face, double xi, double eta, std::vector<int>& nodes,
+             std::vector<double>& values) const;
 
  private:
   std::vector<SurfaceFace> faces_;
@@ -46,6 +59,8 @@ class SurfaceLoadIntegrator {
   double cell_ = 1;
   int columns_ = 1, rows_ = 1;
   std::vector<std::vector<int>> buckets_;
+  std::vector<std::vector<int>> spectral_nodes_;  // empty: bilinear faces
+  GllBasis basis_;
 };
 
 }  // namespace soil

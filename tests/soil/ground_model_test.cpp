@@ -211,7 +211,7 @@ void check_lamb(Stepper run, bool implicit) {
   surface.add({0, 0, 0.25, 0.25, 1000, 0, 0}, pulse);
   // Two load cases stepped together, the second 2.5 times the first: linear, so 2.5 times
   // the response, to rounding.
-  Receivers receivers(surface, model.mesh.surface, {{4.0, 0.0}, {7.0, 0.0}}), scaled = receivers;
+  Receivers receivers(surface, {{4.0, 0.0}, {7.0, 0.0}}), scaled = receivers;
   run(
       model, undamped, dt, 0.17,
       [&](double t, CaseMatrix& f) {

@@ -85,28 +85,43 @@ double step_response(double nu, double tau) {
 
 std::vector<double> hann_response(double nu, double cs, double G, double P, double T, double r,
                                   const std::vector<double>& t) {
-  // u(t) = -P / (G r) int_0^min(t,T) p'(s) w(c_s (t - s) / r) ds, p' = (pi / T) sin(2 pi s / T),
-  // by the midpoint rule over a table of w: its singularity at tau_R is integrable.
+  // u(t) = -P / (G r) int_0^min(t,T) p'(s) w(c_s (t - s) / r) ds, p = sin^2(pi s / T). w has
+  // an inverse square-root singularity at the Rayleigh arrival, which a sampled w turns into an
+  // error of order sqrt(sampling step) (measured: 2-4 % of the trace at 5-20 m). So by parts,
+  // since p' vanishes at 0 and T: u = -P / (G c_s) int p''(s) W(c_s (t - s) / r) ds with
+  // W = int_0^tau w, continuous, tabled on a grid graded geometrically towards tau_R.
   double t_max = 0;
   for (double ti : t) t_max = std::max(t_max, ti);
-  const double dtau = 5e-4, tau_max = cs * t_max / r + dtau;
-  std::vector<double> table(static_cast<std::size_t>(tau_max / dtau) + 2);
-  for (std::size_t k = 0; k < table.size(); ++k) table[k] = step_response(nu, k * dtau);
-  auto w = [&](double tau) {
-    const double x = tau / dtau;
-    const std::size_t k = static_cast<std::size_t>(x);
-    return table[k] + (x - k) * (table[k + 1] - table[k]);
+  const double tau_r = rayleigh_tau(nu), step = 5e-4, tau_max = cs * t_max / r + step;
+  std::vector<double> grid;
+  for (double tau = 0; tau < tau_max + step; tau += step)
+    if (std::abs(tau - tau_r) > step) grid.push_back(tau);
+  for (double d = step; d > 1e-11; d *= 0.7) grid.push_back(tau_r - d), grid.push_back(tau_r + d);
+  std::sort(grid.begin(), grid.end());
+  std::vector<double> W(grid.size(), 0.0);
+  double previous = step_response(nu, grid[0]);
+  for (std::size_t k = 1; k < grid.size(); ++k) {
+    const double current = step_response(nu, grid[k]);
+    W[k] = W[k - 1] + 0.5 * (previous + current) * (grid[k] - grid[k - 1]);
+    previous = current;
+  }
+  auto ramp = [&](double tau) {  // W(tau), linear between the grid's points
+    const std::size_t k = std::min<std::size_t>(
+        std::upper_bound(grid.begin(), grid.end(), tau) - grid.begin(), grid.size() - 1);
+    if (k == 0) return 0.0;
+    const double w = (tau - grid[k - 1]) / (grid[k] - grid[k - 1]);
+    return (1 - w) * W[k - 1] + w * W[k];
   };
   std::vector<double> u(t.size(), 0.0);
-  const int n = 2000;
+  const int n = 4000;
   const double ds = T / n;
   for (std::size_t i = 0; i < t.size(); ++i) {
     double sum = 0;
     for (int k = 0; k < n && (k + 0.5) * ds < t[i]; ++k) {
       const double s = (k + 0.5) * ds;
-      sum += pi / T * std::sin(2 * pi * s / T) * w(cs * (t[i] - s) / r) * ds;
+      sum += 2 * pi * pi / (T * T) * std::cos(2 * pi * s / T) * ramp(cs * (t[i] - s) / r) * ds;
     }
-    u[i] = -P / (G * r) * sum;
+    u[i] = -P / (G * cs) * sum;
   }
   return u;
 }

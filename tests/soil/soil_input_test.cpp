@@ -19,7 +19,7 @@ namespace {
 const char* reference_run = R"({
   "site": {"halfspace": {"cs": 200, "nu": 0.3333333333333333, "rho": 1800, "damping": 0.02}},
   "domain": {"radius": 20},
-  "resolution": {"fmax": 50, "elements_per_wavelength": 8},
+  "resolution": {"fmax": 50, "order": 1, "elements_per_wavelength": 8},
   "time": {"duration": 1.5},
   "load": {"pulse": {"kind": "hann", "amplitude": 1000, "duration": 0.02}},
   "receivers": {"line": {"distances": [2, 4, 8, 16]}}
@@ -59,6 +59,23 @@ TEST_CASE("the reference half-space: wave speeds and derived resolution") {
   CHECK_FALSE(r.under_resolved);
   CHECK(r.implicit_step == Approx(1e-3));
   CHECK(r.explicit_stable_step == Approx(0.9 * 0.5 / (400 * std::sqrt(3.0))));
+}
+
+TEST_CASE(
+    "spectral elements' resolution: order p, n GLL intervals per wavelength, h = p lambda / n") {
+  const std::string order = "\"order\": 1, \"elements_per_wavelength\": 8";
+  const Resolution r = resolve(parse_run_description(with(order, "\"order\": 4"), "run.json"));
+  CHECK(r.element_size == Approx(4 * 4.0 / 5));  // the default: 5 per wavelength
+  CHECK_FALSE(r.under_resolved);
+  const std::string coarse = with(order, "\"order\": 4, \"element_size\": 4");
+  CHECK(resolve(parse_run_description(coarse, "run.json")).under_resolved);
+  CHECK_THAT(error_of(with("\"order\": 1,", "\"order\": 2.5,")),
+             Catch::Contains("resolution.order: must be a whole number from 1 to 8 (got 2.5)"));
+  std::string implicit = with(order, "\"order\": 4");
+  implicit.replace(implicit.find("\"duration\": 1.5"), std::string("\"duration\": 1.5").size(),
+                   "\"duration\": 1.5, \"scheme\": \"newmark\"");
+  CHECK_THAT(error_of(implicit),
+             Catch::Contains("time.scheme: newmark needs the trilinear hexahedra"));
 }
 
 TEST_CASE("Rayleigh wave speed: the classic ratio for nu = 1/4") {

@@ -1,0 +1,71 @@
+#pragma once
+// The spectral elements' stiffness, never assembled: K x element by element by sum
+// factorisation (the reference gradient along each direction is a product with the 1D
+// derivative matrix, (p+1)^4 operations instead of (p+1)^6), with the geometry and the
+// moduli stored per GLL point. GLL quadrature on the nodes themselves makes the mass
+// diagonal. Each element writes its forces into a buffer of its own and every node sums its
+// elements' shares in a fixed order, so results are bit-identical for any number of threads.
+//
+// Memory variables of the viscoelastic ground act through a second field z: the stress is that
+// of x less s(point) times that of z, s being each point's damping over the reference damping
+// (one gradient more per element where the layers' damping differs; none where it does not).
+#include <Eigen/Dense>
+#include <functional>
+#include <vector>
+
+#include "spectral_kernel.h"
+#include "spectral_mesh.h"
+
+namespace soil {
+
+struct PointMaterial {
+  double lambda, mu;     // Lame moduli [Pa] (unrelaxed, for a viscoelastic ground)
+  double density;        // [kg/m^3]
+  double damping_scale;  // its damping over the reference damping
+};
+using MaterialAt = std::function<PointMaterial(const Eigen::Vector3d& point)>;
+
+class ElasticOperator {
+ public:
+  ElasticOperator(const SpectralMesh& mesh, const MaterialAt& material);
+
+  // y = K (x - s z) for fields of 3 DOFs per node (ux, uy, uz), node after node; `stride`
+  // apart when they are columns of a row-major matrix of load cases. z may be null (s z = 0);
+  // with one damping scale throughout, s is that number.
+  void apply(const double* x, const double* z, double* y, long stride = 1) const;
+  void apply(const Eigen::VectorXd& x, Eigen::VectorXd& y) const;
+
+  const Eigen::VectorXd& lumped_mass() const { return mass_; }  // per DOF
+  Eigen::VectorXd diagonal() const;                             // of K, per DOF
+  bool uniform_damping_scale() const { return scale_.empty(); }
+  double damping_scale() const { return uniform_scale_; }  // when uniform
+  int dofs() const { return static_cast<int>(mass_.size()); }
+  // Multiply-adds of one product, for reports and benchmarks.
+  double operations_per_apply() const;
+
+ private:
+  int n_ = 0, q_ = 0, elements_ = 0, batches_ = 0;
+  std::vector<int> element_nodes_;
+  std::vector<int> batch_nodes_;    // per batch of kernel_lanes elements, lane after lane
+  std::vector<double> derivative_;  // D(i, m) at [i n + m]
+  // Per batch of kernel_lanes elements, 11 arrays of q_ points x lanes: B(k, j) = w det J
+  // dxi_k/dx_j at [3 k + j], then lambda / (w det J) and mu / (w det J) (spectral_kernel.h).
+  std::vector<double> geometry_;
+  std::vector<double> scale_;  // per GLL point and lane, when the damping scale varies
+  double& geometry(int e, int a, int p) {
+    return geometry_[((static_cast<std::size_t>(e / kernel_lanes) * 11 + a) * q_ + p) *
+                         kernel_lanes +
+                     e % kernel_lanes];
+  }
+  double geometry(int e, int a, int p) const {
+    return const_cast<ElasticOperator*>(this)->geometry(e, a, p);
+  }
+  double uniform_scale_ = 1;
+  Eigen::VectorXd mass_;
+  // Node by node, where its elements' forces on it lie in element_forces_ (x component; y and z
+  // follow q_ and 2 q_ later), in element order.
+  std::vector<int> gather_start_, gather_points_;
+  mutable std::vector<double> element_forces_;  // 3 q_ per element
+};
+
+}  // namespace soil

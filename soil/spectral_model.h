@@ -1,0 +1,71 @@
+#pragma once
+// The ground as spectral elements: the matrix-free stiffness of the unrelaxed viscoelastic
+// ground, its diagonal mass, the border's dashpots and springs node by node on the GLL nodes
+// of the spherical border (tributary areas and normals from the faces' GLL quadrature), and
+// u_y = 0 on a half mesh's symmetry plane. As with the hexahedra (finite_element_model.h), the
+// static state is the relaxed ground's with infinite elements on the border, and stepping holds
+// their reaction less the springs' while springs and dashpots take the increments.
+#include <Eigen/Dense>
+#include <Eigen/Sparse>
+#include <vector>
+
+#include "elastic_operator.h"
+#include "far_field_boundary.h"
+#include "soil_profile.h"
+#include "spectral_mesh.h"
+#include "stepping_state.h"
+#include "viscoelastic_damping.h"
+
+namespace soil {
+
+class SpectralModel {
+ public:
+  // Damping fitted over [1 Hz, max_frequency] to the ground's largest xi, scaled per layer.
+  SpectralModel(SpectralMesh mesh, const SoilProfile& site, double max_frequency);
+
+  const SpectralMesh& mesh() const { return mesh_; }
+  const ElasticOperator& stiffness() const { return stiffness_; }
+  const ViscoelasticDamping& damping() const { return damping_; }
+  const std::vector<BorderNode>& border() const { return border_; }
+  // The infinite elements' stiffness less the springs': the static border's part.
+  const Eigen::SparseMatrix<double>& far_field_static() const { return far_field_static_; }
+  int dofs() const { return stiffness_.dofs(); }
+
+  // y = K_U (x - s z) + springs x, one load case per column.
+  void internal_forces(const CaseMatrix& x, const CaseMatrix* z, CaseMatrix& y) const;
+  void constrain(CaseMatrix& v) const {
+    for (int d : constrained_dofs_) v.row(d).setZero();
+  }
+
+ private:
+  SpectralMesh mesh_;
+  ViscoelasticDamping damping_;
+  ElasticOperator stiffness_;
+  std::vector<BorderNode> border_;
+  Eigen::SparseMatrix<double> far_field_static_;
+  std::vector<int> constrained_dofs_;
+};
+
+// The border's dashpots and springs at the GLL nodes of the border faces.
+std::vector<BorderNode> spectral_border(const SpectralMesh& mesh, const SoilProfile& site);
+
+// The relaxed ground's static displacement under f (one case per column), infinite elements on
+// the border, by Jacobi-preconditioned conjugate gradients to a residual of `tolerance` times
+// |f|. Throws std::runtime_error when it does not converge.
+CaseMatrix solve_static(const SpectralModel& model, const CaseMatrix& f, double tolerance = 1e-8,
+                        int* iterations = nullptr);
+
+// The force the ground beyond the border keeps on the model while stepping from the static
+// state u0: the infinite elements' reaction less the springs'.
+CaseMatrix held_border_forces(const SpectralModel& model, const CaseMatrix& u0);
+
+// The explicit step: 0.85 * 2 / w_max, w_max of M^-1 (K_U + springs) by power iteration.
+double stable_time_step(const SpectralModel& model);
+
+// Central differences from rest at `initial`, memory variables by the trapezoidal rule,
+// dashpots node by node implicitly (they do not limit the step).
+void run_spectral_explicit(const SpectralModel& model, double dt, double duration,
+                           const CaseForces& forces, const StateSampler& sample,
+                           const CaseMatrix& initial);
+
+}  // namespace soil

@@ -1,0 +1,238 @@
+// The spectral elements against checks by hand: the GLL basis's exactness, the node count of
+// a conforming mesh, the matrix-free stiffness on rigid motions and linear fields (patch test),
+// its symmetry and diagonal, the mass, the viscoelastic fit, Boussinesq's settlement, stepping
+// from the static state, and load cases stepped together.
+#include <algorithm>
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <map>
+#include <numbers>
+#include <set>
+
+#include "hex8_element.h"
+#include "spectral_model.h"
+#include "surface_load.h"
+
+using namespace soil;
+
+namespace {
+
+const Material ground{200, Material::pressure_speed_from(200, 1.0 / 3.0), 1800, 0.02};
+
+SpectralMesh small_mesh(int order, double radius = 6, double size = 1.5, bool half = false) {
+  MeshSpec s;
+  s.radius = radius, s.element_size = size, s.half = half;
+  return make_spectral_mesh(make_hemisphere_mesh(s), order);
+}
+
+Eigen::VectorXd field(const SpectralMesh& m,
+                      const std::function<Eigen::Vector3d(const Eigen::Vector3d&)>& u) {
+  Eigen::VectorXd x(3 * m.nodes.size());
+  for (std::size_t i = 0; i < m.nodes.size(); ++i) x.segment<3>(3 * i) = u(m.nodes[i]);
+  return x;
+}
+
+}  // namespace
+
+TEST_CASE("GLL basis: quadrature exact to degree 2p - 1, derivatives and interpolation exact") {
+  for (int p = 1; p <= 8; ++p) {
+    const GllBasis b = make_gll_basis(p);
+    INFO("order " << p);
+    for (int degree = 0; degree <= 2 * p - 1; ++degree) {
+      double sum = 0;
+      for (int i = 0; i <= p; ++i) sum += b.weights[i] * std::pow(b.points[i], degree);
+      CHECK(sum == Approx(degree % 2 ? 0.0 : 2.0 / (degree + 1)).margin(1e-13));
+    }
+    for (int i = 0; i <= p; ++i) {
+      double d = 0;
+      for (int j = 0; j <= p; ++j) d += b.derivative(i, j) * std::pow(b.points[j], p);
+      CHECK(d == Approx(p * std::pow(b.points[i], p - 1)).margin(1e-12));
+      CHECK(b.points[i] == -b.points[p - i]);  // exactly symmetric
+    }
+    const Eigen::VectorXd l = b.values_at(0.3141);
+    double interpolated = 0;
+    for (int j = 0; j <= p; ++j) interpolated += l[j] * std::pow(b.points[j], p);
+    CHECK(interpolated == Approx(std::pow(0.3141, p)).margin(1e-13));
+  }
+}
+
+TEST_CASE("spectral mesh: one node per vertex, p-1 per edge, (p-1)^2 per face, (p-1)^3 per cell") {
+  for (int p : {2, 4}) {
+    const SpectralMesh m = small_mesh(p);
+    std::set<std::array<int, 2>> edges;
+    std::set<std::array<int, 4>> faces;
+    static constexpr int edge[12][2] = {{0, 1}, {1, 2}, {2, 3}, {3, 0}, {4, 5}, {5, 6},
+                                        {6, 7}, {7, 4}, {0, 4}, {1, 5}, {2, 6}, {3, 7}};
+    static constexpr int face[6][4] = {{0, 1, 2, 3}, {4, 5, 6, 7}, {0, 1, 5, 4},
+                                       {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
+    for (const auto& e : m.hex.elements) {
+      for (const auto& [a, b] : edge) edges.insert({std::min(e[a], e[b]), std::max(e[a], e[b])});
+      for (const auto& f : face) {
+        std::array<int, 4> key{e[f[0]], e[f[1]], e[f[2]], e[f[3]]};
+        std::sort(key.begin(), key.end());
+        faces.insert(key);
+      }
+    }
+    const std::size_t expected = m.hex.nodes.size() + edges.size() * (p - 1) +
+                                 faces.size() * (p - 1) * (p - 1) +
+                                 m.hex.elements.size() * (p - 1) * (p - 1) * (p - 1);
+    CHECK(m.nodes.size() == expected);
+    for (std::size_t i = 0; i < m.hex.nodes.size(); ++i) CHECK(m.nodes[i] == m.hex.nodes[i]);
+    for (const auto& f : m.surface_nodes)
+      for (int id : f) CHECK(std::abs(m.nodes[id].z()) < 1e-12);
+  }
+}
+
+TEST_CASE("spectral stiffness: rigid motions give no force, linear fields only border tractions") {
+  const SpectralMesh m = small_mesh(4);
+  const double lambda = ground.lame_lambda(), mu = ground.shear_modulus();
+  const ElasticOperator K(m, [&](const Eigen::Vector3d&) {
+    return PointMaterial{lambda, mu, ground.density, 1};
+  });
+  Eigen::VectorXd y;
+  const double scale = mu * 6;  // a force scale: stress mu times a length
+  for (const auto& motion : std::vector<std::function<Eigen::Vector3d(const Eigen::Vector3d&)>>{
+           [](const Eigen::Vector3d&) { return Eigen::Vector3d(1, -2, 0.5); },
+           [](const Eigen::Vector3d& x) { return Eigen::Vector3d(0.1, 0.3, -0.2).cross(x); }}) {
+    K.apply(field(m, motion), y);
+    CHECK(y.cwiseAbs().maxCoeff() < 1e-11 * scale);
+  }
+  // A uniform strain: every node inside the body is in equilibrium, and the strain energy is
+  // sigma : eps times the volume (the trilinear cells' exactly, from the hexahedra's masses).
+  Eigen::Matrix3d A;
+  A << 1e-3, 2e-4, -3e-4, 5e-4, -2e-3, 1e-4, 0, 7e-4, 1.5e-3;
+  const Eigen::VectorXd u =
+      field(m, [&](const Eigen::Vector3d& x) { return Eigen::Vector3d(A * x); });
+  K.apply(u, y);
+  std::vector<bool> outside(m.nodes.size(), false);
+  for (const auto& f : m.surface_nodes)
+    for (int id : f) outside[id] = true;
+  for (const auto& f : m.border_nodes)
+    for (int id : f) outside[id] = true;
+  double interior = 0;
+  for (std::size_t i = 0; i < m.nodes.size(); ++i)
+    if (!outside[i]) interior = std::max(interior, y.segment<3>(3 * i).cwiseAbs().maxCoeff());
+  const Eigen::Matrix3d eps = 0.5 * (A + A.transpose());
+  const Eigen::Matrix3d sigma = lambda * eps.trace() * Eigen::Matrix3d::Identity() + 2 * mu * eps;
+  double volume = 0;
+  for (const auto& e : m.hex.elements) {
+    ElementNodes x;
+    for (int i = 0; i < 8; ++i) x.row(i) = m.hex.nodes[e[i]];
+    volume += hex8_lumped_mass(x, 1.0).sum();
+  }
+  CHECK(interior < 1e-10 * scale * 1e-3);
+  CHECK(u.dot(y) == Approx((sigma.array() * eps.array()).sum() * volume).epsilon(1e-10));
+  CHECK(K.lumped_mass().sum() / 3 == Approx(ground.density * volume).epsilon(1e-12));
+}
+
+TEST_CASE("spectral stiffness: symmetric, and its diagonal is e_i' K e_i") {
+  const SpectralMesh m = small_mesh(3, 5, 1.5, true);
+  const ElasticOperator K(m, [&](const Eigen::Vector3d& p) {
+    return PointMaterial{ground.lame_lambda() * (1 - 0.05 * p.z()),
+                         ground.shear_modulus() * (1 - 0.1 * p.z()), ground.density, 1};
+  });
+  const Eigen::VectorXd x = Eigen::VectorXd::Random(K.dofs()),
+                        z = Eigen::VectorXd::Random(K.dofs());
+  Eigen::VectorXd kx, kz;
+  K.apply(x, kx), K.apply(z, kz);
+  CHECK(z.dot(kx) == Approx(x.dot(kz)).epsilon(1e-12));
+  const Eigen::VectorXd d = K.diagonal();
+  for (int i : {0, 7, 101, 555, K.dofs() - 1}) {
+    Eigen::VectorXd e = Eigen::VectorXd::Zero(K.dofs()), ke;
+    e[i] = 1;
+    K.apply(e, ke);
+    CHECK(d[i] == Approx(ke[i]).epsilon(1e-12));
+  }
+}
+
+TEST_CASE("viscoelastic damping: near-constant Q over the band, the given speed at its centre") {
+  const ViscoelasticDamping d = fit_constant_q(0.02, 1, 50);
+  for (double f = 1; f <= 50; f *= 1.1) {
+    INFO("f = " << f << " Hz");
+    CHECK(d.ratio_at(f) == Approx(0.02).epsilon(0.03));
+  }
+  // Half the weights, half the damping (first order in 1/Q), as each layer's scale assumes.
+  CHECK(d.ratio_at(7, 0.5) == Approx(0.01).epsilon(0.03));
+  // Relaxed below unrelaxed, the given modulus between them.
+  CHECK(d.weight_sum() > 0);
+  CHECK(d.unrelaxed_factor() > 1);
+  CHECK(d.unrelaxed_factor() * (1 - d.weight_sum()) < 1);
+  CHECK_FALSE(fit_constant_q(0, 1, 50).active());
+}
+
+TEST_CASE("spectral elements: static settlement follows Boussinesq within 2 %") {
+  // w(r) = P (1 - nu) / (2 pi G r) on an elastic half-space under a point load; the infinite
+  // elements carry the ground beyond R = 8 m. Measured (order 4, 1 m cells): -1.9, 0.0, 0.0 %
+  // at 1, 2, 3 m; order 2: -9.3, +0.5, -0.2 %; 0.5 m cells, order 4: +0.07, +0.02, +0.01 %.
+  const Material elastic{200, Material::pressure_speed_from(200, 1.0 / 3.0), 1800, 0.0};
+  const SpectralModel model(small_mesh(4, 8, 1.0), SoilProfile({}, elastic), 50);
+  SurfaceLoadIntegrator surface(model.mesh().hex.surface);
+  surface.use_spectral_faces(model.mesh().surface_nodes, model.mesh().basis);
+  CaseMatrix f = CaseMatrix::Zero(model.dofs(), 1);
+  const double P = 10e3;
+  surface.add({0, 0, 0.15, 0.15, P, 0, 0}, f.col(0));
+  const CaseMatrix u = solve_static(model, f);
+  const double G = elastic.shear_modulus(), nu = 1.0 / 3.0;
+  std::vector<int> nodes;
+  std::vector<double> values;
+  for (double r : {1.0, 2.0, 3.0}) {
+    double xi = 0, eta = 0;
+    const int face = surface.locate({r, 0.1}, xi, eta);
+    surface.shape(face, xi, eta, nodes, values);
+    double w = 0;
+    for (std::size_t k = 0; k < nodes.size(); ++k) w -= values[k] * u(3 * nodes[k] + 2, 0);
+    const double expected = P * (1 - nu) / (2 * std::numbers::pi * G * std::hypot(r, 0.1));
+    INFO("r = " << r << " m: settlement " << w << " m, Boussinesq " << expected << " m");
+    CHECK(w == Approx(expected).epsilon(0.02));
+  }
+}
+
+TEST_CASE("spectral elements: from the static state under a steady load, no shock") {
+  // With the damped ground's memory variables at rest and the border's reaction held.
+  const SpectralModel model(small_mesh(4, 6, 1.5, true), SoilProfile({}, ground), 50);
+  SurfaceLoadIntegrator surface(model.mesh().hex.surface, 8, 0.0);
+  surface.use_spectral_faces(model.mesh().surface_nodes, model.mesh().basis);
+  CaseMatrix f = CaseMatrix::Zero(model.dofs(), 1);
+  surface.add({0, 0, 0.2, 0.2, 50e3, 0, 0}, f.col(0));
+  const CaseMatrix u0 = solve_static(model, f, 1e-10);
+  const CaseMatrix held = held_border_forces(model, u0);
+  const double dt = stable_time_step(model);
+  auto peak_speed = [&](bool hold) {
+    double peak = 0;
+    run_spectral_explicit(
+        model, dt, 300 * dt,
+        [&](double, CaseMatrix& forces) {
+          forces += f;
+          if (hold) forces += held;
+        },
+        [&](const SteppingState& s) { peak = std::max(peak, s.v.cwiseAbs().maxCoeff()); }, u0);
+    return peak;
+  };
+  const double held_peak = peak_speed(true), free_peak = peak_speed(false);
+  const double scale = u0.cwiseAbs().maxCoeff() * ground.shear_wave_speed / 1.5;
+  INFO("peak speed " << held_peak << " m/s held, " << free_peak << " m/s not; scale " << scale);
+  CHECK(held_peak < 1e-6 * scale);
+  CHECK(free_peak > 1e-3 * scale);
+}
+
+TEST_CASE("spectral elements: load cases stepped together are independent and linear") {
+  const SpectralModel model(small_mesh(4, 6, 1.5, true), SoilProfile({}, ground), 50);
+  SurfaceLoadIntegrator surface(model.mesh().hex.surface, 8, 0.0);
+  surface.use_spectral_faces(model.mesh().surface_nodes, model.mesh().basis);
+  CaseMatrix pulse = CaseMatrix::Zero(model.dofs(), 1);
+  surface.add({0, 0, 0.25, 0.25, 1000, 0, 0}, pulse.col(0));
+  const double T = 0.03;
+  CaseMatrix first, second;
+  run_spectral_explicit(
+      model, stable_time_step(model), 0.05,
+      [&](double t, CaseMatrix& f) {
+        if (t >= T) return;
+        const double shape = std::pow(std::sin(std::numbers::pi * t / T), 2);
+        f.col(0) += shape * pulse.col(0);
+        f.col(1) += 2.5 * shape * pulse.col(0);
+      },
+      [&](const SteppingState& s) { first = s.v.col(0), second = s.v.col(1); },
+      CaseMatrix::Zero(model.dofs(), 2));
+  CHECK(first.cwiseAbs().maxCoeff() > 0);
+  CHECK((second - 2.5 * first).cwiseAbs().maxCoeff() <= 1e-12 * second.cwiseAbs().maxCoeff());
+}
