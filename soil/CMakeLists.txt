@@ -3,6 +3,10 @@
 find_package(nlohmann_json 3 REQUIRED)
 # The explicit scheme's sparse product shares rows among the cores (sparse_product.cpp).
 find_package(OpenMP REQUIRED)
+# Several processes or machines: MPI, METIS to share the elements among them.
+find_package(MPI REQUIRED COMPONENTS CXX)
+find_path(METIS_INCLUDE_DIR metis.h REQUIRED)
+find_library(METIS_LIBRARY metis REQUIRED)
 
 # SuiteSparse 5 in Debian 12 ships neither CMake nor pkg-config files for CHOLMOD.
 find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
@@ -12,6 +16,7 @@ add_library(soil_core STATIC
   atomic_write.cpp
   domain_layout.cpp
   elastic_operator.cpp
+  element_partition.cpp
   explicit_stepper.cpp
   far_field_boundary.cpp
   finite_element_model.cpp
@@ -22,6 +27,7 @@ add_library(soil_core STATIC
   load_history.cpp
   moving_loads.cpp
   newmark_stepper.cpp
+  parallel.cpp
   rayleigh_damping.cpp
   receivers.cpp
   resolution.cpp
@@ -37,8 +43,9 @@ add_library(soil_core STATIC
   surface_snapshots.cpp
   viscoelastic_damping.cpp)
 target_include_directories(soil_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(soil_core PUBLIC fmt::fmt Eigen3::Eigen PRIVATE OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json ${CHOLMOD_LIBRARY})
-target_include_directories(soil_core PRIVATE ${CHOLMOD_INCLUDE_DIR})
+target_link_libraries(soil_core PUBLIC fmt::fmt Eigen3::Eigen MPI::MPI_CXX PRIVATE OpenMP::OpenMP_CXX
+  nlohmann_json::nlohmann_json ${CHOLMOD_LIBRARY} ${METIS_LIBRARY})
+target_include_directories(soil_core PRIVATE ${CHOLMOD_INCLUDE_DIR} ${METIS_INCLUDE_DIR})
 bumpwave_warnings(soil_core)
 # The spectral elements' kernel is compute-bound: the machine's own vector instructions
 # (AVX2 / AVX-512, FMA) make it about twice as fast; the binaries are built where they run.
@@ -48,5 +55,5 @@ if(BUMPWAVE_NATIVE)
 endif()
 
 add_executable(soilfe main.cpp)
-target_link_libraries(soilfe PRIVATE soil_core CLI11::CLI11)
+target_link_libraries(soilfe PRIVATE soil_core CLI11::CLI11 MPI::MPI_CXX OpenMP::OpenMP_CXX)
 bumpwave_warnings(soilfe)

@@ -1,20 +1,19 @@
 #include "elastic_operator.h"
 
 #include <algorithm>
+#include <map>
 #include <stdexcept>
-
-#include "spectral_kernel.h"
 
 namespace soil {
 namespace {
 
 constexpr int geometry_arrays = 11;
 
-// dN/dx_natural of the trilinear map's shape functions at r.
+// dx/dxi of the trilinear map at natural coordinates r: J(i, d) = dx_i / dxi_d.
 Eigen::Matrix3d trilinear_jacobian(const SpectralMesh& m, int e, const Eigen::Vector3d& r) {
   static constexpr int sign[8][3] = {{-1, -1, -1}, {1, -1, -1}, {1, 1, -1}, {-1, 1, -1},
                                      {-1, -1, 1},  {1, -1, 1},  {1, 1, 1},  {-1, 1, 1}};
-  Eigen::Matrix3d J = Eigen::Matrix3d::Zero();  // J(i, d) = dx_i / dxi_d
+  Eigen::Matrix3d J = Eigen::Matrix3d::Zero();
   for (int a = 0; a < 8; ++a) {
     const double f[3] = {1 + sign[a][0] * r[0], 1 + sign[a][1] * r[1], 1 + sign[a][2] * r[2]};
     const Eigen::Vector3d dN(0.125 * sign[a][0] * f[1] * f[2], 0.125 * sign[a][1] * f[0] * f[2],
@@ -26,10 +25,19 @@ Eigen::Matrix3d trilinear_jacobian(const SpectralMesh& m, int e, const Eigen::Ve
 
 }  // namespace
 
-ElasticOperator::ElasticOperator(const SpectralMesh& m, const MaterialAt& material) {
-  n_ = m.order() + 1, q_ = m.nodes_per_element(), elements_ = m.elements();
+ElasticOperator::ElasticOperator(const SpectralMesh& m, const MaterialAt& material,
+                                 const std::vector<int>& owner, int rank) {
+  n_ = m.order() + 1, q_ = m.nodes_per_element();
   if (!batch_kernel(n_)) throw std::invalid_argument("spectral elements: the order must be 1 to 8");
-  element_nodes_ = m.element_nodes;
+  const int all = m.elements(), node_count = static_cast<int>(m.nodes.size());
+  auto owner_of = [&](int e) { return owner.empty() ? 0 : owner[e]; };
+  for (int e = 0; e < all; ++e)
+    if (owner_of(e) == rank) elements_list_.push_back(e);
+  elements_ = static_cast<int>(elements_list_.size());
+  if (elements_ == 0) throw std::invalid_argument("spectral elements: a process without elements");
+  for (int e : elements_list_)
+    element_nodes_.insert(element_nodes_.end(), m.element_nodes.begin() + std::size_t(e) * q_,
+                          m.element_nodes.begin() + std::size_t(e + 1) * q_);
   batches_ = (elements_ + kernel_lanes - 1) / kernel_lanes;
   // The last batch's spare lanes repeat its last element (computed, never written).
   batch_nodes_.resize(static_cast<std::size_t>(batches_) * kernel_lanes * q_);
@@ -44,11 +52,11 @@ ElasticOperator::ElasticOperator(const SpectralMesh& m, const MaterialAt& materi
     for (int j = 0; j < n_; ++j) derivative_[i * n_ + j] = m.basis.derivative(i, j);
   geometry_.assign(static_cast<std::size_t>(batches_) * kernel_lanes * geometry_arrays * q_, 0.0);
   std::vector<double> scale(static_cast<std::size_t>(batches_) * kernel_lanes * q_, 1.0);
-  mass_ = Eigen::VectorXd::Zero(3 * static_cast<Eigen::Index>(m.nodes.size()));
+  std::vector<double> point_mass(static_cast<std::size_t>(elements_) * q_);
   const auto& x = m.basis.points;
   const auto& w = m.basis.weights;
   for (int e = 0; e < batches_ * kernel_lanes; ++e) {
-    const int source = std::min(e, elements_ - 1);
+    const int source = elements_list_[std::min(e, elements_ - 1)];
     for (int k = 0; k < n_; ++k)
       for (int j = 0; j < n_; ++j)
         for (int i = 0; i < n_; ++i) {
@@ -68,8 +76,7 @@ ElasticOperator::ElasticOperator(const SpectralMesh& m, const MaterialAt& materi
           geometry(e, 10, p) = mat.mu / wdet;
           scale[(static_cast<std::size_t>(e / kernel_lanes) * q_ + p) * kernel_lanes +
                 e % kernel_lanes] = mat.damping_scale;
-          if (e < elements_)
-            mass_.segment<3>(3 * element_nodes_[e * q_ + p]).array() += mat.density * wdet;
+          if (e < elements_) point_mass[std::size_t(e) * q_ + p] = mat.density * wdet;
         }
   }
   uniform_scale_ = scale.front();
@@ -78,16 +85,101 @@ ElasticOperator::ElasticOperator(const SpectralMesh& m, const MaterialAt& materi
       scale_ = std::move(scale);
       break;
     }
-  // The gather: every node's element points, in element order (a counting sort).
-  const int nodes = static_cast<int>(m.nodes.size());
-  gather_start_.assign(nodes + 1, 0);
-  for (int id : element_nodes_) ++gather_start_[id + 1];
-  for (int i = 0; i < nodes; ++i) gather_start_[i + 1] += gather_start_[i];
-  gather_points_.resize(element_nodes_.size());
-  std::vector<int> fill(gather_start_.begin(), gather_start_.end() - 1);
-  for (int p = 0; p < static_cast<int>(element_nodes_.size()); ++p)
-    gather_points_[fill[element_nodes_[p]]++] = (p / q_) * 3 * q_ + p % q_;
-  element_forces_.resize(static_cast<std::size_t>(batches_) * kernel_lanes * 3 * q_);
+  // Which processes touch each node; this one's nodes.
+  std::vector<std::vector<int>> touching(node_count);
+  for (int e = 0; e < all; ++e)
+    for (int p = 0; p < q_; ++p) {
+      auto& t = touching[m.element_nodes[std::size_t(e) * q_ + p]];
+      if (std::find(t.begin(), t.end(), owner_of(e)) == t.end()) t.push_back(owner_of(e));
+    }
+  std::vector<int> local(node_count, -1);
+  for (int i = 0; i < node_count; ++i)
+    if (std::find(touching[i].begin(), touching[i].end(), rank) != touching[i].end())
+      local[i] = static_cast<int>(nodes_.size()), nodes_.push_back(i);
+  // Every share a node of this process gets, keyed by the element's global number: this
+  // process's own, and each neighbour's in the order both sides list them (its elements
+  // ascending, their points ascending).
+  std::vector<std::vector<std::pair<int, int>>> shares(nodes_.size());  // (element, offset)
+  std::map<int, Neighbour> neighbours;
+  // What goes out: this process's shares on nodes a neighbour touches, in the same order.
+  for (int le = 0; le < elements_; ++le)
+    for (int p = 0; p < q_; ++p)
+      for (int other : touching[element_nodes_[std::size_t(le) * q_ + p]])
+        if (other != rank)
+          neighbours.emplace(other, Neighbour{other, {}, 0})
+              .first->second.send.push_back(3 * (le * q_ + p));
+  // What comes in: each neighbour's shares on this process's nodes, a block per neighbour,
+  // its elements ascending and their points ascending (the order it sends them in).
+  int received = 3 * elements_ * q_;
+  std::map<int, int> receive_count;
+  for (int e = 0; e < all; ++e)
+    if (owner_of(e) != rank)
+      for (int p = 0; p < q_; ++p)
+        if (local[m.element_nodes[std::size_t(e) * q_ + p]] >= 0) ++receive_count[owner_of(e)];
+  std::map<int, int> receive_at, cursor;
+  for (auto& [r, count] : receive_count)
+    receive_at[r] = received, cursor[r] = received, received += 3 * count;
+  for (int le = 0; le < elements_; ++le)
+    for (int p = 0; p < q_; ++p)
+      shares[local[element_nodes_[std::size_t(le) * q_ + p]]].push_back(
+          {elements_list_[le], 3 * (le * q_ + p)});
+  for (int e = 0; e < all; ++e)
+    if (owner_of(e) != rank)
+      for (int p = 0; p < q_; ++p) {
+        const int node = m.element_nodes[std::size_t(e) * q_ + p];
+        if (local[node] >= 0) {
+          shares[local[node]].push_back({e, cursor[owner_of(e)]});
+          cursor[owner_of(e)] += 3;
+        }
+      }
+  for (auto& [r, n] : neighbours) {
+    n.receive_at = receive_at.count(r) ? receive_at[r] : received;
+    neighbours_.push_back(n);
+    buffers_.push_back(
+        {r, std::vector<double>(3 * n.send.size()), std::vector<double>(3 * receive_count[r])});
+  }
+  gather_start_.assign(nodes_.size() + 1, 0);
+  for (std::size_t i = 0; i < nodes_.size(); ++i) {
+    std::sort(shares[i].begin(), shares[i].end());
+    for (const auto& [e, offset] : shares[i]) gather_points_.push_back(offset);
+    gather_start_[i + 1] = static_cast<int>(gather_points_.size());
+  }
+  shares_.assign(received, 0.0);
+  // The mass, summed like the forces.
+  for (int le = 0; le < elements_; ++le)
+    for (int p = 0; p < q_; ++p)
+      for (int c = 0; c < 3; ++c)
+        shares_[3 * (le * q_ + p) + c] = point_mass[std::size_t(le) * q_ + p];
+  exchange_shares();
+  mass_ = Eigen::VectorXd::Zero(3 * static_cast<Eigen::Index>(node_count));
+  gather(mass_.data(), 1);
+}
+
+void ElasticOperator::exchange_shares() const {
+  if (neighbours_.empty()) return;
+  for (std::size_t i = 0; i < neighbours_.size(); ++i) {
+    const auto& send = neighbours_[i].send;
+    double* out = buffers_[i].send.data();
+    for (std::size_t s = 0; s < send.size(); ++s)
+      for (int c = 0; c < 3; ++c) out[3 * s + c] = shares_[send[s] + c];
+  }
+  exchange(buffers_);
+  for (std::size_t i = 0; i < neighbours_.size(); ++i)
+    std::copy(buffers_[i].receive.begin(), buffers_[i].receive.end(),
+              shares_.begin() + neighbours_[i].receive_at);
+}
+
+void ElasticOperator::gather(double* y, long stride) const {
+  const int count = static_cast<int>(nodes_.size());
+#pragma omp parallel for schedule(static)
+  for (int i = 0; i < count; ++i) {
+    double sum[3] = {0, 0, 0};
+    for (int s = gather_start_[i]; s < gather_start_[i + 1]; ++s) {
+      const double* share = &shares_[gather_points_[s]];
+      sum[0] += share[0], sum[1] += share[1], sum[2] += share[2];
+    }
+    for (int c = 0; c < 3; ++c) y[stride * (3L * nodes_[i] + c)] = sum[c];
+  }
 }
 
 void ElasticOperator::apply(const double* x, const double* z, double* y, long stride) const {
@@ -100,17 +192,9 @@ void ElasticOperator::apply(const double* x, const double* z, double* y, long st
             scale ? scale + static_cast<std::size_t>(b) * kernel_lanes * q_ : nullptr,
             uniform_scale_, &batch_nodes_[static_cast<std::size_t>(b) * kernel_lanes * q_],
             std::min(kernel_lanes, elements_ - b * kernel_lanes), x, z, stride,
-            &element_forces_[static_cast<std::size_t>(b) * kernel_lanes * 3 * q_]});
-  const int nodes = static_cast<int>(gather_start_.size()) - 1;
-#pragma omp parallel for schedule(static)
-  for (int i = 0; i < nodes; ++i) {
-    double sum[3] = {0, 0, 0};
-    for (int s = gather_start_[i]; s < gather_start_[i + 1]; ++s) {
-      const double* share = &element_forces_[gather_points_[s]];
-      sum[0] += share[0], sum[1] += share[q_], sum[2] += share[2 * q_];
-    }
-    for (int c = 0; c < 3; ++c) y[stride * (3 * i + c)] = sum[c];
-  }
+            &shares_[static_cast<std::size_t>(b) * kernel_lanes * 3 * q_]});
+  exchange_shares();
+  gather(y, stride);
 }
 
 void ElasticOperator::apply(const Eigen::VectorXd& x, Eigen::VectorXd& y) const {
@@ -119,10 +203,12 @@ void ElasticOperator::apply(const Eigen::VectorXd& x, Eigen::VectorXd& y) const 
 }
 
 Eigen::VectorXd ElasticOperator::diagonal() const {
+  if (!neighbours_.empty())
+    throw std::logic_error("spectral elements: the diagonal is for one process's whole mesh");
   // K(a c, a c) = sum over the GLL points on the three lines through node a of
   // (lambda + mu) g_c^2 + mu |g|^2 w det J, g = grad N_a there.
   Eigen::VectorXd d = Eigen::VectorXd::Zero(mass_.size());
-  const int n = n_, q = q_;
+  const int n = n_;
   for (int e = 0; e < elements_; ++e) {
     auto geo = [&](int a, int p) { return geometry(e, a, p); };
     for (int k = 0; k < n; ++k)
@@ -144,7 +230,7 @@ Eigen::VectorXd ElasticOperator::diagonal() const {
             if (m != k) add(i + n * (j + n * m), {0, 0, D[m * n + k]});
           }
           add(i + n * (j + n * k), {D[i * n + i], D[j * n + j], D[k * n + k]});
-          d.segment<3>(3 * element_nodes_[e * q + i + n * (j + n * k)]) += sum;
+          d.segment<3>(3 * element_nodes_[std::size_t(e) * q_ + i + n * (j + n * k)]) += sum;
         }
   }
   return d;

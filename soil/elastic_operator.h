@@ -4,7 +4,12 @@
 // derivative matrix, (p+1)^4 operations instead of (p+1)^6), with the geometry and the
 // moduli stored per GLL point. GLL quadrature on the nodes themselves makes the mass
 // diagonal. Each element writes its forces into a buffer of its own and every node sums its
-// elements' shares in a fixed order, so results are bit-identical for any number of threads.
+// elements' shares in the order of the elements' numbers, so results are bit-identical for
+// any number of threads and of processes.
+//
+// Shared among processes (element_partition.h), each holds its own elements and computes the
+// nodes they touch; shares on nodes that other processes touch too are exchanged (the other
+// processes' elements' shares in, its own out), so every process has the whole sum there.
 //
 // Memory variables of the viscoelastic ground act through a second field z: the stress is that
 // of x less s(point) times that of z, s being each point's damping over the reference damping
@@ -13,6 +18,7 @@
 #include <functional>
 #include <vector>
 
+#include "parallel.h"
 #include "spectral_kernel.h"
 #include "spectral_mesh.h"
 
@@ -27,16 +33,20 @@ using MaterialAt = std::function<PointMaterial(const Eigen::Vector3d& point)>;
 
 class ElasticOperator {
  public:
-  ElasticOperator(const SpectralMesh& mesh, const MaterialAt& material);
+  // `owner` (element -> process, empty: all this one's) and this process's rank.
+  ElasticOperator(const SpectralMesh& mesh, const MaterialAt& material,
+                  const std::vector<int>& owner = {}, int rank = 0);
 
   // y = K (x - s z) for fields of 3 DOFs per node (ux, uy, uz), node after node; `stride`
   // apart when they are columns of a row-major matrix of load cases. z may be null (s z = 0);
-  // with one damping scale throughout, s is that number.
+  // with one damping scale throughout, s is that number. Only this process's nodes of y are
+  // written; x and z are read there only.
   void apply(const double* x, const double* z, double* y, long stride = 1) const;
   void apply(const Eigen::VectorXd& x, Eigen::VectorXd& y) const;
 
-  const Eigen::VectorXd& lumped_mass() const { return mass_; }  // per DOF
-  Eigen::VectorXd diagonal() const;                             // of K, per DOF
+  const Eigen::VectorXd& lumped_mass() const { return mass_; }  // per DOF (this one's nodes)
+  Eigen::VectorXd diagonal() const;                             // of K, per DOF (one process)
+  const std::vector<int>& nodes() const { return nodes_; }      // this process's, ascending
   bool uniform_damping_scale() const { return scale_.empty(); }
   double damping_scale() const { return uniform_scale_; }  // when uniform
   int dofs() const { return static_cast<int>(mass_.size()); }
@@ -44,14 +54,35 @@ class ElasticOperator {
   double operations_per_apply() const;
 
  private:
+  // Sums every node's shares (3 values each at the offsets of gather_points_) into y.
+  void gather(double* y, long stride) const;
+  void exchange_shares() const;
+
   int n_ = 0, q_ = 0, elements_ = 0, batches_ = 0;
-  std::vector<int> element_nodes_;
+  std::vector<int> elements_list_;  // this process's elements, ascending
+  std::vector<int> element_nodes_;  // theirs, q_ each
   std::vector<int> batch_nodes_;    // per batch of kernel_lanes elements, lane after lane
   std::vector<double> derivative_;  // D(i, m) at [i n + m]
-  // Per batch of kernel_lanes elements, 11 arrays of q_ points x lanes: B(k, j) = w det J
-  // dxi_k/dx_j at [3 k + j], then lambda / (w det J) and mu / (w det J) (spectral_kernel.h).
+  // Per batch, 11 arrays of q_ points x lanes: B(k, j) = w det J dxi_k/dx_j at [3 k + j], then
+  // lambda / (w det J) and mu / (w det J) (spectral_kernel.h).
   std::vector<double> geometry_;
   std::vector<double> scale_;  // per GLL point and lane, when the damping scale varies
+  double uniform_scale_ = 1;
+  Eigen::VectorXd mass_;
+  std::vector<int> nodes_;  // touched by this process's elements
+  // Node by node (of nodes_), where its elements' shares lie in shares_ (3 values each), in
+  // the order of the elements' global numbers.
+  std::vector<int> gather_start_, gather_points_;
+  // Shares: this process's elements' ((element, point) x 3), then those received.
+  mutable std::vector<double> shares_;
+  struct Neighbour {
+    int rank;
+    std::vector<int> send;  // offsets of this process's shares it needs
+    int receive_at;         // where its shares go in shares_
+  };
+  std::vector<Neighbour> neighbours_;
+  mutable std::vector<Exchange> buffers_;
+
   double& geometry(int e, int a, int p) {
     return geometry_[((static_cast<std::size_t>(e / kernel_lanes) * 11 + a) * q_ + p) *
                          kernel_lanes +
@@ -60,12 +91,6 @@ class ElasticOperator {
   double geometry(int e, int a, int p) const {
     return const_cast<ElasticOperator*>(this)->geometry(e, a, p);
   }
-  double uniform_scale_ = 1;
-  Eigen::VectorXd mass_;
-  // Node by node, where its elements' forces on it lie in element_forces_ (x component; y and z
-  // follow q_ and 2 q_ later), in element order.
-  std::vector<int> gather_start_, gather_points_;
-  mutable std::vector<double> element_forces_;  // 3 q_ per element
 };
 
 }  // namespace soil

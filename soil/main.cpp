@@ -2,13 +2,46 @@
 // reports the resolution the physics asks for and the mesh, steps the hemisphere of finite
 // elements in time and writes the receivers' histories, PPV and spectra.
 #include <fmt/format.h>
+#include <mpi.h>
+#include <omp.h>
 
 #include <CLI/CLI.hpp>
+#include <cstdlib>
 #include <iostream>
 
+#include "parallel.h"
 #include "soil_simulation.h"
 
+namespace {
+
+// Under mpirun, the cores of each machine shared among its processes (unless OMP_NUM_THREADS
+// says otherwise): two processes on two cores step with one thread each.
+void share_cores() {
+  if (std::getenv("OMP_NUM_THREADS")) return;
+  MPI_Comm machine;
+  MPI_Comm_split_type(MPI_COMM_WORLD, MPI_COMM_TYPE_SHARED, 0, MPI_INFO_NULL, &machine);
+  int here = 1;
+  MPI_Comm_size(machine, &here);
+  MPI_Comm_free(&machine);
+  omp_set_num_threads(std::max(1, omp_get_num_procs() / here));
+}
+
+int run(int argc, char** argv);
+
+}  // namespace
+
 int main(int argc, char** argv) {
+  MPI_Init(&argc, &argv);
+  share_cores();
+  const int status = run(argc, argv);
+  if (status != 0 && soil::world().size > 1) MPI_Abort(MPI_COMM_WORLD, status);
+  MPI_Finalize();
+  return status;
+}
+
+namespace {
+
+int run(int argc, char** argv) {
   std::string run_file, out_dir;
   bool check = false, quiet = false;
   CLI::App app{"soilfe: time-domain finite element model of the ground under moving tyre loads"};
@@ -20,9 +53,10 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   try {
     if (!check && out_dir.empty()) throw std::invalid_argument("--out DIR is required for a run");
+    const bool root = soil::world().root();
     const soil::PreparedRun prepared = soil::prepare(soil::read_run_description(run_file));
-    soil::print_report(prepared);
-    if (prepared.resolution.under_resolved)
+    if (root) soil::print_report(prepared);
+    if (root && prepared.resolution.under_resolved)
       std::cerr << "soilfe: warning: the element size resolves the shortest wavelength with fewer "
                    "than "
                 << prepared.run.elements_per_wavelength << " elements\n";
@@ -30,6 +64,7 @@ int main(int argc, char** argv) {
     soil::SimulationSummary summary;
     const auto receivers =
         soil::simulate(prepared, {.progress = !quiet, .output_directory = out_dir}, &summary);
+    if (!root) return 0;
     std::string written;
     for (std::size_t i = 0; i < receivers.size(); ++i) {
       const std::string dir = soil::case_directory(prepared.run, out_dir, i);
@@ -47,3 +82,5 @@ int main(int argc, char** argv) {
     return 1;
   }
 }
+
+}  // namespace

@@ -40,6 +40,17 @@ void Receivers::record(double t, const CaseMatrix& u, const CaseMatrix& v, Eigen
   }
 }
 
+std::vector<double> Receivers::history(std::size_t r) const {
+  std::vector<double> values;
+  for (const auto& m : motion_[r]) values.insert(values.end(), m.data(), m.data() + 6);
+  return values;
+}
+
+void Receivers::set_history(std::size_t r, const std::vector<double>& values) {
+  for (std::size_t i = 0; i < motion_[r].size(); ++i)
+    motion_[r][i] = Eigen::Map<const Eigen::Matrix<double, 6, 1>>(&values[6 * i]);
+}
+
 void Receivers::limit_band(double max_frequency) {
   if (times_.size() < 2) return;
   const double dt = times_[1] - times_[0];

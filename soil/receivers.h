@@ -27,6 +27,12 @@ class Receivers {
   Eigen::Vector4d ppv(std::size_t receiver) const;  // x, y, z, vector
   std::size_t size() const { return points_.size(); }
   const std::vector<double>& times() const { return times_; }
+  // The nodes receiver r reads (of the face under it).
+  const std::vector<int>& nodes(std::size_t receiver) const { return points_[receiver].nodes; }
+  // Its history as one array (6 values per recorded time), and back: for gathering the
+  // receivers of several processes on one.
+  std::vector<double> history(std::size_t receiver) const;
+  void set_history(std::size_t receiver, const std::vector<double>& values);
   // The receiver's displacement (head) and velocity (tail) at each recorded time.
   const std::vector<Eigen::Matrix<double, 6, 1>>& motion(std::size_t receiver) const {
     return motion_[receiver];

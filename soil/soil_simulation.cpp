@@ -7,11 +7,14 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 
+#include "element_partition.h"
 #include "explicit_stepper.h"
 #include "finite_element_model.h"
 #include "moving_loads.h"
 #include "newmark_stepper.h"
+#include "parallel.h"
 #include "rayleigh_damping.h"
 #include "spectral_model.h"
 #include "surface_snapshots.h"
@@ -139,7 +142,7 @@ class CaseOutputs {
       next_output_ += interval_;
     }
     const double wall = seconds_since(stepping_);
-    if (options_.progress && wall > last_progress_ + 1.0) {
+    if (options_.progress && world().root() && wall > last_progress_ + 1.0) {
       last_progress_ = wall;
       const double done = s.t / run_.duration;
       std::fprintf(stderr, "\r  stepping: t = %.3f s of %.3f s (%3.0f%%), %.0f s left   ", s.t,
@@ -149,8 +152,6 @@ class CaseOutputs {
   std::vector<Receivers> finish() {
     if (last_progress_ > 0) std::fprintf(stderr, "\n");
     for (const SurfaceSnapshots& s : snapshots_) s.finish();
-    if (options_.limit_band)
-      for (Receivers& r : receivers_) r.limit_band(run_.max_frequency);
     return std::move(receivers_);
   }
   double seconds_stepping() const { return seconds_since(stepping_); }
@@ -212,7 +213,10 @@ std::vector<Receivers> simulate_trilinear(const PreparedRun& p, const Simulation
     summary->stiffness_nonzeros = model.stiffness.nonZeros();
     summary->seconds_setup = setup, summary->seconds_stepping = outputs.seconds_stepping();
   }
-  return outputs.finish();
+  std::vector<Receivers> receivers = outputs.finish();
+  if (options.limit_band)
+    for (Receivers& r : receivers) r.limit_band(run.max_frequency);
+  return receivers;
 }
 
 // The initial loads' static state, when they are large enough to matter: a load of less than
@@ -227,7 +231,8 @@ CaseMatrix initial_state(const SpectralModel& model, const CaseMatrix& f0,
   if (loaded.empty()) return u0;
   CaseMatrix f(f0.rows(), static_cast<Eigen::Index>(loaded.size()));
   for (std::size_t i = 0; i < loaded.size(); ++i) f.col(i) = f0.col(loaded[i]);
-  const CaseMatrix u = solve_static(model, f, 1e-8, iterations);
+  // To 1e-6 of the load: the start then shakes with a millionth of the static response.
+  const CaseMatrix u = solve_static(model, f, 1e-6, iterations);
   for (std::size_t i = 0; i < loaded.size(); ++i) u0.col(loaded[i]) = u.col(i);
   return u0;
 }
@@ -248,46 +253,83 @@ std::vector<double> peak_loads(const PreparedRun& p) {
   return peaks;
 }
 
+// Each receiver's history from the lowest process that holds every node it reads, on the
+// root (the others' records of it are of nodes they do not step).
+void gather_receivers(std::vector<Receivers>& receivers, const std::vector<int>& local_nodes,
+                      std::size_t node_count) {
+  if (world().size == 1) return;
+  std::vector<char> local(node_count, 0);
+  for (int node : local_nodes) local[node] = 1;
+  for (Receivers& set : receivers)
+    for (std::size_t r = 0; r < set.size(); ++r) {
+      bool mine = true;
+      for (int node : set.nodes(r)) mine = mine && local[node];
+      const int owner = lowest_rank_where(mine);
+      std::vector<double> values = set.history(r);
+      send_to_root(values, owner);
+      if (world().root()) set.set_history(r, values);
+    }
+}
+
 std::vector<Receivers> simulate_spectral(const PreparedRun& p, const SimulationOptions& options,
                                          SimulationSummary* summary) {
   const auto start = std::chrono::steady_clock::now();
   const RunDescription& run = p.run;
-  const SpectralModel model(make_spectral_mesh(p.mesh, run.order), run.site, run.max_frequency);
+  const Processes processes = world();
+  if (processes.size > 1 && run.snapshot_interval)
+    throw std::invalid_argument(run.file +
+                                ": outputs.snapshots: not yet written by more than one process");
+  // The whole model on every process for the static state and the step (the same on all, so
+  // they agree bit for bit); with several processes, each then steps its own part.
+  auto whole = std::make_unique<SpectralModel>(make_spectral_mesh(p.mesh, run.order), run.site,
+                                               run.max_frequency);
   SurfaceLoadIntegrator surface(p.mesh.surface, 8, symmetry_plane(p));
-  surface.use_spectral_faces(model.mesh().surface_nodes, model.mesh().basis);
+  surface.use_spectral_faces(whole->mesh().surface_nodes, whole->mesh().basis);
   CaseOutputs outputs(p, surface, p.mesh, options);
-  const double limit = stable_time_step(model);
+  const double limit = stable_time_step(*whole);
   const double dt = std::min(run.time_step.value_or(limit), limit);
   const long steps = std::lround(std::ceil(run.duration / dt));
-  fmt::print(
-      "spectral elements of order {}: {} DOFs ({:.1f} s); time step {:.3g} s (stable limit "
-      "{:.3g} s), {} steps\n",
-      run.order, model.dofs(), seconds_since(start), dt, limit, steps);
-  if (model.damping().active()) {
-    std::string ratios;
-    for (double f : {1.0, 2.0, 5.0, 10.0, 20.0, 50.0, 100.0})
-      if (f <= run.max_frequency + 1e-9)
-        ratios += fmt::format(" {:.3g}% at {:g} Hz,", 100 * model.damping().ratio_at(f), f);
-    fmt::print("viscoelastic damping ({} mechanisms, speeds as given at {:.3g} Hz):{}\n",
-               model.damping().weights.size(), model.damping().reference_frequency,
-               ratios.substr(0, ratios.size() - 1));
+  if (processes.root()) {
+    fmt::print(
+        "spectral elements of order {}: {} DOFs ({:.1f} s); time step {:.3g} s (stable limit "
+        "{:.3g} s), {} steps{}\n",
+        run.order, whole->dofs(), seconds_since(start), dt, limit, steps,
+        processes.size > 1 ? fmt::format(", on {} processes", processes.size) : "");
+    if (whole->damping().active()) {
+      std::string ratios;
+      for (double f : {1.0, 2.0, 5.0, 10.0, 20.0, 50.0, 100.0})
+        if (f <= run.max_frequency + 1e-9)
+          ratios += fmt::format(" {:.3g}% at {:g} Hz,", 100 * whole->damping().ratio_at(f), f);
+      fmt::print("viscoelastic damping ({} mechanisms, speeds as given at {:.3g} Hz):{}\n",
+                 whole->damping().weights.size(), whole->damping().reference_frequency,
+                 ratios.substr(0, ratios.size() - 1));
+    }
+    std::fflush(stdout);
   }
-  std::fflush(stdout);
-  CaseMatrix f0 = CaseMatrix::Zero(model.dofs(), outputs.cases());
+  CaseMatrix f0 = CaseMatrix::Zero(whole->dofs(), outputs.cases());
   outputs.add_forces(0.0, f0);
   int iterations = 0;
-  const CaseMatrix u0 = initial_state(model, f0, peak_loads(p), &iterations);
-  const double setup = seconds_since(start);
-  fmt::print("static equilibrium under the initial loads: {} ({:.1f} s set-up)\n",
-             iterations ? fmt::format("{} CG iterations", iterations)
-                        : std::string("not needed (at rest)"),
-             setup);
-  std::fflush(stdout);
+  const CaseMatrix u0 = initial_state(*whole, f0, peak_loads(p), &iterations);
   // The border's held reaction, on the border's DOFs only (no pass over the others).
-  const CaseMatrix held = held_border_forces(model, u0);
+  const CaseMatrix held = held_border_forces(*whole, u0);
+  std::unique_ptr<SpectralModel> part;
+  if (processes.size > 1)
+    part = std::make_unique<SpectralModel>(
+        make_spectral_mesh(p.mesh, run.order), run.site, run.max_frequency,
+        partition_elements(p.mesh, processes.size), processes.rank);
+  const SpectralModel& model = part ? *part : *whole;
+  if (part) whole.reset();
   std::vector<long> border_dofs;
   for (const BorderNode& b : model.border())
     for (int c = 0; c < 3; ++c) border_dofs.push_back(3L * b.node + c);
+  const double setup = seconds_since(start);
+  if (processes.root()) {
+    fmt::print("static equilibrium under the initial loads: {} ({:.1f} s set-up)\n",
+               iterations ? fmt::format("{} CG iterations", iterations)
+                          : std::string("not needed (at rest)"),
+               setup);
+    std::fflush(stdout);
+  }
   outputs.start_stepping(dt);
   run_spectral_explicit(
       model, dt, run.duration,
@@ -300,7 +342,11 @@ std::vector<Receivers> simulate_spectral(const PreparedRun& p, const SimulationO
     summary->steps = steps, summary->time_step = dt, summary->dofs = model.dofs();
     summary->seconds_setup = setup, summary->seconds_stepping = outputs.seconds_stepping();
   }
-  return outputs.finish();
+  std::vector<Receivers> receivers = outputs.finish();
+  gather_receivers(receivers, model.stiffness().nodes(), model.mesh().nodes.size());
+  if (options.limit_band)
+    for (Receivers& r : receivers) r.limit_band(run.max_frequency);
+  return receivers;
 }
 
 }  // namespace

@@ -97,7 +97,7 @@ void batch_forces(const KernelBatch& b) {
   for (int c = 0; c < 3; ++c) {
     reference_divergence<n>(D, g[c][0], g[c][1], g[c][2], u[c]);
     for (int l = 0; l < b.count; ++l)
-      for (int p = 0; p < q; ++p) b.out[(l * 3 + c) * q + p] = u[c][p * W + l];
+      for (int p = 0; p < q; ++p) b.out[(l * q + p) * 3 + c] = u[c][p * W + l];
   }
 }
 

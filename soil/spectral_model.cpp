@@ -58,12 +58,18 @@ MaterialAt unrelaxed(const SoilProfile& site, const ViscoelasticDamping& damping
 
 }  // namespace
 
-SpectralModel::SpectralModel(SpectralMesh mesh, const SoilProfile& site, double max_frequency)
+SpectralModel::SpectralModel(SpectralMesh mesh, const SoilProfile& site, double max_frequency,
+                             const std::vector<int>& owner, int rank)
     : mesh_(std::move(mesh)),
       damping_(damping_for(site, max_frequency)),
-      stiffness_(mesh_, unrelaxed(site, damping_)),
+      stiffness_(mesh_, unrelaxed(site, damping_), owner, rank),
       border_(spectral_border(mesh_, site)) {
   for (int node : mesh_.symmetry_nodes) constrained_dofs_.push_back(3 * node + 1);
+  if (!owner.empty()) {  // this process's border nodes only
+    std::vector<char> local(mesh_.nodes.size(), 0);
+    for (int node : stiffness_.nodes()) local[node] = 1;
+    std::erase_if(border_, [&](const BorderNode& b) { return !local[b.node]; });
+  }
   std::vector<Eigen::Triplet<double>> springs;
   for (const BorderNode& b : border_) {
     const Eigen::Matrix3d k = b.stiffness();
@@ -73,6 +79,26 @@ SpectralModel::SpectralModel(SpectralMesh mesh, const SoilProfile& site, double 
   Eigen::SparseMatrix<double> spring_matrix(dofs(), dofs());
   spring_matrix.setFromTriplets(springs.begin(), springs.end());
   far_field_static_ = infinite_elements(mesh_, site) - spring_matrix;
+  far_field_static_.makeCompressed();
+  for (const BorderNode& b : border_)
+    for (int c = 0; c < 3; ++c) border_dofs_.push_back(3L * b.node + c);
+}
+
+void SpectralModel::add_far_field(const CaseMatrix& x, CaseMatrix& y) const {
+  const long rows = static_cast<long>(border_dofs_.size()), k = x.cols();
+  const int* start = far_field_static_.outerIndexPtr();
+  const int* column = far_field_static_.innerIndexPtr();
+  const double* value = far_field_static_.valuePtr();
+#pragma omp parallel for schedule(static)
+  for (long i = 0; i < rows; ++i) {
+    const long row = border_dofs_[i];
+    for (long j = 0; j < k; ++j) {
+      double sum = 0;
+      for (int s = start[row]; s < start[row + 1]; ++s)
+        sum += value[s] * x.data()[column[s] * k + j];
+      y.data()[row * k + j] += sum;
+    }
+  }
 }
 
 void SpectralModel::internal_forces(const CaseMatrix& x, const CaseMatrix* z, CaseMatrix& y) const {
@@ -96,13 +122,15 @@ CaseMatrix solve_static(const SpectralModel& model, const CaseMatrix& f, double 
     } else {
       model.internal_forces(x, nullptr, y);
     }
-    y += model.far_field_static() * x;
+    model.add_far_field(x, y);
     model.constrain(y);
   };
   Eigen::VectorXd diagonal = model.stiffness().diagonal() * (1 - relaxed);
   for (const BorderNode& b : model.border())
     diagonal.segment<3>(3 * b.node) += b.stiffness().diagonal();
-  diagonal += model.far_field_static().diagonal();
+  for (const BorderNode& b : model.border())
+    for (int c = 0; c < 3; ++c)
+      diagonal[3 * b.node + c] += model.far_field_diagonal(3L * b.node + c);
   const Eigen::VectorXd inverse = diagonal.cwiseInverse();
   CaseMatrix b = f;
   model.constrain(b);
@@ -134,7 +162,8 @@ CaseMatrix solve_static(const SpectralModel& model, const CaseMatrix& f, double 
 }
 
 CaseMatrix held_border_forces(const SpectralModel& model, const CaseMatrix& u0) {
-  CaseMatrix held = -(model.far_field_static() * u0);
+  CaseMatrix held = CaseMatrix::Zero(u0.rows(), u0.cols());
+  model.add_far_field(-u0, held);
   model.constrain(held);
   return held;
 }
@@ -172,7 +201,8 @@ void run_spectral_explicit(const SpectralModel& model, double dt, double duratio
   if (initial.rows() != n || k < 1)
     throw std::invalid_argument("explicit scheme: initial state must be DOFs x cases");
   const Eigen::VectorXd& mass = model.stiffness().lumped_mass();
-  // A constrained DOF (u_y on the symmetry plane) has no inverse mass: it never moves.
+  // A constrained DOF (u_y on the symmetry plane) has no inverse mass: it never moves. (Nodes
+  // of other processes have no mass here, and are never stepped.)
   Eigen::VectorXd inverse_mass = mass.cwiseInverse();
   CaseMatrix fixed = CaseMatrix::Ones(n, 1);
   model.constrain(fixed);
@@ -214,7 +244,9 @@ void run_spectral_explicit(const SpectralModel& model, double dt, double duratio
   CaseMatrix z = damping.weight_sum() * initial;
   SteppingState s{0, initial, CaseMatrix::Zero(n, k)};
   CaseMatrix half_velocity = CaseMatrix::Zero(n, k), f = CaseMatrix::Zero(n, k), r(n, k),
-             next(n, k);
+             next = initial;
+  const std::vector<int>& nodes = model.stiffness().nodes();
+  const long node_count = static_cast<long>(nodes.size());
   if (mechanisms == 0) z.resize(0, 0);
   std::vector<double*> M;
   for (CaseMatrix& m : memory) M.push_back(m.data());
@@ -245,7 +277,8 @@ void run_spectral_explicit(const SpectralModel& model, double dt, double duratio
       Z[e] = zeta;
     };
 #pragma omp parallel for schedule(static)
-    for (long node = 0; node < n / 3; ++node) {
+    for (long i = 0; i < node_count; ++i) {
+      const long node = nodes[i];
       if (on_border[node]) continue;
       for (long c = 0; c < 3; ++c) {
         const double im = inverse_mass[3 * node + c];

@@ -21,14 +21,20 @@ namespace soil {
 class SpectralModel {
  public:
   // Damping fitted over [1 Hz, max_frequency] to the ground's largest xi, scaled per layer.
-  SpectralModel(SpectralMesh mesh, const SoilProfile& site, double max_frequency);
+  // With `owner` (element -> process), this process's part only (its elements, the nodes they
+  // touch, its border nodes): for stepping; the static state and the step come from a whole
+  // model.
+  SpectralModel(SpectralMesh mesh, const SoilProfile& site, double max_frequency,
+                const std::vector<int>& owner = {}, int rank = 0);
 
   const SpectralMesh& mesh() const { return mesh_; }
   const ElasticOperator& stiffness() const { return stiffness_; }
   const ViscoelasticDamping& damping() const { return damping_; }
-  const std::vector<BorderNode>& border() const { return border_; }
-  // The infinite elements' stiffness less the springs': the static border's part.
-  const Eigen::SparseMatrix<double>& far_field_static() const { return far_field_static_; }
+  const std::vector<BorderNode>& border() const { return border_; }  // this process's
+  // y += (the infinite elements' stiffness less the springs') x: the static border's part,
+  // row by row over the border's DOFs only.
+  void add_far_field(const CaseMatrix& x, CaseMatrix& y) const;
+  double far_field_diagonal(long dof) const { return far_field_static_.coeff(dof, dof); }
   int dofs() const { return stiffness_.dofs(); }
 
   // y = K_U (x - s z) + springs x, one load case per column.
@@ -42,7 +48,8 @@ class SpectralModel {
   ViscoelasticDamping damping_;
   ElasticOperator stiffness_;
   std::vector<BorderNode> border_;
-  Eigen::SparseMatrix<double> far_field_static_;
+  Eigen::SparseMatrix<double, Eigen::RowMajor> far_field_static_;
+  std::vector<long> border_dofs_;
   std::vector<int> constrained_dofs_;
 };
 

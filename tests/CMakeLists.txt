@@ -99,3 +99,7 @@ catch_discover_tests(report_tests TEST_PREFIX "report: ")
 # pipeline: tools/predict from the vehicle to the report, on a tiny configuration.
 add_test(NAME "pipeline: a tiny prediction writes every output; PPV falls with distance, grows with bump height"
   COMMAND ${PROJECT_SOURCE_DIR}/tests/pipeline/prediction_pipeline_test.sh ${CMAKE_BINARY_DIR})
+
+# soil on two MPI processes: the same receivers as on one.
+add_test(NAME "soil: two MPI processes give the receivers of one, bit for bit"
+  COMMAND ${PROJECT_SOURCE_DIR}/tests/soil/processes_test.sh ${CMAKE_BINARY_DIR})

@@ -1,0 +1,15 @@
+#pragma once
+// Which process steps which element: METIS's partition of the elements' dual graph (elements
+// sharing a face), so that each process holds a compact part and exchanges little. Every
+// process computes the same partition from the same mesh (METIS is deterministic for a given
+// seed), so none needs to be told the others' parts.
+#include <vector>
+
+#include "hemisphere_mesh.h"
+
+namespace soil {
+
+// The owner of each element among `parts` processes (all 0 for one).
+std::vector<int> partition_elements(const HemisphereMesh& mesh, int parts);
+
+}  // namespace soil

@@ -1,0 +1,56 @@
+#include "parallel.h"
+
+#include <mpi.h>
+
+namespace soil {
+
+Processes world() {
+  int initialised = 0, finalised = 0;
+  MPI_Initialized(&initialised);
+  MPI_Finalized(&finalised);
+  if (!initialised || finalised) return {};
+  Processes p;
+  MPI_Comm_rank(MPI_COMM_WORLD, &p.rank);
+  MPI_Comm_size(MPI_COMM_WORLD, &p.size);
+  return p;
+}
+
+void exchange(std::vector<Exchange>& with) {
+  if (with.empty()) return;
+  std::vector<MPI_Request> requests(2 * with.size());
+  for (std::size_t i = 0; i < with.size(); ++i) {
+    MPI_Irecv(with[i].receive.data(), static_cast<int>(with[i].receive.size()), MPI_DOUBLE,
+              with[i].neighbour, 0, MPI_COMM_WORLD, &requests[2 * i]);
+    MPI_Isend(with[i].send.data(), static_cast<int>(with[i].send.size()), MPI_DOUBLE,
+              with[i].neighbour, 0, MPI_COMM_WORLD, &requests[2 * i + 1]);
+  }
+  MPI_Waitall(static_cast<int>(requests.size()), requests.data(), MPI_STATUSES_IGNORE);
+}
+
+double sum_over_processes(double value) {
+  if (world().size == 1) return value;
+  double sum = 0;
+  MPI_Allreduce(&value, &sum, 1, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+  return sum;
+}
+
+int lowest_rank_where(bool mine) {
+  const Processes p = world();
+  int rank = mine ? p.rank : p.size;
+  if (p.size == 1) return rank;
+  int lowest = p.size;
+  MPI_Allreduce(&rank, &lowest, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
+  return lowest;
+}
+
+void send_to_root(std::vector<double>& values, int from) {
+  const Processes p = world();
+  if (p.size == 1 || from == 0) return;
+  if (p.rank == from)
+    MPI_Send(values.data(), static_cast<int>(values.size()), MPI_DOUBLE, 0, 1, MPI_COMM_WORLD);
+  else if (p.root())
+    MPI_Recv(values.data(), static_cast<int>(values.size()), MPI_DOUBLE, from, 1, MPI_COMM_WORLD,
+             MPI_STATUS_IGNORE);
+}
+
+}  // namespace soil

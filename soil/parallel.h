@@ -1,0 +1,31 @@
+#pragma once
+// The processes a soilfe run is shared among (MPI), and the one exchange the stepping needs:
+// each process sends its elements' shares of the forces on nodes that other processes also
+// touch. Without MPI_Init (the tests, a plain `soilfe`), one process, and nothing is sent.
+#include <vector>
+
+namespace soil {
+
+struct Processes {
+  int rank = 0, size = 1;
+  bool root() const { return rank == 0; }
+};
+
+Processes world();
+
+// One buffer to and one from each neighbour, sizes known to both sides in advance.
+struct Exchange {
+  int neighbour;
+  std::vector<double> send, receive;
+};
+void exchange(std::vector<Exchange>& with);
+
+double sum_over_processes(double value);
+
+// The lowest rank for which `mine` holds (size when none does).
+int lowest_rank_where(bool mine);
+
+// Sends `values` from process `from` to the root (in place there); a no-op on one process.
+void send_to_root(std::vector<double>& values, int from);
+
+}  // namespace soil

@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# soilfe on two MPI processes against one: the FL6's tyre loads (with the static state under
+# the initial loads, the damped ground's memory variables and the border's held reaction), and
+# a test pulse on the whole hemisphere (receivers on both sides of the road). Every receiver's
+# history must be the same to the last digit written (the bar is 1e-10 relative; the sums run
+# in the same order on any number of processes, so they are bit for bit equal).
+# Usage: processes_test.sh BUILD_DIR
+set -euo pipefail
+build=${1:?usage: processes_test.sh BUILD_DIR}
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+fail() { echo "FAIL: $*" >&2; exit 1; }
+mpi=(mpirun --allow-run-as-root --oversubscribe -np 2)
+
+"$build/models/fl6-sim" --speed-kmh 30 --bump trapezoid:height=0.054,length=1.7,ramp=0.4,at=3 \
+  --duration 1.0 --loads "$work/loads.csv" --quiet
+cat >"$work/truck.json" <<'JSON'
+{"site": {"halfspace": {"cs": 200, "nu": 0.3333333333333333, "rho": 1800, "damping": 0.02}},
+ "domain": {"radius": 16, "centre": [3, 0]}, "resolution": {"fmax": 25},
+ "time": {"duration": 0.3}, "load": {"file": "loads.csv"},
+ "receivers": {"line": {"x": 3, "distances": [2, 4, 8]}}}
+JSON
+cat >"$work/pulse.json" <<'JSON'
+{"site": {"layers": [{"thickness": 2, "cs": 100, "nu": 0.3333333333333333, "rho": 1800, "damping": 0.04}],
+          "halfspace": {"cs": 150, "nu": 0.3333333333333333, "rho": 1900, "damping": 0.02}},
+ "domain": {"radius": 12}, "resolution": {"fmax": 15},
+ "time": {"duration": 0.2},
+ "load": {"pulse": {"kind": "ricker", "amplitude": 1000, "frequency": 10, "x": 0.5, "y": 0.3}},
+ "receivers": {"points": [[2, 0], [3, 4], [-5, -1], [0, -6]]}}
+JSON
+for run in truck pulse; do
+  "$build/soil/soilfe" "$work/$run.json" --out "$work/$run-1" --quiet >"$work/$run-1.log"
+  "${mpi[@]}" "$build/soil/soilfe" "$work/$run.json" --out "$work/$run-2" --quiet >"$work/$run-2.log"
+  grep -q "on 2 processes" "$work/$run-2.log" || fail "$run: soilfe did not run on 2 processes"
+  for f in receivers.csv ppv.csv spectra.csv; do
+    cmp -s "$work/$run-1/$f" "$work/$run-2/$f" || fail "$run: $f differs between 1 and 2 processes"
+  done
+  echo "$run: 1 and 2 processes agree ($(wc -l <"$work/$run-1/receivers.csv") rows)"
+done
