@@ -38,6 +38,7 @@ add_library(soil_core STATIC
   spectral_kernel.cpp
   spectral_mesh.cpp
   spectral_model.cpp
+  static_preconditioner.cpp
   spectra.cpp
   surface_load.cpp
   surface_snapshots.cpp

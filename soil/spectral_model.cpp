@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "infinite_element.h"
+#include "static_preconditioner.h"
 
 namespace soil {
 
@@ -61,6 +62,7 @@ MaterialAt unrelaxed(const SoilProfile& site, const ViscoelasticDamping& damping
 SpectralModel::SpectralModel(SpectralMesh mesh, const SoilProfile& site, double max_frequency,
                              const std::vector<int>& owner, int rank)
     : mesh_(std::move(mesh)),
+      site_(site),
       damping_(damping_for(site, max_frequency)),
       stiffness_(mesh_, unrelaxed(site, damping_), owner, rank),
       border_(spectral_border(mesh_, site)) {
@@ -131,11 +133,14 @@ CaseMatrix solve_static(const SpectralModel& model, const CaseMatrix& f, double 
   for (const BorderNode& b : model.border())
     for (int c = 0; c < 3; ++c)
       diagonal[3 * b.node + c] += model.far_field_diagonal(3L * b.node + c);
-  const Eigen::VectorXd inverse = diagonal.cwiseInverse();
+  const StaticPreconditioner preconditioner(model.mesh(), model.site(), diagonal,
+                                            model.constrained_dofs());
   CaseMatrix b = f;
   model.constrain(b);
   const long k = b.cols();
-  CaseMatrix u = CaseMatrix::Zero(b.rows(), k), r = b, z = inverse.asDiagonal() * r, p = z, q;
+  CaseMatrix u = CaseMatrix::Zero(b.rows(), k), r = b, z, p, q;
+  preconditioner.apply(r, z);
+  p = z;
   // Each case its own step lengths (cases stepped together share the products only).
   Eigen::ArrayXd rz = (r.cwiseProduct(z)).colwise().sum().transpose();
   const Eigen::ArrayXd target = tolerance * b.colwise().norm().transpose().array();
@@ -148,7 +153,7 @@ CaseMatrix solve_static(const SpectralModel& model, const CaseMatrix& f, double 
       const double step = pq[j] > 0 ? rz[j] / pq[j] : 0.0;
       u.col(j) += step * p.col(j), r.col(j) -= step * q.col(j);
     }
-    z = inverse.asDiagonal() * r;
+    preconditioner.apply(r, z);
     const Eigen::ArrayXd next = r.cwiseProduct(z).colwise().sum().transpose();
     for (long j = 0; j < k; ++j)
       p.col(j) = z.col(j) + (rz[j] > 0 ? next[j] / rz[j] : 0.0) * p.col(j);

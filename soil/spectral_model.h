@@ -36,6 +36,8 @@ class SpectralModel {
   void add_far_field(const CaseMatrix& x, CaseMatrix& y) const;
   double far_field_diagonal(long dof) const { return far_field_static_.coeff(dof, dof); }
   int dofs() const { return stiffness_.dofs(); }
+  const SoilProfile& site() const { return site_; }
+  const std::vector<int>& constrained_dofs() const { return constrained_dofs_; }
 
   // y = K_U (x - s z) + springs x, one load case per column.
   void internal_forces(const CaseMatrix& x, const CaseMatrix* z, CaseMatrix& y) const;
@@ -45,6 +47,7 @@ class SpectralModel {
 
  private:
   SpectralMesh mesh_;
+  SoilProfile site_;
   ViscoelasticDamping damping_;
   ElasticOperator stiffness_;
   std::vector<BorderNode> border_;
@@ -57,8 +60,8 @@ class SpectralModel {
 std::vector<BorderNode> spectral_border(const SpectralMesh& mesh, const SoilProfile& site);
 
 // The relaxed ground's static displacement under f (one case per column), infinite elements on
-// the border, by Jacobi-preconditioned conjugate gradients to a residual of `tolerance` times
-// |f|. Throws std::runtime_error when it does not converge.
+// the border, by conjugate gradients (static_preconditioner.h) to a residual of `tolerance`
+// times |f|. Throws std::runtime_error when it does not converge.
 CaseMatrix solve_static(const SpectralModel& model, const CaseMatrix& f, double tolerance = 1e-8,
                         int* iterations = nullptr);
 

@@ -1,0 +1,71 @@
+#include "static_preconditioner.h"
+
+#include <Eigen/CholmodSupport>
+#include <stdexcept>
+
+#include "finite_element_model.h"
+#include "infinite_element.h"
+
+namespace soil {
+
+struct StaticPreconditioner::Coarse {
+  Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>> factor;
+  std::vector<int> constrained;  // vertex DOFs
+};
+
+StaticPreconditioner::StaticPreconditioner(const SpectralMesh& m, const SoilProfile& site,
+                                           const Eigen::VectorXd& diagonal,
+                                           const std::vector<int>& constrained)
+    : inverse_diagonal_(diagonal.cwiseInverse()), coarse_(std::make_unique<Coarse>()) {
+  for (int d : constrained) inverse_diagonal_[d] = 0;
+  // P: each GLL node's trilinear weights on its first element's vertices.
+  static constexpr int sign[8][3] = {{-1, -1, -1}, {1, -1, -1}, {1, 1, -1}, {-1, 1, -1},
+                                     {-1, -1, 1},  {1, -1, 1},  {1, 1, 1},  {-1, 1, 1}};
+  const int n = m.order() + 1, q = m.nodes_per_element();
+  const int fine = 3 * static_cast<int>(m.nodes.size()),
+            vertices = 3 * static_cast<int>(m.hex.nodes.size());
+  std::vector<char> done(m.nodes.size(), 0);
+  std::vector<Eigen::Triplet<double>> p;
+  const auto& x = m.basis.points;
+  for (int e = 0; e < m.elements(); ++e)
+    for (int k = 0; k < n; ++k)
+      for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i) {
+          const int node = m.element_nodes[std::size_t(e) * q + i + n * (j + n * k)];
+          if (done[node]) continue;
+          done[node] = 1;
+          for (int a = 0; a < 8; ++a) {
+            const double w =
+                0.125 * (1 + sign[a][0] * x[i]) * (1 + sign[a][1] * x[j]) * (1 + sign[a][2] * x[k]);
+            if (w != 0)
+              for (int c = 0; c < 3; ++c)
+                p.emplace_back(3 * node + c, 3 * m.hex.elements[e][a] + c, w);
+          }
+        }
+  interpolation_.resize(fine, vertices);
+  interpolation_.setFromTriplets(p.begin(), p.end());
+  // A_c: the hexahedra's stiffness (its springs are the stepping's, not the static state's:
+  // taken out again) with the infinite elements; constrained DOFs decoupled.
+  const FiniteElementModel hex = assemble(m.hex, site);
+  Eigen::SparseMatrix<double> A = hex.stiffness + hex.far_field_static;
+  for (int d : constrained)
+    if (d / 3 < static_cast<int>(m.hex.nodes.size())) coarse_->constrained.push_back(d);
+  coarse_->factor.compute(A);
+  if (coarse_->factor.info() != Eigen::Success)
+    throw std::runtime_error("static preconditioner: the coarse factorisation failed");
+}
+
+StaticPreconditioner::~StaticPreconditioner() = default;
+
+void StaticPreconditioner::apply(const CaseMatrix& r, CaseMatrix& z) const {
+  z = inverse_diagonal_.asDiagonal() * r;
+  for (Eigen::Index j = 0; j < r.cols(); ++j) {
+    Eigen::VectorXd coarse = interpolation_.transpose() * r.col(j);
+    for (int d : coarse_->constrained) coarse[d] = 0;
+    Eigen::VectorXd correction = coarse_->factor.solve(coarse);
+    for (int d : coarse_->constrained) correction[d] = 0;
+    z.col(j) += interpolation_ * correction;
+  }
+}
+
+}  // namespace soil
