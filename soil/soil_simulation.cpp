@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <set>
 
 #include "element_partition.h"
 #include "explicit_stepper.h"
@@ -59,6 +60,50 @@ PreparedRun prepare(const RunDescription& run) {
   return p;
 }
 
+namespace {
+
+// The spectral mesh's size from the hexahedra alone (nothing built): one node per vertex,
+// p - 1 per edge, (p - 1)^2 per face, (p - 1)^3 per cell.
+long spectral_nodes(const HemisphereMesh& m, int p) {
+  std::set<std::array<int, 2>> edges;
+  std::set<std::array<int, 4>> faces;
+  static constexpr int edge[12][2] = {{0, 1}, {1, 2}, {2, 3}, {3, 0}, {4, 5}, {5, 6},
+                                      {6, 7}, {7, 4}, {0, 4}, {1, 5}, {2, 6}, {3, 7}};
+  static constexpr int face[6][4] = {{0, 1, 2, 3}, {4, 5, 6, 7}, {0, 1, 5, 4},
+                                     {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
+  for (const auto& e : m.elements) {
+    for (const auto& [a, b] : edge) edges.insert({std::min(e[a], e[b]), std::max(e[a], e[b])});
+    for (const auto& f : face) {
+      std::array<int, 4> key{e[f[0]], e[f[1]], e[f[2]], e[f[3]]};
+      std::sort(key.begin(), key.end());
+      faces.insert(key);
+    }
+  }
+  const long k = p - 1;
+  return static_cast<long>(m.nodes.size()) + static_cast<long>(edges.size()) * k +
+         static_cast<long>(faces.size()) * k * k + static_cast<long>(m.elements.size()) * k * k * k;
+}
+
+// Size, memory and time of a spectral run, estimated (measured on the reference case: the
+// O-grid's corner cells allow 0.35 of the cubes' step; about 15 ns per DOF and step on two
+// cores; per DOF and case about 12 vectors and 3 memory variables, per GLL point 11 numbers).
+void print_spectral_estimate(const PreparedRun& p) {
+  const RunDescription& run = p.run;
+  const long nodes = spectral_nodes(p.mesh, run.order);
+  const long points = static_cast<long>(p.mesh.elements.size()) * (run.order + 1) *
+                      (run.order + 1) * (run.order + 1);
+  const long cases = static_cast<long>(run.load_cases.size()) + (run.pulse ? 1 : 0);
+  const double dt = 0.35 * p.resolution.explicit_stable_step;
+  const double steps = std::ceil(run.duration / dt);
+  const double memory = (11.0 * points + 3 * points + 3.0 * nodes * 15 * cases) * 8 / 1e6;
+  fmt::print(
+      "  spectral elements of order {}: about {} GLL nodes, {} DOFs; estimated: step {:.3g} s "
+      "({:.0f} steps), memory {:.0f} MB, stepping {:.0f} s on two cores\n",
+      run.order, nodes, 3 * nodes, dt, steps, memory, steps * 3 * nodes * cases * 15e-9);
+}
+
+}  // namespace
+
 void print_report(const PreparedRun& p) {
   const RunDescription& run = p.run;
   const Resolution& r = p.resolution;
@@ -69,22 +114,27 @@ void print_report(const PreparedRun& p) {
                p.loads[i].times.back());
   print_site(run);
   const auto rayleigh = damping_of(run);
-  fmt::print("Rayleigh damping over 1-{:.0f} Hz: alpha = {:.4g} 1/s, beta = {:.4g} s{}\n",
-             run.max_frequency, rayleigh.alpha, rayleigh.beta,
-             run.site.layers().empty()
-                 ? ""
-                 : fmt::format(" for xi = {:.3g}, scaled in each layer by its xi over that",
-                               run.site.largest_damping_ratio()));
-  fmt::print("element size {:.3f} m ({:.1f} per shortest wavelength {:.2f} m){}\n", r.element_size,
-             r.shortest_wavelength / r.element_size, r.shortest_wavelength,
+  if (run.order == 1)
+    fmt::print("Rayleigh damping over 1-{:.0f} Hz: alpha = {:.4g} 1/s, beta = {:.4g} s{}\n",
+               run.max_frequency, rayleigh.alpha, rayleigh.beta,
+               run.site.layers().empty()
+                   ? ""
+                   : fmt::format(" for xi = {:.3g}, scaled in each layer by its xi over that",
+                                 run.site.largest_damping_ratio()));
+  else
+    fmt::print("damping: constant Q over 1-{:.0f} Hz (3 viscoelastic mechanisms){}\n",
+               run.max_frequency,
+               run.site.uniform_damping() ? "" : ", each layer's weights scaled by its xi");
+  fmt::print("element size {:.3f} m ({:.1f} {} per shortest wavelength {:.2f} m){}\n",
+             r.element_size, run.order * r.shortest_wavelength / r.element_size,
+             run.order == 1 ? "elements" : "GLL intervals", r.shortest_wavelength,
              r.under_resolved ? "  WARNING: under-resolved" : "");
   const HemisphereMesh& m = p.mesh;
   fmt::print(
-      "{} of radius {:.1f} m around ({:.2f}, {:.2f}), core half-width {:.2f} m: {} elements, "
-      "{} nodes, {} DOFs\n",
+      "{} of radius {:.1f} m around ({:.2f}, {:.2f}), core half-width {:.2f} m: {} hexahedra, "
+      "{} vertices\n",
       p.layout.mesh.half ? "half hemisphere (symmetry plane y = centre)" : "hemisphere", m.radius,
-      m.centre.x(), m.centre.y(), m.core_half_width, m.elements.size(), m.nodes.size(),
-      3 * m.nodes.size());
+      m.centre.x(), m.centre.y(), m.core_half_width, m.elements.size(), m.nodes.size());
   if (run.use_symmetry && !p.layout.mesh.half)
     fmt::print("  symmetry not used: {}\n", p.layout.symmetry_note);
   for (const std::string& w : p.layout.warnings) fmt::print("  WARNING: {}\n", w);
@@ -92,6 +142,10 @@ void print_report(const PreparedRun& p) {
       "  border: {} infinite elements (1/r decay) for the static state; while stepping, their "
       "reaction held, dashpots rho c_p, rho c_s and springs 4G/R, 3G/R\n",
       m.border.size());
+  if (run.order != 1) {
+    print_spectral_estimate(p);
+    return;
+  }
   // Each node couples with at most 27 (itself included): 81 nonzeros per DOF row, 12 bytes each.
   const bool layered_damping = !run.site.uniform_damping();
   fmt::print(
