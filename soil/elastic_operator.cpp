@@ -29,10 +29,26 @@ ElasticOperator::ElasticOperator(const SpectralMesh& m, const MaterialAt& materi
                                  const std::vector<int>& owner, int rank) {
   n_ = m.order() + 1, q_ = m.nodes_per_element();
   if (!batch_kernel(n_)) throw std::invalid_argument("spectral elements: the order must be 1 to 8");
-  const int all = m.elements(), node_count = static_cast<int>(m.nodes.size());
-  auto owner_of = [&](int e) { return owner.empty() ? 0 : owner[e]; };
-  for (int e = 0; e < all; ++e)
-    if (owner_of(e) == rank) elements_list_.push_back(e);
+  derivative_.resize(n_ * n_);
+  for (int i = 0; i < n_; ++i)
+    for (int j = 0; j < n_; ++j) derivative_[i * n_ + j] = m.basis.derivative(i, j);
+  take_elements(m, owner, rank);
+  const std::vector<double> point_mass = store_geometry(m, material);
+  plan_shares(m, owner, rank);
+  // The mass, summed like the forces.
+  for (int le = 0; le < elements_; ++le)
+    for (int p = 0; p < q_; ++p)
+      for (int c = 0; c < 3; ++c)
+        shares_[3 * (le * q_ + p) + c] = point_mass[std::size_t(le) * q_ + p];
+  exchange_shares();
+  mass_ = Eigen::VectorXd::Zero(3 * static_cast<Eigen::Index>(m.nodes.size()));
+  gather(mass_.data(), 1);
+}
+
+void ElasticOperator::take_elements(const SpectralMesh& m, const std::vector<int>& owner,
+                                    int rank) {
+  for (int e = 0; e < m.elements(); ++e)
+    if ((owner.empty() ? 0 : owner[e]) == rank) elements_list_.push_back(e);
   elements_ = static_cast<int>(elements_list_.size());
   if (elements_ == 0) throw std::invalid_argument("spectral elements: a process without elements");
   for (int e : elements_list_)
@@ -47,9 +63,10 @@ ElasticOperator::ElasticOperator(const SpectralMesh& m, const MaterialAt& materi
       std::copy_n(&element_nodes_[static_cast<std::size_t>(e) * q_], q_,
                   &batch_nodes_[(static_cast<std::size_t>(b) * kernel_lanes + l) * q_]);
     }
-  derivative_.resize(n_ * n_);
-  for (int i = 0; i < n_; ++i)
-    for (int j = 0; j < n_; ++j) derivative_[i * n_ + j] = m.basis.derivative(i, j);
+}
+
+std::vector<double> ElasticOperator::store_geometry(const SpectralMesh& m,
+                                                    const MaterialAt& material) {
   geometry_.assign(static_cast<std::size_t>(batches_) * kernel_lanes * geometry_arrays * q_, 0.0);
   std::vector<double> scale(static_cast<std::size_t>(batches_) * kernel_lanes * q_, 1.0);
   std::vector<double> point_mass(static_cast<std::size_t>(elements_) * q_);
@@ -80,64 +97,63 @@ ElasticOperator::ElasticOperator(const SpectralMesh& m, const MaterialAt& materi
         }
   }
   uniform_scale_ = scale.front();
-  for (double s : scale)
-    if (s != uniform_scale_) {
-      scale_ = std::move(scale);
-      break;
-    }
+  if (std::any_of(scale.begin(), scale.end(), [&](double s) { return s != uniform_scale_; }))
+    scale_ = std::move(scale);
+  return point_mass;
+}
+
+void ElasticOperator::plan_shares(const SpectralMesh& m, const std::vector<int>& owner, int rank) {
+  const int all = m.elements(), node_count = static_cast<int>(m.nodes.size());
+  auto owner_of = [&](int e) { return owner.empty() ? 0 : owner[e]; };
+  auto node_of = [&](int e, int p) { return m.element_nodes[std::size_t(e) * q_ + p]; };
   // Which processes touch each node; this one's nodes.
   std::vector<std::vector<int>> touching(node_count);
   for (int e = 0; e < all; ++e)
     for (int p = 0; p < q_; ++p) {
-      auto& t = touching[m.element_nodes[std::size_t(e) * q_ + p]];
+      auto& t = touching[node_of(e, p)];
       if (std::find(t.begin(), t.end(), owner_of(e)) == t.end()) t.push_back(owner_of(e));
     }
   std::vector<int> local(node_count, -1);
   for (int i = 0; i < node_count; ++i)
     if (std::find(touching[i].begin(), touching[i].end(), rank) != touching[i].end())
       local[i] = static_cast<int>(nodes_.size()), nodes_.push_back(i);
-  // Every share a node of this process gets, keyed by the element's global number: this
-  // process's own, and each neighbour's in the order both sides list them (its elements
-  // ascending, their points ascending).
-  std::vector<std::vector<std::pair<int, int>>> shares(nodes_.size());  // (element, offset)
+  // What goes out: this process's shares on nodes a neighbour touches, its elements ascending
+  // and their points ascending.
   std::map<int, Neighbour> neighbours;
-  // What goes out: this process's shares on nodes a neighbour touches, in the same order.
   for (int le = 0; le < elements_; ++le)
     for (int p = 0; p < q_; ++p)
       for (int other : touching[element_nodes_[std::size_t(le) * q_ + p]])
         if (other != rank)
           neighbours.emplace(other, Neighbour{other, {}, 0})
               .first->second.send.push_back(3 * (le * q_ + p));
-  // What comes in: each neighbour's shares on this process's nodes, a block per neighbour,
-  // its elements ascending and their points ascending (the order it sends them in).
+  // What comes in: a block per neighbour after this process's own shares, in the order it
+  // sends them.
   int received = 3 * elements_ * q_;
-  std::map<int, int> receive_count;
+  std::map<int, int> receive_count, cursor;
   for (int e = 0; e < all; ++e)
     if (owner_of(e) != rank)
       for (int p = 0; p < q_; ++p)
-        if (local[m.element_nodes[std::size_t(e) * q_ + p]] >= 0) ++receive_count[owner_of(e)];
-  std::map<int, int> receive_at, cursor;
-  for (auto& [r, count] : receive_count)
-    receive_at[r] = received, cursor[r] = received, received += 3 * count;
+        if (local[node_of(e, p)] >= 0) ++receive_count[owner_of(e)];
+  for (auto& [r, n] : neighbours) {
+    n.receive_at = cursor[r] = received;
+    received += 3 * receive_count[r];
+    neighbours_.push_back(n);
+    buffers_.push_back(
+        {r, std::vector<double>(3 * n.send.size()), std::vector<double>(3 * receive_count[r])});
+  }
+  // Every node's shares, (global element, offset), summed in the elements' order.
+  std::vector<std::vector<std::pair<int, int>>> shares(nodes_.size());
   for (int le = 0; le < elements_; ++le)
     for (int p = 0; p < q_; ++p)
       shares[local[element_nodes_[std::size_t(le) * q_ + p]]].push_back(
           {elements_list_[le], 3 * (le * q_ + p)});
   for (int e = 0; e < all; ++e)
     if (owner_of(e) != rank)
-      for (int p = 0; p < q_; ++p) {
-        const int node = m.element_nodes[std::size_t(e) * q_ + p];
-        if (local[node] >= 0) {
+      for (int p = 0; p < q_; ++p)
+        if (const int node = node_of(e, p); local[node] >= 0) {
           shares[local[node]].push_back({e, cursor[owner_of(e)]});
           cursor[owner_of(e)] += 3;
         }
-      }
-  for (auto& [r, n] : neighbours) {
-    n.receive_at = receive_at.count(r) ? receive_at[r] : received;
-    neighbours_.push_back(n);
-    buffers_.push_back(
-        {r, std::vector<double>(3 * n.send.size()), std::vector<double>(3 * receive_count[r])});
-  }
   gather_start_.assign(nodes_.size() + 1, 0);
   for (std::size_t i = 0; i < nodes_.size(); ++i) {
     std::sort(shares[i].begin(), shares[i].end());
@@ -145,14 +161,6 @@ ElasticOperator::ElasticOperator(const SpectralMesh& m, const MaterialAt& materi
     gather_start_[i + 1] = static_cast<int>(gather_points_.size());
   }
   shares_.assign(received, 0.0);
-  // The mass, summed like the forces.
-  for (int le = 0; le < elements_; ++le)
-    for (int p = 0; p < q_; ++p)
-      for (int c = 0; c < 3; ++c)
-        shares_[3 * (le * q_ + p) + c] = point_mass[std::size_t(le) * q_ + p];
-  exchange_shares();
-  mass_ = Eigen::VectorXd::Zero(3 * static_cast<Eigen::Index>(node_count));
-  gather(mass_.data(), 1);
 }
 
 void ElasticOperator::exchange_shares() const {

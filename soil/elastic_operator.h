@@ -54,6 +54,11 @@ class ElasticOperator {
   double operations_per_apply() const;
 
  private:
+  void take_elements(const SpectralMesh& mesh, const std::vector<int>& owner, int rank);
+  // The geometry and moduli per point; returns each point's mass.
+  std::vector<double> store_geometry(const SpectralMesh& mesh, const MaterialAt& material);
+  // This process's nodes, their shares' order, and what goes to and comes from neighbours.
+  void plan_shares(const SpectralMesh& mesh, const std::vector<int>& owner, int rank);
   // Sums every node's shares (3 values each at the offsets of gather_points_) into y.
   void gather(double* y, long stride) const;
   void exchange_shares() const;

@@ -73,4 +73,8 @@ int main() {
                model.mesh().elements(), model.dofs(), stable_time_step(model), 1e3 * one, 1e3 * all,
                2 * model.stiffness().operations_per_apply() / all / 1e9, all / model.dofs() * 1e9);
   }
+  fmt::print(
+      "\nThe trilinear engine's assembled product (CSR, symmetric kernel) on the same domain with "
+      "0.8 m cells, in the same run: {:.1f} ns per DOF ({} threads).\n",
+      csr_ns_per_dof(0.8), threads);
 }
