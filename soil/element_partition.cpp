@@ -2,31 +2,51 @@
 
 #include <metis.h>
 
+#include <algorithm>
+#include <map>
 #include <stdexcept>
+
+#include "spectral_kernel.h"
 
 namespace soil {
 
 std::vector<int> partition_elements(const HemisphereMesh& mesh, int parts) {
-  idx_t elements = static_cast<idx_t>(mesh.elements.size());
+  const int elements = static_cast<int>(mesh.elements.size());
   std::vector<int> owner(mesh.elements.size(), 0);
   if (parts <= 1) return owner;
-  if (parts > elements) throw std::invalid_argument("partition: more processes than elements");
-  std::vector<idx_t> start(elements + 1), nodes;
-  for (idx_t e = 0; e < elements; ++e) {
-    start[e] = static_cast<idx_t>(nodes.size());
-    for (int v : mesh.elements[e]) nodes.push_back(v);
+  // The unit is a batch of the kernel's lanes (consecutive elements, neighbours in the
+  // O-grid): every element then sits in the same lane of the same batch as on one process,
+  // so its arithmetic, contracted into fused multiply-adds lane by lane, is the same.
+  const int batches = (elements + kernel_lanes - 1) / kernel_lanes;
+  if (parts > batches) throw std::invalid_argument("partition: fewer than 8 elements per process");
+  // Batches are neighbours when their elements share vertices (weighted by how many).
+  std::vector<std::vector<int>> at_vertex(mesh.nodes.size());
+  for (int e = 0; e < elements; ++e)
+    for (int v : mesh.elements[e])
+      if (at_vertex[v].empty() || at_vertex[v].back() != e / kernel_lanes)
+        at_vertex[v].push_back(e / kernel_lanes);
+  std::vector<std::map<int, int>> shared(batches);
+  for (const auto& list : at_vertex)
+    for (int a : list)
+      for (int b : list)
+        if (a != b) ++shared[a][b];
+  std::vector<idx_t> start{0}, neighbours, weights, sizes;
+  for (int b = 0; b < batches; ++b) {
+    for (const auto& [other, count] : shared[b])
+      neighbours.push_back(other), weights.push_back(count);
+    start.push_back(static_cast<idx_t>(neighbours.size()));
+    sizes.push_back(std::min(kernel_lanes, elements - b * kernel_lanes));
   }
-  start[elements] = static_cast<idx_t>(nodes.size());
-  idx_t node_count = static_cast<idx_t>(mesh.nodes.size()), common = 4, n_parts = parts, cut = 0;
+  idx_t vertices = batches, constraints = 1, n_parts = parts, cut = 0;
   idx_t options[METIS_NOPTIONS];
   METIS_SetDefaultOptions(options);
   options[METIS_OPTION_SEED] = 1;
-  std::vector<idx_t> element_part(elements), node_part(node_count);
-  if (METIS_PartMeshDual(&elements, &node_count, start.data(), nodes.data(), nullptr, nullptr,
-                         &common, &n_parts, nullptr, options, &cut, element_part.data(),
-                         node_part.data()) != METIS_OK)
+  std::vector<idx_t> part(batches);
+  if (METIS_PartGraphKway(&vertices, &constraints, start.data(), neighbours.data(), sizes.data(),
+                          nullptr, weights.data(), &n_parts, nullptr, nullptr, options, &cut,
+                          part.data()) != METIS_OK)
     throw std::runtime_error("partition: METIS failed");
-  for (idx_t e = 0; e < elements; ++e) owner[e] = static_cast<int>(element_part[e]);
+  for (int e = 0; e < elements; ++e) owner[e] = static_cast<int>(part[e / kernel_lanes]);
   return owner;
 }
 

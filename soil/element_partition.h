@@ -1,6 +1,7 @@
 #pragma once
-// Which process steps which element: METIS's partition of the elements' dual graph (elements
-// sharing a face), so that each process holds a compact part and exchanges little. Every
+// Which process steps which element: METIS's partition of the graph of the kernel's batches
+// (8 consecutive elements, neighbours in the O-grid; batches adjacent when they share
+// vertices), so that each process holds a compact, equal part and exchanges little. Every
 // process computes the same partition from the same mesh (METIS is deterministic for a given
 // seed), so none needs to be told the others' parts.
 #include <vector>

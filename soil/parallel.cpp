@@ -43,6 +43,25 @@ int lowest_rank_where(bool mine) {
   return lowest;
 }
 
+std::vector<int> lowest_ranks_where(const std::vector<char>& mine) {
+  const Processes p = world();
+  std::vector<int> rank(mine.size()), lowest(mine.size());
+  for (std::size_t i = 0; i < mine.size(); ++i) rank[i] = mine[i] ? p.rank : p.size;
+  if (p.size == 1) return rank;
+  MPI_Allreduce(rank.data(), lowest.data(), static_cast<int>(rank.size()), MPI_INT, MPI_MIN,
+                MPI_COMM_WORLD);
+  return lowest;
+}
+
+void sum_to_root(std::vector<double>& values) {
+  const Processes p = world();
+  if (p.size == 1) return;
+  std::vector<double> sum(p.root() ? values.size() : 0);
+  MPI_Reduce(values.data(), sum.data(), static_cast<int>(values.size()), MPI_DOUBLE, MPI_SUM, 0,
+             MPI_COMM_WORLD);
+  if (p.root()) values = std::move(sum);
+}
+
 void send_to_root(std::vector<double>& values, int from) {
   const Processes p = world();
   if (p.size == 1 || from == 0) return;

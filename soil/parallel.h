@@ -25,6 +25,12 @@ double sum_over_processes(double value);
 // The lowest rank for which `mine` holds (size when none does).
 int lowest_rank_where(bool mine);
 
+// Each entry's lowest rank for which `mine` holds there (one collective for all).
+std::vector<int> lowest_ranks_where(const std::vector<char>& mine);
+
+// The sum over the processes of `values`, on the root (the others' left as they were).
+void sum_to_root(std::vector<double>& values);
+
 // Sends `values` from process `from` to the root (in place there); a no-op on one process.
 void send_to_root(std::vector<double>& values, int from);
 

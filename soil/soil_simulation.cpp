@@ -189,12 +189,23 @@ class CaseOutputs {
     stepping_ = std::chrono::steady_clock::now();
     interval_ = std::max(dt, options_.output_interval);
   }
+  // Several processes: each snapshot node's values from the lowest process that steps it.
+  void use_processes(const std::vector<int>& local_nodes, std::size_t node_count) {
+    if (snapshots_.empty() || world().size == 1) return;
+    std::vector<char> local(node_count, 0);
+    for (int node : local_nodes) local[node] = 1;
+    std::vector<char> mine;
+    for (int node : snapshots_.front().nodes()) mine.push_back(local[node]);
+    const std::vector<int> owner = lowest_ranks_where(mine);
+    owned_.clear();
+    for (int o : owner) owned_.push_back(o == world().rank);
+  }
   void sample(const SteppingState& s) {
     if (s.t + 1e-12 >= next_output_) {
       for (long j = 0; j < cases(); ++j) receivers_[j].record(s.t, s.u, s.v, j);
-      for (std::size_t j = 0; j < snapshots_.size(); ++j) snapshots_[j].record(s.t, s.u, s.v, j);
       next_output_ += interval_;
     }
+    for (std::size_t j = 0; j < snapshots_.size(); ++j) snapshot(j, s);
     const double wall = seconds_since(stepping_);
     if (options_.progress && world().root() && wall > last_progress_ + 1.0) {
       last_progress_ = wall;
@@ -205,12 +216,30 @@ class CaseOutputs {
   }
   std::vector<Receivers> finish() {
     if (last_progress_ > 0) std::fprintf(stderr, "\n");
-    for (const SurfaceSnapshots& s : snapshots_) s.finish();
+    if (world().root())
+      for (const SurfaceSnapshots& s : snapshots_) s.finish();
     return std::move(receivers_);
   }
   double seconds_stepping() const { return seconds_since(stepping_); }
 
  private:
+  void snapshot(std::size_t j, const SteppingState& s) {
+    SurfaceSnapshots& snap = snapshots_[j];
+    if (!snap.due(s.t)) return;
+    std::vector<double> values = snap.values(s.u, s.v, static_cast<Eigen::Index>(j));
+    if (!owned_.empty()) {  // zero where another process holds the node, then summed
+      const std::size_t count = snap.nodes().size();
+      for (std::size_t i = 0; i < count; ++i)
+        if (!owned_[i])
+          for (int c = 0; c < 3; ++c) values[3 * i + c] = values[3 * (count + i) + c] = 0;
+      sum_to_root(values);
+    }
+    if (world().root())
+      snap.write(s.t, values);
+    else
+      snap.skip();
+  }
+  std::vector<char> owned_;  // per snapshot node, whether this process sends it
   const RunDescription& run_;
   SimulationOptions options_;
   std::vector<MovingLoads> loads_;
@@ -330,9 +359,6 @@ std::vector<Receivers> simulate_spectral(const PreparedRun& p, const SimulationO
   const auto start = std::chrono::steady_clock::now();
   const RunDescription& run = p.run;
   const Processes processes = world();
-  if (processes.size > 1 && run.snapshot_interval)
-    throw std::invalid_argument(run.file +
-                                ": outputs.snapshots: not yet written by more than one process");
   // The whole model on every process for the static state and the step (the same on all, so
   // they agree bit for bit); with several processes, each then steps its own part.
   auto whole = std::make_unique<SpectralModel>(make_spectral_mesh(p.mesh, run.order), run.site,
@@ -373,6 +399,7 @@ std::vector<Receivers> simulate_spectral(const PreparedRun& p, const SimulationO
         partition_elements(p.mesh, processes.size), processes.rank);
   const SpectralModel& model = part ? *part : *whole;
   if (part) whole.reset();
+  outputs.use_processes(model.stiffness().nodes(), model.mesh().nodes.size());
   std::vector<long> border_dofs;
   for (const BorderNode& b : model.border())
     for (int c = 0; c < 3; ++c) border_dofs.push_back(3L * b.node + c);

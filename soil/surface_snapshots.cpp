@@ -24,13 +24,26 @@ SurfaceSnapshots::SurfaceSnapshots(const HemisphereMesh& mesh, std::string direc
     }
     quads_.push_back(quad);
   }
-  std::filesystem::create_directories(directory_);
 }
 
 void SurfaceSnapshots::record(double t, const CaseMatrix& u, const CaseMatrix& v,
                               Eigen::Index column) {
-  if (t + 1e-12 < next_) return;
+  if (due(t)) write(t, values(u, v, column));
+}
+
+std::vector<double> SurfaceSnapshots::values(const CaseMatrix& u, const CaseMatrix& v,
+                                             Eigen::Index column) const {
+  std::vector<double> out;
+  out.reserve(6 * nodes_.size());
+  for (const CaseMatrix* field : {&u, &v})
+    for (int n : nodes_)
+      for (int c = 0; c < 3; ++c) out.push_back((*field)(3 * n + c, column));
+  return out;
+}
+
+void SurfaceSnapshots::write(double t, const std::vector<double>& values) {
   next_ += interval_;
+  std::filesystem::create_directories(directory_);
   fmt::memory_buffer b;
   auto out = std::back_inserter(b);
   fmt::format_to(out,
@@ -50,14 +63,16 @@ void SurfaceSnapshots::record(double t, const CaseMatrix& u, const CaseMatrix& v
   fmt::format_to(out, "</DataArray>\n<DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n");
   for (std::size_t c = 0; c < quads_.size(); ++c) fmt::format_to(out, "9\n");  // VTK_QUAD
   fmt::format_to(out, "</DataArray>\n</Cells>\n<PointData Vectors=\"velocity\">\n");
-  for (const auto& [name, field] : {std::pair{"displacement", &u}, std::pair{"velocity", &v}}) {
+  const std::size_t count = nodes_.size();
+  for (std::size_t f = 0; f < 2; ++f) {
     fmt::format_to(out,
                    "<DataArray type=\"Float64\" Name=\"{}\" NumberOfComponents=\"3\" "
                    "format=\"ascii\">\n",
-                   name);
-    for (int n : nodes_)
-      fmt::format_to(out, "{:.6e} {:.6e} {:.6e}\n", (*field)(3 * n, column),
-                     (*field)(3 * n + 1, column), (*field)(3 * n + 2, column));
+                   f == 0 ? "displacement" : "velocity");
+    for (std::size_t i = 0; i < count; ++i) {
+      const double* x = &values[3 * (f * count + i)];
+      fmt::format_to(out, "{:.6e} {:.6e} {:.6e}\n", x[0], x[1], x[2]);
+    }
     fmt::format_to(out, "</DataArray>\n");
   }
   fmt::format_to(out, "</PointData>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n");

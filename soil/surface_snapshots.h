@@ -16,6 +16,13 @@ class SurfaceSnapshots {
   SurfaceSnapshots(const HemisphereMesh& mesh, std::string directory, double interval);
   // Writes a snapshot of load case `column` when one is due at time t.
   void record(double t, const CaseMatrix& u, const CaseMatrix& v, Eigen::Index column);
+  // The same in steps, for several processes: due, the surface nodes' values (displacement
+  // then velocity, 3 per node, in nodes() order), and the file from them (on the root).
+  bool due(double t) const { return t + 1e-12 >= next_; }
+  std::vector<double> values(const CaseMatrix& u, const CaseMatrix& v, Eigen::Index column) const;
+  void write(double t, const std::vector<double>& values);
+  void skip() { next_ += interval_; }  // a process that does not write
+  const std::vector<int>& nodes() const { return nodes_; }
   void finish() const;  // surface.pvd
 
  private:

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # soilfe on two MPI processes against one: the FL6's tyre loads (with the static state under
 # the initial loads, the damped ground's memory variables and the border's held reaction), and
-# a test pulse on the whole hemisphere (receivers on both sides of the road). Every receiver's
-# history must be the same to the last digit written (the bar is 1e-10 relative; the sums run
+# a test pulse on the whole hemisphere (receivers on both sides of the road, surface
+# snapshots). Every receiver's history and every snapshot must be the same to the last digit
+# written (the bar is 1e-10 relative; the sums run
 # in the same order on any number of processes, so they are bit for bit equal).
 # Usage: processes_test.sh BUILD_DIR
 set -euo pipefail
@@ -26,13 +27,16 @@ cat >"$work/pulse.json" <<'JSON'
  "domain": {"radius": 12}, "resolution": {"fmax": 15},
  "time": {"duration": 0.2},
  "load": {"pulse": {"kind": "ricker", "amplitude": 1000, "frequency": 10, "x": 0.5, "y": 0.3}},
- "receivers": {"points": [[2, 0], [3, 4], [-5, -1], [0, -6]]}}
+ "receivers": {"points": [[2, 0], [3, 4], [-5, -1], [0, -6]]},
+ "outputs": {"snapshots": 0.05}}
 JSON
 for run in truck pulse; do
   "$build/soil/soilfe" "$work/$run.json" --out "$work/$run-1" --quiet >"$work/$run-1.log"
   "${mpi[@]}" "$build/soil/soilfe" "$work/$run.json" --out "$work/$run-2" --quiet >"$work/$run-2.log"
   grep -q "on 2 processes" "$work/$run-2.log" || fail "$run: soilfe did not run on 2 processes"
-  for f in receivers.csv ppv.csv spectra.csv; do
+  files=(receivers.csv ppv.csv spectra.csv)
+  [ "$run" = pulse ] && files+=(snapshots/surface.pvd snapshots/surface_00002.vtu)
+  for f in "${files[@]}"; do
     cmp -s "$work/$run-1/$f" "$work/$run-2/$f" || fail "$run: $f differs between 1 and 2 processes"
   done
   echo "$run: 1 and 2 processes agree ($(wc -l <"$work/$run-1/receivers.csv") rows)"
