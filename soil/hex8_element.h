@@ -25,11 +25,16 @@ Eigen::Matrix<double, 8, 1> hex8_lumped_mass(const ElementNodes& nodes, double d
 Eigen::Matrix<double, 8, 1> hex8_lumped_mass(const ElementNodes& nodes, const DensityAt& density);
 
 // The strain-displacement matrix of shape functions with these gradients (one column per node,
-// rows d/dx, d/dy, d/dz): Voigt strains from the DOFs node by node.
+// rows d/dx, d/dy, d/dz): Voigt strains from the DOFs node by node. Nodes may be
+// Eigen::Dynamic (the spectral faces' (p+1)^2).
 template <int Nodes>
-Eigen::Matrix<double, 6, 3 * Nodes> strain_matrix(const Eigen::Matrix<double, 3, Nodes>& grad) {
-  Eigen::Matrix<double, 6, 3 * Nodes> B = Eigen::Matrix<double, 6, 3 * Nodes>::Zero();
-  for (int i = 0; i < Nodes; ++i) {
+Eigen::Matrix<double, 6, Nodes == Eigen::Dynamic ? Eigen::Dynamic : 3 * Nodes> strain_matrix(
+    const Eigen::Matrix<double, 3, Nodes>& grad) {
+  const Eigen::Index n = grad.cols();
+  Eigen::Matrix<double, 6, Nodes == Eigen::Dynamic ? Eigen::Dynamic : 3 *Nodes>
+      B = Eigen::Matrix < double,
+      6, Nodes == Eigen::Dynamic ? Eigen::Dynamic : 3 * Nodes > ::Zero(6, 3 * n);
+  for (Eigen::Index i = 0; i < n; ++i) {
     const double dx = grad(0, i), dy = grad(1, i), dz = grad(2, i);
     B(0, 3 * i) = dx, B(1, 3 * i + 1) = dy, B(2, 3 * i + 2) = dz;
     B(3, 3 * i + 1) = dz, B(3, 3 * i + 2) = dy;

@@ -100,15 +100,8 @@ Eigen::MatrixXd infinite_element_stiffness(const FaceNodes& face, const Eigen::V
       const double weight = basis.weights[qi] * basis.weights[qj];
       for (double s : {-g, g}) {
         const double rho = 2 / (1 - s), det_j = std::pow(rho, 4) / 2 * det_w;
-        const Eigen::MatrixXd grad = W_inverse * natural / (rho * rho);
-        Eigen::MatrixXd B = Eigen::MatrixXd::Zero(6, 3 * nodes);
-        for (int i = 0; i < nodes; ++i) {
-          const double dx = grad(0, i), dy = grad(1, i), dz = grad(2, i);
-          B(0, 3 * i) = dx, B(1, 3 * i + 1) = dy, B(2, 3 * i + 2) = dz;
-          B(3, 3 * i + 1) = dz, B(3, 3 * i + 2) = dy;
-          B(4, 3 * i) = dz, B(4, 3 * i + 2) = dx;
-          B(5, 3 * i) = dy, B(5, 3 * i + 1) = dx;
-        }
+        const Eigen::Matrix<double, 3, Eigen::Dynamic> grad = W_inverse * natural / (rho * rho);
+        const Eigen::MatrixXd B = strain_matrix<Eigen::Dynamic>(grad);
         K.noalias() += B.transpose() * D(pole + rho * w) * B * (det_j * weight);
       }
     }

@@ -8,7 +8,6 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
-#include <set>
 
 #include "element_partition.h"
 #include "explicit_stepper.h"
@@ -62,34 +61,12 @@ PreparedRun prepare(const RunDescription& run) {
 
 namespace {
 
-// The spectral mesh's size from the hexahedra alone (nothing built): one node per vertex,
-// p - 1 per edge, (p - 1)^2 per face, (p - 1)^3 per cell.
-long spectral_nodes(const HemisphereMesh& m, int p) {
-  std::set<std::array<int, 2>> edges;
-  std::set<std::array<int, 4>> faces;
-  static constexpr int edge[12][2] = {{0, 1}, {1, 2}, {2, 3}, {3, 0}, {4, 5}, {5, 6},
-                                      {6, 7}, {7, 4}, {0, 4}, {1, 5}, {2, 6}, {3, 7}};
-  static constexpr int face[6][4] = {{0, 1, 2, 3}, {4, 5, 6, 7}, {0, 1, 5, 4},
-                                     {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
-  for (const auto& e : m.elements) {
-    for (const auto& [a, b] : edge) edges.insert({std::min(e[a], e[b]), std::max(e[a], e[b])});
-    for (const auto& f : face) {
-      std::array<int, 4> key{e[f[0]], e[f[1]], e[f[2]], e[f[3]]};
-      std::sort(key.begin(), key.end());
-      faces.insert(key);
-    }
-  }
-  const long k = p - 1;
-  return static_cast<long>(m.nodes.size()) + static_cast<long>(edges.size()) * k +
-         static_cast<long>(faces.size()) * k * k + static_cast<long>(m.elements.size()) * k * k * k;
-}
-
 // Size, memory and time of a spectral run, estimated (measured on the reference case: the
 // O-grid's corner cells allow 0.35 of the cubes' step; about 15 ns per DOF and step on two
 // cores; per DOF and case about 12 vectors and 3 memory variables, per GLL point 11 numbers).
 void print_spectral_estimate(const PreparedRun& p) {
   const RunDescription& run = p.run;
-  const long nodes = spectral_nodes(p.mesh, run.order);
+  const long nodes = spectral_node_count(p.mesh, run.order);
   const long points = static_cast<long>(p.mesh.elements.size()) * (run.order + 1) *
                       (run.order + 1) * (run.order + 1);
   const long cases = static_cast<long>(run.load_cases.size()) + (run.pulse ? 1 : 0);

@@ -1,6 +1,8 @@
 #include "spectral_mesh.h"
 
+#include <algorithm>
 #include <cmath>
+#include <set>
 #include <stdexcept>
 #include <unordered_map>
 
@@ -107,6 +109,26 @@ SpectralMesh make_spectral_mesh(HemisphereMesh hex, int order) {
       if (std::abs(m.nodes[i].y() - m.hex.centre.y()) <= 1e-9 * m.hex.radius)
         m.symmetry_nodes.push_back(i);
   return m;
+}
+
+long spectral_node_count(const HemisphereMesh& m, int p) {
+  std::set<std::array<int, 2>> edges;
+  std::set<std::array<int, 4>> faces;
+  static constexpr int edge[12][2] = {{0, 1}, {1, 2}, {2, 3}, {3, 0}, {4, 5}, {5, 6},
+                                      {6, 7}, {7, 4}, {0, 4}, {1, 5}, {2, 6}, {3, 7}};
+  static constexpr int face[6][4] = {{0, 1, 2, 3}, {4, 5, 6, 7}, {0, 1, 5, 4},
+                                     {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
+  for (const auto& e : m.elements) {
+    for (const auto& [a, b] : edge) edges.insert({std::min(e[a], e[b]), std::max(e[a], e[b])});
+    for (const auto& f : face) {
+      std::array<int, 4> key{e[f[0]], e[f[1]], e[f[2]], e[f[3]]};
+      std::sort(key.begin(), key.end());
+      faces.insert(key);
+    }
+  }
+  const long k = p - 1;
+  return static_cast<long>(m.nodes.size()) + static_cast<long>(edges.size()) * k +
+         static_cast<long>(faces.size()) * k * k + static_cast<long>(m.elements.size()) * k * k * k;
 }
 
 }  // namespace soil

@@ -34,6 +34,10 @@ struct SpectralMesh {
 
 SpectralMesh make_spectral_mesh(HemisphereMesh hex, int order);
 
+// How many GLL nodes order p puts on these hexahedra, from their topology alone (nothing
+// built): one per vertex, p - 1 per edge, (p - 1)^2 per face, (p - 1)^3 per cell.
+long spectral_node_count(const HemisphereMesh& hex, int order);
+
 // The bilinear map of a quadrilateral face's corners at (s, t) in [-1, 1]^2, and its tangents.
 Eigen::Vector3d bilinear_point(const std::array<Eigen::Vector3d, 4>& corner, double s, double t,
                                Eigen::Vector3d* ds = nullptr, Eigen::Vector3d* dt = nullptr);

@@ -5,9 +5,7 @@
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
-#include <map>
 #include <numbers>
-#include <set>
 
 #include "hex8_element.h"
 #include "spectral_model.h"
@@ -57,25 +55,17 @@ TEST_CASE("GLL basis: quadrature exact to degree 2p - 1, derivatives and interpo
 }
 
 TEST_CASE("spectral mesh: one node per vertex, p-1 per edge, (p-1)^2 per face, (p-1)^3 per cell") {
+  // The topological count itself, on one cube of order 3: 8 + 12 * 2 + 6 * 4 + 8 = 64 = 4^3.
+  HemisphereMesh cube;
+  for (int k = 0; k < 2; ++k)
+    for (int j = 0; j < 2; ++j)
+      for (int i = 0; i < 2; ++i) cube.nodes.emplace_back(i, j, k);
+  cube.elements.push_back({0, 1, 3, 2, 4, 5, 7, 6});
+  CHECK(spectral_node_count(cube, 3) == 64);
   for (int p : {2, 4}) {
     const SpectralMesh m = small_mesh(p);
-    std::set<std::array<int, 2>> edges;
-    std::set<std::array<int, 4>> faces;
-    static constexpr int edge[12][2] = {{0, 1}, {1, 2}, {2, 3}, {3, 0}, {4, 5}, {5, 6},
-                                        {6, 7}, {7, 4}, {0, 4}, {1, 5}, {2, 6}, {3, 7}};
-    static constexpr int face[6][4] = {{0, 1, 2, 3}, {4, 5, 6, 7}, {0, 1, 5, 4},
-                                       {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
-    for (const auto& e : m.hex.elements) {
-      for (const auto& [a, b] : edge) edges.insert({std::min(e[a], e[b]), std::max(e[a], e[b])});
-      for (const auto& f : face) {
-        std::array<int, 4> key{e[f[0]], e[f[1]], e[f[2]], e[f[3]]};
-        std::sort(key.begin(), key.end());
-        faces.insert(key);
-      }
-    }
-    const std::size_t expected = m.hex.nodes.size() + edges.size() * (p - 1) +
-                                 faces.size() * (p - 1) * (p - 1) +
-                                 m.hex.elements.size() * (p - 1) * (p - 1) * (p - 1);
+    // The nodes the coordinates' matching found, against the count from the topology.
+    const std::size_t expected = spectral_node_count(m.hex, p);
     CHECK(m.nodes.size() == expected);
     for (std::size_t i = 0; i < m.hex.nodes.size(); ++i) CHECK(m.nodes[i] == m.hex.nodes[i]);
     for (const auto& f : m.surface_nodes)
@@ -187,13 +177,27 @@ TEST_CASE("spectral elements: static settlement follows Boussinesq within 2 %") 
   }
 }
 
+namespace {
+
+// A damped half hemisphere (R = 6 m, 1.5 m cells, order 4) and a patch load on its surface.
+struct HalfModel {
+  SpectralModel model{small_mesh(4, 6, 1.5, true), SoilProfile({}, ground), 50};
+  CaseMatrix load(double half_size, double force) const {
+    SurfaceLoadIntegrator surface(model.mesh().hex.surface, 8, 0.0);
+    surface.use_spectral_faces(model.mesh().surface_nodes, model.mesh().basis);
+    CaseMatrix f = CaseMatrix::Zero(model.dofs(), 1);
+    surface.add({0, 0, half_size, half_size, force, 0, 0}, f.col(0));
+    return f;
+  }
+};
+
+}  // namespace
+
 TEST_CASE("spectral elements: from the static state under a steady load, no shock") {
   // With the damped ground's memory variables at rest and the border's reaction held.
-  const SpectralModel model(small_mesh(4, 6, 1.5, true), SoilProfile({}, ground), 50);
-  SurfaceLoadIntegrator surface(model.mesh().hex.surface, 8, 0.0);
-  surface.use_spectral_faces(model.mesh().surface_nodes, model.mesh().basis);
-  CaseMatrix f = CaseMatrix::Zero(model.dofs(), 1);
-  surface.add({0, 0, 0.2, 0.2, 50e3, 0, 0}, f.col(0));
+  const HalfModel half;
+  const SpectralModel& model = half.model;
+  const CaseMatrix f = half.load(0.2, 50e3);
   const CaseMatrix u0 = solve_static(model, f, 1e-10);
   const CaseMatrix held = held_border_forces(model, u0);
   const double dt = stable_time_step(model);
@@ -216,11 +220,9 @@ TEST_CASE("spectral elements: from the static state under a steady load, no shoc
 }
 
 TEST_CASE("spectral elements: load cases stepped together are independent and linear") {
-  const SpectralModel model(small_mesh(4, 6, 1.5, true), SoilProfile({}, ground), 50);
-  SurfaceLoadIntegrator surface(model.mesh().hex.surface, 8, 0.0);
-  surface.use_spectral_faces(model.mesh().surface_nodes, model.mesh().basis);
-  CaseMatrix pulse = CaseMatrix::Zero(model.dofs(), 1);
-  surface.add({0, 0, 0.25, 0.25, 1000, 0, 0}, pulse.col(0));
+  const HalfModel half;
+  const SpectralModel& model = half.model;
+  const CaseMatrix pulse = half.load(0.25, 1000);
   const double T = 0.03;
   CaseMatrix first, second;
   run_spectral_explicit(
