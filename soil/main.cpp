@@ -6,7 +6,11 @@
 #include <omp.h>
 
 #include <CLI/CLI.hpp>
+#include <cerrno>
 #include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <iostream>
 
 #include "parallel.h"
@@ -27,6 +31,23 @@ void share_cores() {
 }
 
 int run(int argc, char** argv);
+
+// Before any work: the output folder must be one this process can write in (made if missing),
+// so that a run of minutes does not end in "cannot write".
+void check_output_directory(const std::string& dir) {
+  std::error_code error;
+  std::filesystem::create_directories(dir, error);
+  if (error || !std::filesystem::is_directory(dir))
+    throw std::invalid_argument("--out " + dir + ": not a usable folder (" +
+                                (error ? error.message() : std::string("not a directory")) + ")");
+  const std::filesystem::path probe = std::filesystem::path(dir) / ".soilfe-write-test";
+  std::ofstream out(probe);
+  if (!(out << "ok"))
+    throw std::invalid_argument("--out " + dir + ": cannot write there (" + std::strerror(errno) +
+                                ")");
+  out.close();
+  std::filesystem::remove(probe, error);
+}
 
 }  // namespace
 
@@ -61,6 +82,7 @@ int run(int argc, char** argv) {
                    "than "
                 << prepared.run.elements_per_wavelength << " elements\n";
     if (check) return 0;
+    if (root) check_output_directory(out_dir);
     soil::SimulationSummary summary;
     const auto receivers =
         soil::simulate(prepared, {.progress = !quiet, .output_directory = out_dir}, &summary);

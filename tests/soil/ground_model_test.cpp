@@ -255,6 +255,28 @@ TEST_CASE("Newmark scheme: Lamb's problem gives the Rayleigh wave speed, no moti
   check_lamb([](auto&&... a) { run_newmark(a...); }, true);
 }
 
+TEST_CASE("soilfe refuses an unusable --out before any work") {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("bumpwave-out-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "run.json") << R"({
+    "site": {"halfspace": {"cs": 200, "nu": 0.3333333333333333, "rho": 1800, "damping": 0.02}},
+    "domain": {"radius": 10}, "resolution": {"fmax": 20}, "time": {"duration": 0.12},
+    "load": {"pulse": {"kind": "hann", "amplitude": 10000, "duration": 0.04}},
+    "receivers": {"line": {"distances": [2, 4]}}
+  })";
+  std::ofstream(dir / "a-file") << "not a folder";
+  const std::string command = std::string(SOILFE) + " " + (dir / "run.json").string() + " --out " +
+                              (dir / "a-file").string() + " > " + (dir / "log").string() + " 2>&1";
+  CHECK(WEXITSTATUS(std::system(command.c_str())) == 1);
+  std::ifstream log(dir / "log");
+  const std::string text((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
+  CHECK(text.find("--out") != std::string::npos);
+  CHECK(text.find("not a usable folder") != std::string::npos);
+  CHECK(text.find("steps of") == std::string::npos);  // nothing was stepped
+  std::filesystem::remove_all(dir);
+}
+
 TEST_CASE("soilfe runs a pulse end to end: PPV falls with distance, files complete") {
   const std::filesystem::path dir =
       std::filesystem::temp_directory_path() / ("bumpwave-soilfe-" + std::to_string(::getpid()));
