@@ -47,8 +47,6 @@ class ElasticOperator {
   const Eigen::VectorXd& lumped_mass() const { return mass_; }  // per DOF (this one's nodes)
   Eigen::VectorXd diagonal() const;                             // of K, per DOF (one process)
   const std::vector<int>& nodes() const { return nodes_; }      // this process's, ascending
-  bool uniform_damping_scale() const { return scale_.empty(); }
-  double damping_scale() const { return uniform_scale_; }  // when uniform
   int dofs() const { return static_cast<int>(mass_.size()); }
   // Multiply-adds of one product, for reports and benchmarks.
   double operations_per_apply() const;

@@ -27,13 +27,6 @@ void exchange(std::vector<Exchange>& with) {
   MPI_Waitall(static_cast<int>(requests.size()), requests.data(), MPI_STATUSES_IGNORE);
 }
 
-double sum_over_processes(double value) {
-  if (world().size == 1) return value;
-  double sum = 0;
-  MPI_Allreduce(&value, &sum, 1, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
-  return sum;
-}
-
 int lowest_rank_where(bool mine) {
   const Processes p = world();
   int rank = mine ? p.rank : p.size;

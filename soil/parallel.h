@@ -20,8 +20,6 @@ struct Exchange {
 };
 void exchange(std::vector<Exchange>& with);
 
-double sum_over_processes(double value);
-
 // The lowest rank for which `mine` holds (size when none does).
 int lowest_rank_where(bool mine);
 

@@ -273,10 +273,7 @@ std::vector<Receivers> simulate_trilinear(const PreparedRun& p, const Simulation
     summary->stiffness_nonzeros = model.stiffness.nonZeros();
     summary->seconds_setup = setup, summary->seconds_stepping = outputs.seconds_stepping();
   }
-  std::vector<Receivers> receivers = outputs.finish();
-  if (options.limit_band)
-    for (Receivers& r : receivers) r.limit_band(run.max_frequency);
-  return receivers;
+  return outputs.finish();
 }
 
 // The initial loads' static state, when they are large enough to matter: a load of less than
@@ -402,8 +399,6 @@ std::vector<Receivers> simulate_spectral(const PreparedRun& p, const SimulationO
   }
   std::vector<Receivers> receivers = outputs.finish();
   gather_receivers(receivers, model.stiffness().nodes(), model.mesh().nodes.size());
-  if (options.limit_band)
-    for (Receivers& r : receivers) r.limit_band(run.max_frequency);
   return receivers;
 }
 
@@ -411,8 +406,11 @@ std::vector<Receivers> simulate_spectral(const PreparedRun& p, const SimulationO
 
 std::vector<Receivers> simulate(const PreparedRun& p, const SimulationOptions& options,
                                 SimulationSummary* summary) {
-  return p.run.order == 1 ? simulate_trilinear(p, options, summary)
-                          : simulate_spectral(p, options, summary);
+  std::vector<Receivers> receivers = p.run.order == 1 ? simulate_trilinear(p, options, summary)
+                                                      : simulate_spectral(p, options, summary);
+  if (options.limit_band)
+    for (Receivers& r : receivers) r.limit_band(p.run.max_frequency);
+  return receivers;
 }
 
 double peak_memory_mb() {

@@ -255,16 +255,28 @@ TEST_CASE("Newmark scheme: Lamb's problem gives the Rayleigh wave speed, no moti
   check_lamb([](auto&&... a) { run_newmark(a...); }, true);
 }
 
-TEST_CASE("soilfe refuses an unusable --out before any work") {
-  const std::filesystem::path dir =
-      std::filesystem::temp_directory_path() / ("bumpwave-out-" + std::to_string(::getpid()));
+namespace {
+
+// A folder of its own with a small pulse run file in it (receivers at 2, 4, 8 m).
+std::filesystem::path pulse_run(const std::string& tag, const std::string& outputs = "") {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                                    ("bumpwave-" + tag + "-" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   std::ofstream(dir / "run.json") << R"({
     "site": {"halfspace": {"cs": 200, "nu": 0.3333333333333333, "rho": 1800, "damping": 0.02}},
-    "domain": {"radius": 10}, "resolution": {"fmax": 20}, "time": {"duration": 0.12},
+    "domain": {"radius": 10},
+    "resolution": {"fmax": 20},
+    "time": {"duration": 0.12, "scheme": "explicit"},
     "load": {"pulse": {"kind": "hann", "amplitude": 10000, "duration": 0.04}},
-    "receivers": {"line": {"distances": [2, 4]}}
-  })";
+    "receivers": {"line": {"distances": [2, 4, 8]}})" +
+                                         outputs + "}";
+  return dir;
+}
+
+}  // namespace
+
+TEST_CASE("soilfe refuses an unusable --out before any work") {
+  const std::filesystem::path dir = pulse_run("out");
   std::ofstream(dir / "a-file") << "not a folder";
   const std::string command = std::string(SOILFE) + " " + (dir / "run.json").string() + " --out " +
                               (dir / "a-file").string() + " > " + (dir / "log").string() + " 2>&1";
@@ -278,18 +290,8 @@ TEST_CASE("soilfe refuses an unusable --out before any work") {
 }
 
 TEST_CASE("soilfe runs a pulse end to end: PPV falls with distance, files complete") {
-  const std::filesystem::path dir =
-      std::filesystem::temp_directory_path() / ("bumpwave-soilfe-" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  std::ofstream(dir / "run.json") << R"({
-    "site": {"halfspace": {"cs": 200, "nu": 0.3333333333333333, "rho": 1800, "damping": 0.02}},
-    "domain": {"radius": 10},
-    "resolution": {"fmax": 20},
-    "time": {"duration": 0.12, "scheme": "explicit"},
-    "load": {"pulse": {"kind": "hann", "amplitude": 10000, "duration": 0.04}},
-    "receivers": {"line": {"distances": [2, 4, 8]}},
-    "outputs": {"snapshots": 0.02}
-  })";
+  const std::filesystem::path dir = pulse_run("soilfe", R"(,
+    "outputs": {"snapshots": 0.02})");
   const std::string command = std::string(SOILFE) + " " + (dir / "run.json").string() + " --out " +
                               (dir / "out").string() + " >/dev/null 2>&1";
   REQUIRE(WEXITSTATUS(std::system(command.c_str())) == 0);
