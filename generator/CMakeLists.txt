@@ -9,6 +9,7 @@ add_library(mbsgen_core STATIC
   model_parser.cpp
   model_validation.cpp
   output_files.cpp
+  reserved_names.cpp
   straight_line_code.cpp
   symbolic_model.cpp)
 target_include_directories(mbsgen_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

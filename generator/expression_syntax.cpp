@@ -1,6 +1,8 @@
 #include "expression_syntax.h"
 
 #include <cctype>
+#include <cmath>
+#include <cstdlib>
 #include <map>
 
 namespace mbsgen {
@@ -20,9 +22,11 @@ namespace {
 //   sum     := product (('+'|'-') product)*
 //   product := unary (('*'|'/') unary)*
 //   unary   := ('+'|'-') unary | power
-//   power   := primary ('^' unary)?
+//   power   := primary ('^' unary)?        (a^b^c refused: write a^(b^c) or (a^b)^c)
 //   primary := number | name | name '(' sum (',' sum)* ')' | '(' sum ')'
-// It only checks; GiNaC builds the expression afterwards.
+// It only checks; GiNaC builds the expression afterwards. Nesting (parentheses, calls, signs,
+// exponents) is limited, well before GiNaC's recursive parser would run out of stack.
+constexpr int max_nesting = 100;
 class SyntaxChecker {
  public:
   SyntaxChecker(const ExpressionText& e, const SymbolPolicy& policy) : e_(e), policy_(policy) {}
@@ -39,6 +43,20 @@ class SyntaxChecker {
   const ExpressionText& e_;
   const SymbolPolicy& policy_;
   std::size_t pos_ = 0;
+  int depth_ = 0;
+
+  // Counts one level of nesting for the lifetime of a rule.
+  struct Nested {
+    SyntaxChecker& checker;
+    explicit Nested(SyntaxChecker& c) : checker(c) {
+      if (++checker.depth_ > max_nesting)
+        checker.fail(checker.pos_, "expression nested more than " + std::to_string(max_nesting) +
+                                       " levels deep (parentheses, calls, signs or powers)");
+    }
+    ~Nested() { --checker.depth_; }
+    Nested(const Nested&) = delete;
+    Nested& operator=(const Nested&) = delete;
+  };
 
   [[noreturn]] void fail(std::size_t at, const std::string& message) const {
     throw ModelError(shifted(e_.where, at), message);
@@ -64,12 +82,26 @@ class SyntaxChecker {
     while (accept('*') || accept('/')) unary();
   }
   void unary() {
-    if (accept('+') || accept('-')) return unary();
+    skip_space();
+    if (peek() == '+' || peek() == '-') {
+      const Nested level(*this);
+      ++pos_;
+      return unary();
+    }
     power();
   }
-  void power() {
+  // In an exponent a second '^' is refused rather than given an associativity.
+  void power(bool in_exponent = false) {
     primary();
-    if (accept('^')) unary();
+    if (!accept('^')) return;
+    if (in_exponent) fail(pos_ - 1, "a^b^c is ambiguous: write a^(b^c) or (a^b)^c");
+    exponent();
+  }
+  void exponent() {
+    const Nested level(*this);
+    while (accept('+') || accept('-')) {
+    }
+    power(true);
   }
   void primary() {
     skip_space();
@@ -77,7 +109,9 @@ class SyntaxChecker {
     const char c = peek();
     if (std::isdigit(static_cast<unsigned char>(c)) || c == '.') return number();
     if (std::isalpha(static_cast<unsigned char>(c)) || c == '_') return name();
-    if (accept('(')) {
+    if (peek() == '(') {
+      const Nested level(*this);
+      accept('(');
       sum();
       if (!accept(')')) fail(pos_, "expected ')'");
       return;
@@ -101,6 +135,9 @@ class SyntaxChecker {
     }
     if (std::isalpha(static_cast<unsigned char>(peek())) || peek() == '_')
       fail(pos_, "a name may not start right after a number (write 2*x, not 2x)");
+    const std::string literal = e_.text.substr(start, pos_ - start);
+    if (!std::isfinite(std::strtod(literal.c_str(), nullptr)))
+      fail(start, "number " + literal + " is beyond the range of a double (about 1.8e308)");
   }
   void name() {
     const std::size_t start = pos_;
@@ -114,6 +151,7 @@ class SyntaxChecker {
   void call(const std::string& id, std::size_t start) {
     const auto arity = function_arity(id);
     if (!arity) fail(start, "unknown function '" + id + "'");
+    const Nested level(*this);
     accept('(');
     int count = 0;
     do {

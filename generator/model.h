@@ -59,6 +59,7 @@ struct Body {
 
 struct Model {
   std::string name;
+  SourceLocation name_where;
   std::string description;
   std::string source_file;
   std::vector<Parameter> parameters;

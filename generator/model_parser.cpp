@@ -1,6 +1,12 @@
 #include "model_parser.h"
 
+#include <fmt/format.h>
+
+#include <algorithm>
 #include <cctype>
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <set>
@@ -75,7 +81,8 @@ class LineCursor {
     std::size_t end = text_.find_last_not_of(" \t\r");
     if (end == std::string::npos || text_[end] != ']') return {};
     const std::size_t open = text_.rfind('[', end);
-    if (open == std::string::npos || open < pos_) fail("']' without '['");
+    if (open == std::string::npos || open < pos_)
+      throw ModelError(shifted(start_, end), "']' without '['");
     std::string s = text_.substr(open + 1, end - open - 1);
     text_.erase(open);
     return s;
@@ -187,6 +194,7 @@ class ModelReader {
     int number = 0;
     while (std::getline(in, raw)) {
       ++number;
+      refuse_control_characters(raw, number);
       LineCursor line(strip_comment(raw), {model_.source_file, number, 1});
       if (!line.at_end()) statement(line);
     }
@@ -194,7 +202,8 @@ class ModelReader {
       throw ModelError(model_.bodies.back().where,
                        "body '" + model_.bodies.back().name + "' has no 'end'");
     if (model_.name.empty())
-      throw ModelError({model_.source_file, number, 1}, "missing 'model NAME' statement");
+      throw ModelError({model_.source_file, std::max(number, 1), 1},
+                       "missing 'model NAME' statement");
     validate_model(model_);
     return std::move(model_);
   }
@@ -202,6 +211,16 @@ class ModelReader {
  private:
   Model model_;
   bool body_ = false;  // inside body ... end
+
+  // A NUL or other control byte would reach messages and the generated code raw.
+  void refuse_control_characters(const std::string& raw, int number) const {
+    for (std::size_t i = 0; i < raw.size(); ++i) {
+      const auto c = static_cast<unsigned char>(raw[i]);
+      if ((c < 0x20 && c != '\t' && c != '\r') || c == 0x7f)
+        throw ModelError({model_.source_file, number, static_cast<int>(i) + 1},
+                         fmt::format("control character 0x{:02x} in the model file", c));
+    }
+  }
 
   void statement(LineCursor& line) {
     const SourceLocation where = line.here();
@@ -218,6 +237,7 @@ class ModelReader {
   void model_statement(const SourceLocation& where, LineCursor& line) {
     if (!model_.name.empty()) throw ModelError(where, "second 'model' statement");
     model_.description = line.take_trailing_string();
+    model_.name_where = line.here();
     model_.name = line.identifier("the model's name");
     if (!line.at_end()) line.fail("unexpected text after the model's name");
   }
@@ -313,8 +333,12 @@ Model parse_model(const std::string& text, const std::string& file_name) {
 }
 
 Model parse_model_file(const std::string& path) {
+  std::error_code error;
+  if (std::filesystem::is_directory(path, error))
+    throw ModelError({path, 0, 0}, "is a directory, not a model file");
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw ModelError({path, 0, 0}, "cannot open model file");
+  if (!in)
+    throw ModelError({path, 0, 0}, std::string("cannot open model file: ") + std::strerror(errno));
   std::ostringstream text;
   text << in.rdbuf();
   return parse_model(text.str(), path);

@@ -7,32 +7,16 @@
 #include <tuple>
 
 #include "expression_syntax.h"
+#include "reserved_names.h"
 
 namespace mbsgen {
 namespace {
 
-// Names the generated C++ uses itself (function arguments end in '_', temporaries are t1,
-// t2, ...), or that mean something in every model.
-bool is_reserved(const std::string& name) {
-  static const std::set<std::string> reserved = {
-      "t", "ground", "pi", "std", "Eigen", "bumpwave", "square",
-      // C++ keywords a model might plausibly pick
-      "auto", "bool", "break", "case", "char", "class", "const", "continue", "default", "delete",
-      "do", "double", "else", "enum", "float", "for", "if", "int", "long", "namespace", "new",
-      "operator", "private", "public", "return", "short", "signed", "sizeof", "static", "struct",
-      "switch", "template", "this", "throw", "try", "typedef", "union", "unsigned", "using",
-      "virtual", "void", "volatile", "while", "and", "or", "not", "xor", "register", "friend"};
-  const bool temporary = name.size() > 1 && name[0] == 't' &&
-                         name.find_first_not_of("0123456789", 1) == std::string::npos;
-  return reserved.count(name) || function_arity(name).has_value() || temporary ||
-         name.front() == '_' || name.back() == '_' || name.find("__") != std::string::npos;
-}
-
 class NameTable {
  public:
   void add(const std::string& name, const std::string& what, const SourceLocation& where) {
-    if (is_reserved(name))
-      throw ModelError(where, "'" + name + "' is a reserved name and cannot name a " + what);
+    if (const std::string why = reserved_because(name); !why.empty())
+      throw ModelError(where, "'" + name + "' cannot name a " + what + ": it " + why);
     auto [it, fresh] = seen_.emplace(name, Entry{what, where});
     if (!fresh)
       throw ModelError(where, "duplicate name '" + name + "': already a " + it->second.what +
@@ -69,7 +53,29 @@ void check_names(const Model& model) {
     return std::tie(a.where.line, a.where.column) < std::tie(b.where.line, b.where.column);
   });
   NameTable names;
+  names.add(model.name, "model", model.name_where);
   for (const auto& d : declared) names.add(d.name, d.what, d.where);
+}
+
+// The names an expression uses (it has passed the syntax check).
+void collect_names(const ExpressionText& e, std::set<std::string>& names) {
+  check_expression_syntax(e, [&](const std::string& name) {
+    names.insert(name);
+    return std::string{};
+  });
+}
+
+// A free coordinate that moves no body would leave a zero row in the mass matrix.
+void check_free_coordinates_used(const Model& model) {
+  std::set<std::string> used;
+  for (const auto& b : model.bodies)
+    for (const auto& transform : b.chain)
+      for (const auto& arg : transform.args) collect_names(arg, used);
+  for (const auto& c : model.coordinates)
+    if (c.kind == CoordinateKind::free && !used.count(c.name))
+      throw ModelError(c.where, "free coordinate '" + c.name +
+                                    "' moves no body (no body's transform uses it): the mass "
+                                    "matrix would be singular; use it, lock it or remove it");
 }
 
 enum class Allowed { constants, parameters, time_and_parameters, everything };
@@ -155,6 +161,7 @@ void validate_model(const Model& model) {
   check_names(model);
   bodies_parent_first(model);
   check_expressions(model);
+  check_free_coordinates_used(model);
   if (model.bodies.empty()) throw ModelError({model.source_file, 1, 1}, "the model has no body");
 }
 

@@ -8,16 +8,19 @@ namespace mbsgen {
 
 struct SourceLocation {
   std::string file;
-  int line = 0;    // 1-based
+  int line = 0;    // 1-based; 0: the file as a whole (cannot open it)
   int column = 0;  // 1-based
 };
+
+inline std::string located(const SourceLocation& where) {
+  if (where.line == 0) return where.file;
+  return where.file + ":" + std::to_string(where.line) + ":" + std::to_string(where.column);
+}
 
 class ModelError : public std::runtime_error {
  public:
   ModelError(const SourceLocation& where, const std::string& message)
-      : std::runtime_error(where.file + ":" + std::to_string(where.line) + ":" +
-                           std::to_string(where.column) + ": error: " + message),
-        where_(where) {}
+      : std::runtime_error(located(where) + ": error: " + message), where_(where) {}
   const SourceLocation& where() const { return where_; }
 
  private:

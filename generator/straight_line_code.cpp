@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 
 #include <charconv>
+#include <cstdint>
+#include <map>
 #include <set>
 
 #include "expression_graph.h"
@@ -18,6 +20,14 @@ std::string double_literal(double value) {
 }
 
 namespace {
+
+// A comment's text on one line: a backslash at its end would continue the comment onto the
+// next line of code, so it is followed by a visible mark.
+std::string comment_safe(const std::string& text) {
+  const std::size_t end = text.find_last_not_of(" \t");
+  if (end != std::string::npos && text[end] == '\\') return text.substr(0, end + 1) + " (end)";
+  return text;
+}
 
 enum Precedence { sum = 1, product = 2, atom = 4 };
 
@@ -42,7 +52,7 @@ class Emitter {
     std::size_t root = 0;
     for (const Section& s : program_.sections) {
       body += "\n";
-      for (const auto& line : s.comment) body += indent_ + "//" + line + "\n";
+      for (const auto& line : s.comment) body += indent_ + "//" + comment_safe(line) + "\n";
       for (const auto& line : s.prelude) body += indent_ + line + "\n";
       for (const Statement& st : s.statements) {
         const int id = roots_[root++];
@@ -66,7 +76,8 @@ class Emitter {
   std::string indent_;
   ExpressionGraph graph_;
   std::vector<int> roots_, uses_;
-  std::vector<std::string> name_;  // temporaries once defined
+  std::vector<std::string> name_;                   // temporaries once defined
+  std::map<std::string, std::string> names_taken_;  // temporary's name -> its text
   std::vector<long> local_ops_;
   std::vector<bool> visited_;
   long ops_after_ = 0, temporaries_ = 0;
@@ -86,7 +97,7 @@ class Emitter {
     for (const Input& in : program_.inputs) {
       if (!used.count(in.name)) continue;
       text += fmt::format("{}const double {} = {};", indent_, in.name, in.source);
-      text += in.comment.empty() ? "\n" : "  // " + in.comment + "\n";
+      text += in.comment.empty() ? "\n" : "  // " + comment_safe(in.comment) + "\n";
     }
     return text;
   }
@@ -98,10 +109,26 @@ class Emitter {
     for (int c : graph_.node(id).children) text += define_temporaries(c);
     if (uses_[id] >= 2) {
       const std::string value = body(id).first;
-      name_[id] = fmt::format("t{}", ++temporaries_);
+      name_[id] = content_name(value);
+      ++temporaries_;
       text += fmt::format("{}const double {} = {};\n", indent_, name_[id], value);
     }
     return text;
+  }
+
+  // A temporary is named after what it computes (a hash of its text, whose temporaries are
+  // named the same way), not after its place: an edit elsewhere in the model renames nothing,
+  // so diffs of the generated code show only what changed.
+  std::string content_name(const std::string& value) {
+    std::uint64_t hash = 14695981039346656037ull;  // FNV-1a
+    for (unsigned char c : value) hash = (hash ^ c) * 1099511628211ull;
+    const std::string base = fmt::format("t_{:06x}", (hash ^ (hash >> 32)) & 0xffffff);
+    std::string name = base;
+    for (int again = 2;; ++again) {  // two texts of one hash: the second gets _2, ...
+      const auto [it, fresh] = names_taken_.emplace(name, value);
+      if (fresh || it->second == value) return name;
+      name = fmt::format("{}_{}", base, again);
+    }
   }
 
   double tree_ops(int id, std::vector<double>& memo) const {

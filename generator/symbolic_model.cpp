@@ -1,18 +1,36 @@
 #include "symbolic_model.h"
 
+#include <cmath>
+
 #include "expression_syntax.h"
 
 namespace mbsgen {
 namespace {
 
+// Every number GiNaC folded (10^400 is exact for it) must still be a double in the C++.
+void check_numbers_finite(const GiNaC::ex& e, const ExpressionText& expression) {
+  for (GiNaC::const_preorder_iterator it = e.preorder_begin(); it != e.preorder_end(); ++it)
+    if (GiNaC::is_a<GiNaC::numeric>(*it)) {
+      const GiNaC::numeric& n = GiNaC::ex_to<GiNaC::numeric>(*it);
+      const double value = n.is_real() ? n.to_double() : 0.0;
+      if (!std::isfinite(value))
+        throw ModelError(expression.where,
+                         "a number in this expression is beyond the range of a double "
+                         "(about 1.8e308)");
+    }
+}
+
 GiNaC::ex parse_with(const GiNaC::symtab& table, const ExpressionText& expression) {
+  GiNaC::ex e;
   try {
     GiNaC::parser reader(table, /*strict=*/true);
-    return reader(expression.text);
-  } catch (const std::exception& e) {
+    e = reader(expression.text);
+  } catch (const std::exception& error) {
     // The syntax check ran first, so this is rare; GiNaC gives no column of its own.
-    throw ModelError(expression.where, std::string("cannot read expression: ") + e.what());
+    throw ModelError(expression.where, std::string("cannot read expression: ") + error.what());
   }
+  check_numbers_finite(e, expression);
+  return e;
 }
 
 }  // namespace
@@ -71,7 +89,11 @@ double evaluate_constant(const ExpressionText& expression) {
   const GiNaC::ex value = parse_with(table, expression).evalf();
   if (!GiNaC::is_a<GiNaC::numeric>(value) || !GiNaC::ex_to<GiNaC::numeric>(value).is_real())
     throw ModelError(expression.where, "default value is not a real number");
-  return GiNaC::ex_to<GiNaC::numeric>(value).to_double();
+  const double number = GiNaC::ex_to<GiNaC::numeric>(value).to_double();
+  if (!std::isfinite(number))
+    throw ModelError(expression.where,
+                     "default value is beyond the range of a double (about 1.8e308)");
+  return number;
 }
 
 }  // namespace mbsgen

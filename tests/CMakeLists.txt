@@ -44,6 +44,12 @@ foreach(model IN LISTS BUMPWAVE_MODELS)
             --out ${PROJECT_SOURCE_DIR}/generated/${model} --check)
 endforeach()
 
+# Every model mbsgen accepts compiles; the reserved names are refused.
+get_target_property(eigen_include Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
+add_test(NAME "generator: an edge-case corpus compiles warning-free; reserved names are refused"
+  COMMAND ${PROJECT_SOURCE_DIR}/tests/generator/compile_corpus.sh $<TARGET_FILE:mbsgen>
+          ${CMAKE_CXX_COMPILER} ${PROJECT_SOURCE_DIR}/runtime ${eigen_include})
+
 # Our sources follow .clang-format (generated code is left as mbsgen writes it).
 find_program(CLANG_FORMAT clang-format)
 if(CLANG_FORMAT)

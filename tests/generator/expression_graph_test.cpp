@@ -36,11 +36,33 @@ TEST_CASE("equal subexpressions of opposite sign share one temporary") {
   const std::string code = emitted({"a", "b", "c", "d"});
   INFO(code);
   // -(a+b)*c appears in y0 and y1 (once written as (-a-b)*c): one temporary for it.
-  CHECK_THAT(code, Catch::Contains("const double t2 = c*(a + b);"));
-  CHECK_THAT(code, Catch::Contains("const double y0 = -(std::sin(t1)*t1 + t2);"));
-  CHECK_THAT(code, Catch::Contains("const double y1 = square(b - c)/(a + d) - t2;"));
+  CHECK_THAT(code, Catch::Contains("const double t_fa24ea = c*(a + b);"));
+  CHECK_THAT(code, Catch::Contains("const double y0 = -(std::sin(t_fcd4a6)*t_fcd4a6 + t_fa24ea);"));
+  CHECK_THAT(code, Catch::Contains("const double y1 = square(b - c)/(a + d) - t_fa24ea;"));
   // (a-b)(b-a) = -(a-b)^2: the two factors are one base of opposite sign.
   CHECK_THAT(code, Catch::Contains("const double y2 = 3.0/2.0*square(c) - d*square(a - b);"));
+}
+
+// Temporaries named after their text: the statements' diffs when something else changes.
+TEST_CASE("a temporary keeps its name when other statements come and go") {
+  const symbol a("a"), b("b"), c("c");
+  auto code = [&](bool with_extra) {
+    mbsgen::Program program;
+    mbsgen::Section section;
+    if (with_extra) section.statements.push_back({"z", sin(b) * sin(b) + sin(c) * c, true});
+    section.statements.push_back({"y0", sin(a + b) * c + sin(a + b) / c, true});
+    program.sections.push_back(section);
+    return mbsgen::emit_straight_line_code(program, "").text;
+  };
+  const std::string alone = code(false), beside = code(true);
+  INFO(alone << "\n---\n" << beside);
+  const std::string temporary = "const double t_";
+  REQUIRE(alone.find(temporary) != std::string::npos);
+  const std::string line = alone.substr(
+      alone.find(temporary), alone.find('\n', alone.find(temporary)) - alone.find(temporary));
+  CHECK_THAT(beside, Catch::Contains(line));  // sin(a + b): same name
+  CHECK_THAT(beside, Catch::Contains(alone.substr(alone.find("const double y0"))));
+  CHECK(beside.find("t_", beside.find("const double z")) != std::string::npos);
 }
 
 TEST_CASE("numbers print as exact double literals") {

@@ -49,6 +49,10 @@ TEST_CASE("bad model files: message with position, exit 1, no file written") {
       {"model m\nbody b parent ghost\nend\n", "bad.mbs:2:15: error: unknown parent 'ghost'"},
       {"model m\nparam a = 1\nparam a = 2\nbody b parent ground\nend\n",
        "bad.mbs:3:7: error: duplicate name 'a'"},
+      // GiNaC folds 10^400 to an exact integer; as a double it would be emitted as inf.
+      {"model m\ncoord q free\nbody b parent ground\n  transform Tdisp(10^400*q, 0, 0)\nend\n",
+       "bad.mbs:4:19: error: a number in this expression is beyond the range of a double"},
+      {"", "bad.mbs:1:1: error: missing 'model NAME' statement"},
   };
   for (const auto& [text, message] : cases) {
     std::ofstream(work / "bad.mbs") << text;
@@ -60,6 +64,11 @@ TEST_CASE("bad model files: message with position, exit 1, no file written") {
     CHECK_THAT(slurp(work / "stderr"), Catch::StartsWith(message));
     CHECK_FALSE(fs::exists(work / "out"));
   }
+  fs::create_directories(work / "folder.mbs");
+  const std::string command =
+      "cd " + work.string() + " && " + MBSGEN_EXECUTABLE + " folder.mbs --out out 2>stderr";
+  CHECK(WEXITSTATUS(std::system(command.c_str())) == 1);
+  CHECK_THAT(slurp(work / "stderr"), Catch::StartsWith("folder.mbs: error: is a directory"));
 }
 
 TEST_CASE("generation is byte-identical from run to run and equals the committed code") {
@@ -93,8 +102,8 @@ TEST_CASE("check mode passes on current code and shows a diff on stale code") {
       mbsgen(models + "pendulum.mbs --out " + (work / "p").string() + " --check", work);
   CHECK(stale.exit_code == 1);
   CHECK_THAT(stale.out, Catch::Contains("@@"));
-  CHECK_THAT(stale.out, Catch::Contains("-  const double t2 = std::cos(th);"));
-  CHECK_THAT(stale.out, Catch::Contains("+  const double t2 = std::sin(th);"));
+  CHECK_THAT(stale.out, Catch::Contains("-  const double t_656110 = std::cos(th);"));
+  CHECK_THAT(stale.out, Catch::Contains("+  const double t_656110 = std::sin(th);"));
   CHECK_THAT(stale.err, Catch::Contains("regenerate with"));
   CHECK(slurp(source) == text);  // --check writes nothing
 }

@@ -81,8 +81,68 @@ TEST_CASE("unknown and cyclic parents are errors") {
 TEST_CASE("duplicate and reserved names are errors") {
   check("param q = 2\n", 4, 7, "duplicate name 'q': already a coordinate at line 3");
   check("body b parent ground\n  point b Tdisp(0,0,0)\nend\n", 5, 9, "duplicate name 'b'");
-  check("coord t free\n", 4, 7, "'t' is a reserved name");
-  check("param t12 = 1\n", 4, 7, "'t12' is a reserved name");
+  check("coord t free\n", 4, 7, "'t' cannot name a coordinate: it is a name the generated code");
+  check("param t12 = 1\n", 4, 7, "'t12' cannot name a parameter");
+  check("param t_3fa9c2 = 1\n", 4, 7, "'t_3fa9c2' cannot name a parameter");
+}
+
+// Each of these, once accepted, gave C++ that did not compile (tests/generator/compile_corpus.sh
+// compiles the names that are accepted).
+TEST_CASE(
+    "keywords, alternative tokens, library macros and the generated code's names are refused") {
+  for (const char* name : {"mutable",  "constexpr", "nullptr",
+                           "true",     "goto",      "typename",
+                           "and_eq",   "co_await",  "char8_t",
+                           "concept",  "requires",  "M_PI",
+                           "M_El",     "INFINITY",  "NAN",
+                           "NULL",     "EOF",       "errno",
+                           "HUGE_VAL", "INT_MAX",   "EIGEN_DEFAULT_DENSE_INDEX_TYPE",
+                           "assert",   "stdin",     "offsetof",
+                           "SYS_read", "be16toh",   "parameters",
+                           "evaluate", "square",    "bumpwave"}) {
+    INFO(name);
+    check(std::string("param ") + name + " = 1\n", 4, 7, "cannot name a parameter");
+  }
+}
+
+TEST_CASE("the model's own name is checked like every other") {
+  try {
+    mbsgen::parse_model("model int\n", "bad.mbs");
+    FAIL("model int accepted");
+  } catch (const mbsgen::ModelError& e) {
+    CHECK(e.where().line == 1);
+    CHECK(e.where().column == 7);
+    CHECK_THAT(e.what(), Catch::Contains("'int' cannot name a model: it is a C++ keyword"));
+  }
+}
+
+TEST_CASE("numbers beyond a double's range are refused where they stand") {
+  check("param b = 1e999\n", 4, 11, "number 1e999 is beyond the range of a double");
+  check("param b = 10^400\n", 4, 11, "is beyond the range of a double");
+  // (10^400 in a transform: mbsgen_cli_test, as GiNaC folds it in the generation)
+}
+
+TEST_CASE("deep nesting and chained powers get a message, not a crash") {
+  const std::string deep = std::string(150, '(') + "q" + std::string(150, ')');
+  check("body b parent ground\n  transform Trotz(" + deep + ")\nend\n", 5, 119,
+        "nested more than 100 levels deep");  // at the 101st '('
+  check("body b parent ground\n  transform Trotz(" + std::string(10000, '-') + "q)\nend\n", 5, 119,
+        "nested more than 100 levels deep");
+  check("body b parent ground\n  transform Trotz(a^2^2*q)\nend\n", 5, 22, "a^b^c is ambiguous");
+}
+
+TEST_CASE("small mistakes are placed exactly") {
+  try {
+    mbsgen::parse_model("", "empty.mbs");
+    FAIL("empty model accepted");
+  } catch (const mbsgen::ModelError& e) {
+    CHECK(e.where().line == 1);
+    CHECK(e.where().column == 1);
+  }
+  check("param b = 1.5 m]\n", 4, 16, "']' without '['");
+  check(std::string("param b = 1 \"a\0b\"\n", 20), 4, 15, "control character 0x00");
+  check("coord r free\nbody b parent ground\n  transform Trotz(q)\nend\n", 4, 7,
+        "free coordinate 'r' moves no body");
 }
 
 TEST_CASE("transforms must exist and get the right number of arguments") {
