@@ -68,7 +68,12 @@ DomainLayout plan_domain(const RunDescription& run, const Resolution& resolution
   layout.mesh.radius = run.domain_radius;
   layout.mesh.element_size = resolution.element_size;
   layout.mesh.interfaces = run.site.interface_depths();
-  if (run.core_fraction) layout.mesh.core_fraction = *run.core_fraction;
+  // Spectral elements: a smaller core leaves the shell's corner cells thicker (a 1.35x longer
+  // step) at no loss measured at 2-16 m (docs/validation.md); the trilinear engine keeps its.
+  layout.mesh.core_fraction = run.core_fraction.value_or(run.order == 1 ? 0.45 : 0.4);
+  layout.mesh.path_split = run.order == 1 ? 1 : run.path_split;
+  for (const LoadHistory& h : loads)
+    for (const auto& band : h.lateral_bands(run.duration)) layout.mesh.path_bands.push_back(band);
   if (run.use_symmetry) {
     layout.symmetry_note = symmetry_obstacle(run, c, loads);
     layout.mesh.half = layout.symmetry_note.empty();

@@ -23,6 +23,19 @@ std::vector<double> core_depths(int cells, double depth, const std::vector<doubl
   return z;
 }
 
+// Node lines with every cell for which `split_here(lo, hi)` holds cut into `pieces`.
+template <class Predicate>
+std::vector<double> split_cells(const std::vector<double>& lines, int pieces,
+                                Predicate split_here) {
+  std::vector<double> out{lines.front()};
+  for (std::size_t c = 0; c + 1 < lines.size(); ++c) {
+    const double lo = lines[c], hi = lines[c + 1];
+    const int n = pieces > 1 && split_here(lo, hi) ? pieces : 1;
+    for (int m = 1; m <= n; ++m) out.push_back(m == n ? hi : lo + (hi - lo) * m / n);
+  }
+  return out;
+}
+
 // Orders a hexahedron's nodes so that det J > 0 (bottom and top faces swapped if not).
 std::array<int, 8> positively(std::array<int, 8> e, const std::vector<Eigen::Vector3d>& nodes) {
   ElementNodes x;
@@ -47,17 +60,28 @@ class OGrid {
         std::max(2, static_cast<int>(std::ceil((blend_radius_ - half_width_) / spec.element_size)));
     layers_ = blend_layers_ +
               static_cast<int>(std::ceil((spec.radius - blend_radius_) / spec.element_size - 1e-9));
-    j_min_ = spec.half ? 0 : -n_;
-    depths_ = core_depths(n_, half_width_, spec.interfaces);
+    const double a = half_width_, step = a / n_;
+    for (int i = -n_; i <= n_; ++i) xs_.push_back(i * step);
+    std::vector<double> ys;
+    for (int j = spec.half ? 0 : -n_; j <= n_; ++j) ys.push_back(j * step);
+    const double y0 = spec.centre.y();
+    ys_ = split_cells(ys, spec.path_split, [&](double lo, double hi) {
+      for (const auto& [b0, b1] : spec.path_bands)
+        if (lo + y0 < b1 && hi + y0 > b0) return true;
+      return false;
+    });
+    zs_ = core_depths(n_, a, spec.interfaces);
+    nx_ = static_cast<int>(xs_.size()) - 1, ny_ = static_cast<int>(ys_.size()) - 1;
+    nz_ = static_cast<int>(zs_.size()) - 1;
     mesh_.centre = Eigen::Vector3d(spec.centre.x(), spec.centre.y(), 0);
     mesh_.radius = spec.radius;
     mesh_.core_half_width = half_width_;
   }
 
   HemisphereMesh build() {
-    for (int k = 0; k < n_; ++k)
-      for (int j = j_min_; j < n_; ++j)
-        for (int i = -n_; i < n_; ++i)
+    for (int k = 0; k < nz_; ++k)
+      for (int j = 0; j < ny_; ++j)
+        for (int i = 0; i < nx_; ++i)
           add_element({node(i, j, k), node(i + 1, j, k), node(i + 1, j + 1, k), node(i, j + 1, k),
                        node(i, j, k + 1), node(i + 1, j, k + 1), node(i + 1, j + 1, k + 1),
                        node(i, j + 1, k + 1)});
@@ -70,30 +94,30 @@ class OGrid {
       mesh_.border.push_back(
           {{node(a, layers_), node(b, layers_), node(c, layers_), node(d, layers_)}});
     };
-    for (int k = 0; k < n_; ++k)
-      for (int t = -n_; t < n_; ++t) {
-        if (t >= j_min_) {
-          extrude({n_, t, k}, {n_, t + 1, k}, {n_, t + 1, k + 1}, {n_, t, k + 1});
-          extrude({-n_, t, k}, {-n_, t + 1, k}, {-n_, t + 1, k + 1}, {-n_, t, k + 1});
-        }
-        extrude({t, n_, k}, {t + 1, n_, k}, {t + 1, n_, k + 1}, {t, n_, k + 1});
-        if (!spec_.half)
-          extrude({t, -n_, k}, {t + 1, -n_, k}, {t + 1, -n_, k + 1}, {t, -n_, k + 1});
+    for (int k = 0; k < nz_; ++k) {
+      for (int j = 0; j < ny_; ++j) {
+        extrude({nx_, j, k}, {nx_, j + 1, k}, {nx_, j + 1, k + 1}, {nx_, j, k + 1});
+        extrude({0, j, k}, {0, j + 1, k}, {0, j + 1, k + 1}, {0, j, k + 1});
       }
-    for (int j = j_min_; j < n_; ++j)
-      for (int i = -n_; i < n_; ++i)
-        extrude({i, j, n_}, {i + 1, j, n_}, {i + 1, j + 1, n_}, {i, j + 1, n_});
+      for (int i = 0; i < nx_; ++i) {
+        extrude({i, ny_, k}, {i + 1, ny_, k}, {i + 1, ny_, k + 1}, {i, ny_, k + 1});
+        if (!spec_.half) extrude({i, 0, k}, {i + 1, 0, k}, {i + 1, 0, k + 1}, {i, 0, k + 1});
+      }
+    }
+    for (int j = 0; j < ny_; ++j)
+      for (int i = 0; i < nx_; ++i)
+        extrude({i, j, nz_}, {i + 1, j, nz_}, {i + 1, j + 1, nz_}, {i, j + 1, nz_});
     // The free surface: the core's top and the top of the shell's side blocks.
-    for (int j = j_min_; j < n_; ++j)
-      for (int i = -n_; i < n_; ++i)
+    for (int j = 0; j < ny_; ++j)
+      for (int i = 0; i < nx_; ++i)
         add_surface({node(i, j, 0), node(i + 1, j, 0), node(i + 1, j + 1, 0), node(i, j + 1, 0)});
-    for (int t = -n_; t < n_; ++t) {
-      if (t >= j_min_) {
-        extrude_surface({n_, t, 0}, {n_, t + 1, 0});
-        extrude_surface({-n_, t, 0}, {-n_, t + 1, 0});
-      }
-      extrude_surface({t, n_, 0}, {t + 1, n_, 0});
-      if (!spec_.half) extrude_surface({t, -n_, 0}, {t + 1, -n_, 0});
+    for (int j = 0; j < ny_; ++j) {
+      extrude_surface({nx_, j, 0}, {nx_, j + 1, 0});
+      extrude_surface({0, j, 0}, {0, j + 1, 0});
+    }
+    for (int i = 0; i < nx_; ++i) {
+      extrude_surface({i, ny_, 0}, {i + 1, ny_, 0});
+      if (!spec_.half) extrude_surface({i, 0, 0}, {i + 1, 0, 0});
     }
     if (spec_.half)
       for (const auto& [key, id] : ids_)
@@ -106,8 +130,7 @@ class OGrid {
 
   // The core's lattice point (i, j, k): k counts node planes downwards.
   Eigen::Vector3d core_point(int i, int j, int k) const {
-    const double s = half_width_ / n_;
-    return mesh_.centre + Eigen::Vector3d(i * s, j * s, -depths_[k]);
+    return mesh_.centre + Eigen::Vector3d(xs_[i], ys_[j], -zs_[k]);
   }
 
   int node(int i, int j, int k) { return node({i, j, k}, 0); }
@@ -151,8 +174,9 @@ class OGrid {
 
   MeshSpec spec_;
   double half_width_ = 0, blend_radius_ = 0;
-  int n_ = 0, blend_layers_ = 0, layers_ = 0, j_min_ = 0;
-  std::vector<double> depths_;
+  int n_ = 0, blend_layers_ = 0, layers_ = 0;
+  std::vector<double> xs_, ys_, zs_;  // the core's node lines, relative to the centre (z: depth)
+  int nx_ = 0, ny_ = 0, nz_ = 0;      // its cells along each
   std::map<Key, int> ids_;
   HemisphereMesh mesh_;
 };

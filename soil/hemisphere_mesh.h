@@ -8,6 +8,10 @@
 // radius across the direction of travel of waves from the centre, and keep the element size
 // along it (up to the blend radius, then in spherical layers). With `half`, only y >= centre.y is
 // built: the symmetry plane of loads symmetric about the vehicle's centre line.
+// Along the load path the core's cells are split across it: each column of core cells whose
+// y-range meets a wheel's lateral band is cut `path_split` times along y. The node planes run
+// through the whole core and on through the shell, so the mesh stays conforming; halved, the
+// cells are no thinner than the shell's thinnest, which set the explicit step already.
 #include <Eigen/Dense>
 #include <array>
 #include <vector>
@@ -31,6 +35,9 @@ struct MeshSpec {
   // concentric spherical layers of the element size reach the border. Two meshes of one
   // blend radius share every cell inside it (the border test's larger domain).
   double blend_radius = 0;
+  // Finer cells along the load path (none when path_split is 1).
+  std::vector<std::array<double, 2>> path_bands;  // [y_min, y_max] the tyres cover [m]
+  int path_split = 1;                             // pieces per split cell
 };
 
 struct HemisphereMesh {

@@ -41,6 +41,19 @@ std::array<double, 2> LoadHistory::x_range(double t_end) const {
   return range;
 }
 
+std::vector<std::array<double, 2>> LoadHistory::lateral_bands(double t_end) const {
+  std::vector<std::array<double, 2>> bands;
+  for (const auto& t : tyres) {
+    std::array<double, 2> band{1e300, -1e300};
+    for (std::size_t k = 0; k < times.size() && (k == 0 || times[k - 1] < t_end); ++k) {
+      const ContactSample& s = t.samples[k];
+      band = {std::min(band[0], s.y - s.b), std::max(band[1], s.y + s.b)};
+    }
+    bands.push_back(band);
+  }
+  return bands;
+}
+
 bool LoadHistory::symmetric_about(double y0) const {
   auto same = [](double p, double q) {
     return std::abs(p - q) <= 1e-9 * (1 + std::abs(p) + std::abs(q));

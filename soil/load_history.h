@@ -28,6 +28,8 @@ struct LoadHistory {
   double reach_from(double x, double y, double t_end = 1e300) const;
   // The span of the contact centres along x (the direction of travel) up to t_end.
   std::array<double, 2> x_range(double t_end = 1e300) const;
+  // Per tyre, the lateral band [y_min, y_max] its contact patch covers up to t_end.
+  std::vector<std::array<double, 2>> lateral_bands(double t_end = 1e300) const;
   // Whether the tyres pair up as mirror images about y = y0 with equal loads, at every sample.
   bool symmetric_about(double y0) const;
 };

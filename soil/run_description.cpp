@@ -125,8 +125,9 @@ RunDescription parse_run_description(const std::string& text, const std::string&
     if (!d.at("symmetry").is_boolean()) d.fail("symmetry", "must be true or false");
     r.use_symmetry = d.at("symmetry").get<bool>();
   }
-  const Object res = root.object("resolution", {"fmax", "order", "points_per_wavelength",
-                                                "elements_per_wavelength", "element_size"});
+  const Object res = root.object(
+      "resolution", {"fmax", "order", "points_per_wavelength", "elements_per_wavelength",
+                     "element_size", "path_split", "path_depth"});
   r.max_frequency = res.positive("fmax");
   if (res.has("order")) {
     const double order = res.number("order");
@@ -143,6 +144,13 @@ RunDescription parse_run_description(const std::string& text, const std::string&
     r.elements_per_wavelength_given = true;
   }
   if (res.has("element_size")) r.element_size = res.positive("element_size");
+  if (res.has("path_split")) {
+    const double split = res.number("path_split");
+    if (!(split >= 1 && split <= 4 && split == std::floor(split)))
+      res.fail("path_split", fmt::format("must be a whole number from 1 to 4 (got {})", split));
+    if (r.order == 1 && split > 1) res.fail("path_split", "applies to order 2 and above");
+    r.path_split = static_cast<int>(split);
+  }
   // Time.
   const Object t = root.object("time", {"duration", "step", "scheme", "hht_alpha"});
   r.duration = t.positive("duration");

@@ -38,6 +38,9 @@ struct RunDescription {
   int order = 4;
   // Order >= 2: GLL intervals per shortest wavelength (element size p c_s,min / (n f_max)).
   double points_per_wavelength = 5;
+  // Finer cells along the load path (order >= 2): the columns of core cells under the tyres'
+  // lateral bands split path_split times across (1: none).
+  int path_split = 2;
   // Order 1 (or given): hexahedra per shortest wavelength.
   double elements_per_wavelength = 8;
   bool elements_per_wavelength_given = false;

@@ -114,6 +114,9 @@ void print_report(const PreparedRun& p) {
       m.centre.x(), m.centre.y(), m.core_half_width, m.elements.size(), m.nodes.size());
   if (run.use_symmetry && !p.layout.mesh.half)
     fmt::print("  symmetry not used: {}\n", p.layout.symmetry_note);
+  if (p.layout.mesh.path_split > 1 && !p.layout.mesh.path_bands.empty())
+    fmt::print("  load path: the core's cells under the tyres' lateral bands split {}x across\n",
+               p.layout.mesh.path_split);
   for (const std::string& w : p.layout.warnings) fmt::print("  WARNING: {}\n", w);
   fmt::print(
       "  border: {} infinite elements (1/r decay) for the static state; while stepping, their "

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <map>
 #include <numbers>
 
 #include "explicit_stepper.h"
@@ -79,6 +80,60 @@ TEST_CASE("hemisphere mesh: a half-ball with a flat top, a spherical border, pro
     CHECK(volume < 2.0 / 3.0 * pi * 1000);
     CHECK(volume > 2.0 / 3.0 * pi * 1000 * (1 - 1.5 * chord));
   }
+}
+
+// Faces as sorted node quadruples, counted: a conforming mesh has each inner face twice.
+std::map<std::array<int, 4>, int> face_counts(const HemisphereMesh& m) {
+  static constexpr int faces[6][4] = {{0, 1, 2, 3}, {4, 5, 6, 7}, {0, 1, 5, 4},
+                                      {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
+  std::map<std::array<int, 4>, int> count;
+  for (const auto& e : m.elements)
+    for (const auto& f : faces) {
+      std::array<int, 4> key{e[f[0]], e[f[1]], e[f[2]], e[f[3]]};
+      std::sort(key.begin(), key.end());
+      ++count[key];
+    }
+  return count;
+}
+
+TEST_CASE("hemisphere mesh: cells under a wheel track split across it, the mesh conforming") {
+  MeshSpec plain = spec(16.0, 2.0);
+  plain.half = true;
+  MeshSpec split = plain;
+  split.path_split = 2;
+  split.path_bands = {{0.7, 1.3}};  // one track at y = 1 m, in the core's first column
+  const HemisphereMesh a = make_hemisphere_mesh(plain), b = make_hemisphere_mesh(split);
+  // The same half-ball, its inscribed border a little finer where the split columns reach it.
+  CHECK(volume_of(b) > volume_of(a));
+  CHECK(volume_of(b) < std::numbers::pi * 2.0 / 3.0 * 16 * 16 * 16 / 2);
+  // Every face is shared by two cells or lies on the surface, the border or the plane.
+  std::size_t loose = 0;
+  for (const auto& [face, n] : face_counts(b)) {
+    CHECK(n <= 2);
+    if (n == 2) continue;
+    bool surface = true, border = true, plane = true;
+    for (int node : face) {
+      const Eigen::Vector3d& p = b.nodes[node];
+      surface = surface && p.z() == 0;
+      border = border && std::abs(p.norm() - 16.0) < 1e-9;
+      plane = plane && std::abs(p.y()) < 1e-12;
+    }
+    loose += !(surface || border || plane);
+  }
+  CHECK(loose == 0);
+  // Surface cells over the band are half as wide across it; away from it, as before.
+  auto width_across_at = [](const HemisphereMesh& m, double x, double y) {
+    const SurfaceLoadIntegrator surface(m.surface);
+    double xi = 0, eta = 0;
+    const int f = surface.locate({x, y}, xi, eta);
+    REQUIRE(f >= 0);
+    double lo = 1e9, hi = -1e9;
+    for (const auto& c : m.surface[f].corner) lo = std::min(lo, c.y()), hi = std::max(hi, c.y());
+    return hi - lo;
+  };
+  CHECK(width_across_at(b, 0.3, 1.0) == Approx(width_across_at(a, 0.3, 1.0) / 2));
+  CHECK(width_across_at(b, 0.3, 5.0) == Approx(width_across_at(a, 0.3, 5.0)));
+  CHECK(b.elements.size() > a.elements.size());
 }
 
 TEST_CASE("hemisphere mesh: a larger domain of the same blend radius holds the smaller's cells") {

@@ -2,15 +2,31 @@
 # soilfe on two MPI processes against one: the FL6's tyre loads (with the static state under
 # the initial loads, the damped ground's memory variables and the border's held reaction), and
 # a test pulse on the whole hemisphere (receivers on both sides of the road, surface
-# snapshots). Every receiver's history and every snapshot must be the same to the last digit
-# written (the bar is 1e-10 relative; the sums run
-# in the same order on any number of processes, so they are bit for bit equal).
+# snapshots). Every receiver's history must be the same to the last digit written (the bar is
+# 1e-10 relative; the sums run in the same order on any number of processes, so they are bit
+# for bit equal); snapshots to 1e-10 of each field's largest value (components that vanish by
+# symmetry can differ at 1e-14 of it: docs/soil-engine.md).
 # Usage: processes_test.sh BUILD_DIR
 set -euo pipefail
 build=${1:?usage: processes_test.sh BUILD_DIR}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 fail() { echo "FAIL: $*" >&2; exit 1; }
+# The numbers of a VTU file as "array value" lines.
+vtu_values() {
+  awk '/<DataArray/ { match($0, /Name="[^"]*"/); name = substr($0, RSTART + 6, RLENGTH - 7); next }
+       /<\/DataArray>/ { name = ""; next }
+       name != "" { for (i = 1; i <= NF; ++i) print name, $i }' "$1"
+}
+# Whether two VTU files hold the same numbers to 1e-10 of each array's largest magnitude.
+vtu_close() {
+  paste -d' ' <(vtu_values "$1") <(vtu_values "$2") | awk '
+    $1 != $3 { bad = 1 }
+    { a[NR] = $2; b[NR] = $4; n[NR] = $1; d = $2 < 0 ? -$2 : $2; if (d > top[$1]) top[$1] = d }
+    END { if (bad || NR == 0) exit 1
+          for (i = 1; i <= NR; ++i) { e = a[i] - b[i]; if (e < 0) e = -e
+            if (e > 1e-10 * top[n[i]]) exit 1 } }'
+}
 mpi=(mpirun --allow-run-as-root --oversubscribe -np 2)
 
 "$build/models/fl6-sim" --speed-kmh 30 --bump trapezoid:height=0.054,length=1.7,ramp=0.4,at=3 \
@@ -35,9 +51,14 @@ for run in truck pulse; do
   "${mpi[@]}" "$build/soil/soilfe" "$work/$run.json" --out "$work/$run-2" --quiet >"$work/$run-2.log"
   grep -q "on 2 processes" "$work/$run-2.log" || fail "$run: soilfe did not run on 2 processes"
   files=(receivers.csv ppv.csv spectra.csv)
-  [ "$run" = pulse ] && files+=(snapshots/surface.pvd snapshots/surface_00002.vtu)
+  [ "$run" = pulse ] && files+=(snapshots/surface.pvd)
   for f in "${files[@]}"; do
     cmp -s "$work/$run-1/$f" "$work/$run-2/$f" || fail "$run: $f differs between 1 and 2 processes"
   done
+  if [ "$run" = pulse ]; then
+    f=snapshots/surface_00002.vtu
+    vtu_close "$work/$run-1/$f" "$work/$run-2/$f" ||
+      fail "$run: $f differs by more than 1e-10 between 1 and 2 processes"
+  fi
   echo "$run: 1 and 2 processes agree ($(wc -l <"$work/$run-1/receivers.csv") rows)"
 done

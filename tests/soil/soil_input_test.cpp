@@ -71,6 +71,11 @@ TEST_CASE(
   CHECK(resolve(parse_run_description(coarse, "run.json")).under_resolved);
   CHECK_THAT(error_of(with("\"order\": 1,", "\"order\": 2.5,")),
              Catch::Contains("resolution.order: must be a whole number from 1 to 8 (got 2.5)"));
+  CHECK(parse_run_description(with(order, "\"order\": 4"), "run.json").path_split == 2);
+  CHECK_THAT(error_of(with(order, "\"order\": 4, \"path_split\": 5")),
+             Catch::Contains("resolution.path_split: must be a whole number from 1 to 4 (got 5)"));
+  CHECK_THAT(error_of(with(order, "\"order\": 1, \"path_split\": 2")),
+             Catch::Contains("resolution.path_split: applies to order 2 and above"));
   std::string implicit = with(order, "\"order\": 4");
   implicit.replace(implicit.find("\"duration\": 1.5"), std::string("\"duration\": 1.5").size(),
                    "\"duration\": 1.5, \"scheme\": \"newmark\"");
