@@ -1,8 +1,11 @@
 #include "vehicle_cli.h"
 
 #include <fmt/format.h>
+#include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
 
@@ -23,10 +26,51 @@ struct Options {
   double duration = 5, rate = 1000, rtol = 1e-5, atol = 1e-8;
   long max_steps = 500000;
   std::string out, loads, pressures, bump, bump_left, bump_right, tyre = "fromm";
-  double speed_kmh = -1;
-  bool duration_given = false;
+  double speed_kmh = 0;
+  bool speed_given = false, duration_given = false;
+  std::vector<std::string> given_empty;  // options given with an empty value
   bool statics = false, modes = false, no_settle = false, list_parameters = false, quiet = false;
 };
+
+constexpr double max_speed_kmh = 250;
+constexpr double max_output_rows = 5e6;  // about 0.5 GB of load file for a two-axle vehicle
+
+// Output files must differ from each other and from the inputs, and their folders exist and be
+// writable: checked before any work, so that a failure never leaves a half-written file.
+void check_outputs(const Options& o) {
+  namespace fs = std::filesystem;
+  std::vector<std::pair<std::string, std::string>> outputs;  // option, path
+  for (const auto& [option, path] :
+       {std::pair{"--out", o.out}, {"--loads", o.loads}, {"--pressures", o.pressures}})
+    if (!path.empty()) outputs.emplace_back(option, path);
+  auto same = [](const std::string& a, const std::string& b) {
+    std::error_code e;
+    return fs::weakly_canonical(a, e) == fs::weakly_canonical(b, e);
+  };
+  for (std::size_t i = 0; i < outputs.size(); ++i) {
+    for (std::size_t j = i + 1; j < outputs.size(); ++j)
+      if (same(outputs[i].second, outputs[j].second))
+        throw std::invalid_argument(fmt::format("{} and {} name the same file {}", outputs[i].first,
+                                                outputs[j].first, outputs[i].second));
+    for (const auto& input : o.parameter_files)
+      if (same(outputs[i].second, input))
+        throw std::invalid_argument(fmt::format("{} {} would overwrite the parameter file",
+                                                outputs[i].first, outputs[i].second));
+    std::error_code e;
+    if (fs::is_directory(outputs[i].second, e))
+      throw std::invalid_argument(
+          fmt::format("{} {}: is a directory", outputs[i].first, outputs[i].second));
+    const fs::path folder = fs::absolute(outputs[i].second).parent_path();
+    if (!fs::is_directory(folder, e))
+      throw std::invalid_argument(fmt::format("{} {}: the folder {} does not exist",
+                                              outputs[i].first, outputs[i].second,
+                                              folder.string()));
+    if (::access(folder.c_str(), W_OK) != 0)
+      throw std::invalid_argument(fmt::format("{} {}: cannot write in {}: {}", outputs[i].first,
+                                              outputs[i].second, folder.string(),
+                                              std::strerror(errno)));
+  }
+}
 
 void list_parameters(const VehicleModel& model) {
   for (std::size_t i = 0; i < model.definition->parameters.size(); ++i) {
@@ -134,10 +178,12 @@ VehicleSetup setup_from(const Options& o, const ModelDefinition& def) {
   setup.parameters = def.default_parameters();
   for (const auto& file : o.parameter_files) apply_parameter_file(def, setup.parameters, file);
   for (const auto& a : o.assignments) apply_assignment(def, setup.parameters, a);
-  if (o.speed_kmh >= 0) {
+  if (o.speed_given) {
     const int v0 = def.find_parameter("v0");
     if (v0 < 0) throw std::invalid_argument("--speed-kmh: this vehicle has no speed parameter v0");
-    if (!(o.speed_kmh > 0)) throw std::invalid_argument("--speed-kmh: the speed must be positive");
+    if (!(o.speed_kmh > 0 && o.speed_kmh <= max_speed_kmh))
+      throw std::invalid_argument(
+          fmt::format("--speed-kmh: must lie in (0, {}] km/h, got {}", max_speed_kmh, o.speed_kmh));
     setup.parameters[v0] = o.speed_kmh / 3.6;
   }
   if (o.tyre != "fromm" && o.tyre != "point")
@@ -183,6 +229,12 @@ void simulate(const Options& o, const VehicleModel& model, Workspace& ws, const 
   options.max_steps = o.max_steps;
   if (!o.pressures.empty() && o.loads.empty())
     throw std::invalid_argument("--pressures goes with --loads");
+  const double rows = duration * o.rate;
+  if ((!o.out.empty() || !o.loads.empty()) && !(rows <= max_output_rows))
+    throw std::invalid_argument(fmt::format(
+        "{:.3g} s at --rate {:.6g} Hz would write {:.3g} rows per file (the limit is {:.0e}): "
+        "shorten the run (--duration, the bump's position, the speed) or lower --rate",
+        duration, o.rate, rows, max_output_rows));
   std::unique_ptr<TimeHistoryFile> history;
   std::unique_ptr<ContactLoadFile> loads;
   if (!o.out.empty()) history = std::make_unique<TimeHistoryFile>(o.out, model);
@@ -205,6 +257,10 @@ void simulate(const Options& o, const VehicleModel& model, Workspace& ws, const 
 }
 
 int run(const Options& o, const VehicleDescription& vehicle) {
+  for (const std::string& option : o.given_empty)
+    throw std::invalid_argument(option +
+                                ": empty value (a road is e.g. trapezoid:height=0.054,...)");
+  check_outputs(o);
   const ModelDefinition& def = vehicle.model;
   VehicleSetup setup = setup_from(o, def);
   // Settle on a flat road first, to see where the tyres stand and place the road ahead.
@@ -277,6 +333,14 @@ int run_vehicle_cli(int argc, char** argv, const VehicleDescription& vehicle) {
   app.add_flag("--quiet", o.quiet, "no progress line or statistics");
   CLI11_PARSE(app, argc, argv);
   o.duration_given = app.count("--duration") > 0;
+  o.speed_given = app.count("--speed-kmh") > 0;
+  for (const auto& [option, value] : {std::pair<std::string, const std::string&>{"--bump", o.bump},
+                                      {"--bump-left", o.bump_left},
+                                      {"--bump-right", o.bump_right},
+                                      {"--out", o.out},
+                                      {"--loads", o.loads},
+                                      {"--pressures", o.pressures}})
+    if (app.count(option) > 0 && value.empty()) o.given_empty.push_back(option);
   try {
     return run(o, vehicle);
   } catch (const std::exception& e) {

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
 #include <map>
 #include <set>
 #include <stdexcept>
@@ -39,7 +40,8 @@ class Fields {
       }
       if (equals == std::string::npos)
         throw std::invalid_argument(fmt::format("road '{}': field '{}' needs a value", kind, key));
-      values_[key] = field.substr(equals + 1);
+      if (!values_.emplace(key, field.substr(equals + 1)).second)
+        throw std::invalid_argument(fmt::format("road '{}': field '{}' given twice", kind, key));
     }
   }
   bool has(const std::string& key) const { return values_.count(key) > 0; }
@@ -53,6 +55,25 @@ class Fields {
   }
   double number(const std::string& key, double fallback) const {
     return has(key) ? number(key) : fallback;
+  }
+  // A bump's or pothole's height: within +-0.5 m (a tyre's radius; speed bumps are < 0.15 m).
+  double height(const std::string& key = "height") const {
+    const double h = number(key);
+    if (!(std::abs(h) <= 0.5))
+      throw std::invalid_argument(fmt::format(
+          "road '{}': {} must lie within -0.5 to 0.5 m (about a tyre's radius), got {} m", kind_,
+          key, h));
+    return h;
+  }
+  // A whole number in [0, 2^32 - 1], or the fallback.
+  unsigned seed(const std::string& key, unsigned fallback) const {
+    if (!has(key)) return fallback;
+    const double v = number(key);
+    if (!(v >= 0 && v <= 4294967295.0 && v == std::floor(v)))
+      throw std::invalid_argument(
+          fmt::format("road '{}': {} must be a whole number from 0 to 4294967295, got {}", kind_,
+                      key, text(key)));
+    return static_cast<unsigned>(v);
   }
   double length(const std::string& key) const {
     const double v = number(key);
@@ -68,6 +89,8 @@ class Fields {
 };
 
 RoadSpec part(const std::string& text, double default_start) {
+  if (text.find_first_not_of(" \t") == std::string::npos)
+    throw std::invalid_argument("road: empty profile (expected e.g. trapezoid:height=0.054,...)");
   const auto colon = text.find(':');
   const std::string kind = text.substr(0, colon),
                     rest = colon == std::string::npos ? "" : text.substr(colon + 1);
@@ -81,7 +104,7 @@ RoadSpec part(const std::string& text, double default_start) {
   if (kind == "trapezoid") {
     const Fields f(kind, rest,
                    {"height", "length", "ramp", "ramp_up", "ramp_down", "plateau", "at"});
-    const double h = f.number("height"), at = f.number("at", default_start);
+    const double h = f.height(), at = f.number("at", default_start);
     const double up = f.has("ramp_up") ? f.length("ramp_up") : f.length("ramp");
     const double down = f.has("ramp_down") ? f.length("ramp_down") : f.length("ramp");
     const double plateau = f.has("plateau") ? f.number("plateau") : f.length("length") - up - down;
@@ -92,7 +115,10 @@ RoadSpec part(const std::string& text, double default_start) {
     r.start = at, r.end = at + up + plateau + down;
   } else if (kind == "halfsine" || kind == "arc" || kind == "cleat") {
     const Fields f(kind, rest, {"height", "length", "at"});
-    const double h = f.number("height"), l = f.length("length"), at = f.number("at", default_start);
+    const double h = f.height(), l = f.length("length"), at = f.number("at", default_start);
+    if (kind == "arc" && !(std::abs(h) <= 0.5 * l))
+      throw std::invalid_argument(fmt::format(
+          "road 'arc': the height ({} m) exceeds half the chord ({} m): no circular arc", h, l));
     if (kind == "halfsine") r.profile = std::make_shared<HalfSineBump>(at, h, l);
     if (kind == "arc") r.profile = std::make_shared<CircularHump>(at, h, l);
     if (kind == "cleat") r.profile = std::make_shared<StepOrCleat>(at, h, l);
@@ -100,7 +126,7 @@ RoadSpec part(const std::string& text, double default_start) {
   } else if (kind == "step") {
     const Fields f(kind, rest, {"height", "at"});
     const double at = f.number("at", default_start);
-    r.profile = std::make_shared<StepOrCleat>(at, f.number("height"), 0.0);
+    r.profile = std::make_shared<StepOrCleat>(at, f.height(), 0.0);
     r.start = at, r.end = at;
   } else if (kind == "profile") {
     const Fields f(kind, rest, {"file", "at"});
@@ -115,8 +141,7 @@ RoadSpec part(const std::string& text, double default_start) {
       throw std::invalid_argument("road 'iso8608': class must be one of A, B, C, D, E");
     const double at = f.number("at", default_start),
                  l = f.has("length") ? f.length("length") : 100.0;
-    r.profile = std::make_shared<Iso8608Roughness>(c[0], static_cast<unsigned>(f.number("seed", 1)),
-                                                   at, at + l);
+    r.profile = std::make_shared<Iso8608Roughness>(c[0], f.seed("seed", 1), at, at + l);
     r.start = at, r.end = at + l;
   } else {
     throw std::invalid_argument(

@@ -128,3 +128,42 @@ TEST_CASE("fl6-sim: bad input exits non-zero with a message and leaves no output
   CHECK(fs::exists(out));
   fs::remove_all(dir);
 }
+
+// Each case: arguments (besides --out), and the message; none may write a file or run long.
+TEST_CASE("fl6-sim: bad values, unbounded runs and colliding outputs are refused before work") {
+  const fs::path dir = fs::temp_directory_path() / ("bumpwave-fl6b-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::string out = (dir / "history.csv").string(), loads = (dir / "loads.csv").string();
+  const std::pair<std::string, std::string> cases[] = {
+      {"--speed-kmh -30", "--speed-kmh: must lie in (0, 250] km/h, got -30"},
+      {"--speed-kmh nan", "--speed-kmh: must lie in (0, 250] km/h, got nan"},
+      {"--speed-kmh 1000", "--speed-kmh: must lie in (0, 250] km/h, got 1000"},
+      {"--loads " + out, "--out and --loads name the same file"},
+      {"--loads " + loads + " --pressures " + loads, "--loads and --pressures name the same file"},
+      {"--loads " + (dir / "missing" / "l.csv").string(), "does not exist"},
+      {"--bump ''", "--bump: empty value"},
+      {"--bump trapezoid:height=0.05,height=0.06,length=1.7,ramp=0.4",
+       "field 'height' given twice"},
+      {"--bump trapezoid:height=2,length=3,ramp=0.4", "height must lie within -0.5 to 0.5 m"},
+      {"--bump arc:height=0.5,length=0.6", "exceeds half the chord"},
+      {"--bump iso8608:class=B,seed=1.5", "seed must be a whole number from 0 to 4294967295"},
+      {"--bump iso8608:class=B,seed=-1", "seed must be a whole number"},
+      {"--duration 1e9", "would write 1e+12 rows per file"},
+      {"--speed-kmh 0.001 --bump trapezoid:height=0.05,length=1.7,ramp=0.4", "rows per file"},
+  };
+  for (const auto& [args, expected] : cases) {
+    INFO(args);
+    const std::string command = std::string(FL6_SIM) + " " + args + " --quiet --out " + out +
+                                " 2>" + (dir / "err").string();
+    const int status = std::system(command.c_str());
+    std::ifstream in(dir / "err");
+    std::stringstream text;
+    text << in.rdbuf();
+    CHECK(WEXITSTATUS(status) == 1);
+    CHECK_THAT(text.str(), Catch::Contains(expected));
+    CHECK_FALSE(fs::exists(out));
+    CHECK_FALSE(fs::exists(loads));
+    fs::remove(out), fs::remove(loads);
+  }
+  fs::remove_all(dir);
+}
