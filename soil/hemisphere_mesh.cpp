@@ -78,6 +78,13 @@ class OGrid {
     mesh_.core_half_width = half_width_;
   }
 
+  // The number of hexahedra build() makes, without making them.
+  long element_count() const {
+    const long core = static_cast<long>(nx_) * ny_ * nz_;
+    const long faces = 2L * ny_ * nz_ + (spec_.half ? 1L : 2L) * nx_ * nz_ + 1L * nx_ * ny_;
+    return core + faces * layers_;
+  }
+
   HemisphereMesh build() {
     for (int k = 0; k < nz_; ++k)
       for (int j = 0; j < ny_; ++j)
@@ -185,6 +192,10 @@ class OGrid {
 
 HemisphereMesh make_hemisphere_mesh(const MeshSpec& spec) {
   return OGrid(spec).build();
+}
+
+long hemisphere_element_count(const MeshSpec& spec) {
+  return OGrid(spec).element_count();
 }
 
 }  // namespace soil

@@ -53,5 +53,7 @@ struct HemisphereMesh {
 
 // Throws std::invalid_argument for a radius or size that are not positive.
 HemisphereMesh make_hemisphere_mesh(const MeshSpec& spec);
+// How many hexahedra it would have (cheap: for estimates before building).
+long hemisphere_element_count(const MeshSpec& spec);
 
 }  // namespace soil

@@ -77,6 +77,62 @@ bool LoadHistory::symmetric_about(double y0) const {
   return true;
 }
 
+namespace {
+
+// "# bumpwave load file, format N": this soilfe reads format 1 (files without the line too).
+void check_format_version(const std::string& line, const std::string& path, int number) {
+  const std::string tag = "bumpwave load file, format ";
+  const auto at = line.find(tag);
+  if (at == std::string::npos) return;
+  const std::string version =
+      line.substr(at + tag.size(), line.find_first_of(" (", at + tag.size()) - (at + tag.size()));
+  if (version != "1")
+    throw std::invalid_argument(
+        fmt::format("{}:{}: load file format '{}' is unknown (this soilfe reads format 1)", path,
+                    number, version));
+}
+
+// A row's physical sense: a named tyre, a pressing (not pulling) vertical force within any
+// vehicle's, and a contact patch while it presses.
+void check_row(const std::string& wheel, const double (&v)[9], const std::string& path,
+               int number) {
+  constexpr double max_force = 1e7;  // N: 1000 t on one tyre
+  if (wheel.empty())
+    throw std::invalid_argument(fmt::format("{}:{}: wheel: the name is empty", path, number));
+  if (v[4] < 0)
+    throw std::invalid_argument(fmt::format(
+        "{}:{}: fz = {} N: must not be negative (fz > 0 presses the road; a tyre cannot pull it)",
+        path, number, v[4]));
+  for (int i : {4, 5, 6})
+    if (std::abs(v[i]) > max_force)
+      throw std::invalid_argument(
+          fmt::format("{}:{}: {} = {:.3g} N: beyond {:.0e} N (1000 t on "
+                      "one tyre)",
+                      path, number, columns[i], v[i], max_force));
+  if (v[7] < 0 || v[8] < 0)
+    throw std::invalid_argument(
+        fmt::format("{}:{}: contact half-lengths must not be negative", path, number));
+  if (v[4] > 0 && (v[7] == 0 || v[8] == 0))
+    throw std::invalid_argument(fmt::format(
+        "{}:{}: {} = 0 m while the tyre presses (fz = {} N): a patch needs a length and width",
+        path, number, v[7] == 0 ? "a" : "b", v[4]));
+}
+
+}  // namespace
+
+void LoadHistory::check_covers(double duration, const std::string& path) const {
+  const double spacing = times.size() > 1 ? times[1] - times[0] : 0;
+  if (times.front() > 1e-9 * (1 + duration))
+    throw std::invalid_argument(fmt::format(
+        "{}: the loads start at t = {} s; the soil run starts at 0 (the vehicle's t = 0)", path,
+        times.front()));
+  if (times.back() < duration - 0.5 * spacing)
+    throw std::invalid_argument(fmt::format(
+        "{}: the loads end at t = {} s, before the run's time.duration = {} s (shorten the run or "
+        "simulate the vehicle longer)",
+        path, times.back(), duration));
+}
+
 LoadHistory read_load_history(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw std::invalid_argument(path + ": cannot open load file");
@@ -90,6 +146,7 @@ LoadHistory read_load_history(const std::string& path) {
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.empty()) continue;
     if (line[0] == '#') {
+      check_format_version(line, path, number);
       h.header.push_back(line.substr(1));
       continue;
     }
@@ -116,9 +173,7 @@ LoadHistory read_load_history(const std::string& path) {
         throw std::invalid_argument(
             fmt::format("{}:{}: {} '{}' is not a finite number", path, number, columns[i], f[i]));
     }
-    if (v[7] < 0 || v[8] < 0)
-      throw std::invalid_argument(
-          fmt::format("{}:{}: contact half-lengths must not be negative", path, number));
+    check_row(f[1], v, path, number);
     // A new sample starts when the first tyre's name comes round again.
     if (h.times.empty() ||
         (!h.tyres.empty() && f[1] == h.tyres.front().name && tyre_in_sample > 0)) {

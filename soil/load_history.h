@@ -32,6 +32,8 @@ struct LoadHistory {
   std::vector<std::array<double, 2>> lateral_bands(double t_end = 1e300) const;
   // Whether the tyres pair up as mirror images about y = y0 with equal loads, at every sample.
   bool symmetric_about(double y0) const;
+  // Throws std::invalid_argument unless the samples span [0, duration].
+  void check_covers(double duration, const std::string& path) const;
 };
 
 LoadHistory read_load_history(const std::string& path);

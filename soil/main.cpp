@@ -64,18 +64,21 @@ namespace {
 
 int run(int argc, char** argv) {
   std::string run_file, out_dir;
-  bool check = false, quiet = false;
+  bool check = false, quiet = false, allow_large = false;
   CLI::App app{"soilfe: time-domain finite element model of the ground under moving tyre loads"};
   app.add_option("run", run_file, "run file (JSON, docs/soil-run-format.md)")->required();
   app.add_option("--out", out_dir, "output directory");
   app.add_flag("--check", check,
                "check the run and load files and report the resolution and mesh; compute nothing");
   app.add_flag("--quiet", quiet, "no progress line");
+  app.add_flag("--allow-large", allow_large,
+               "run even what the estimate says exceeds this machine's memory or 2e7 steps");
   CLI11_PARSE(app, argc, argv);
   try {
     if (!check && out_dir.empty()) throw std::invalid_argument("--out DIR is required for a run");
     const bool root = soil::world().root();
-    const soil::PreparedRun prepared = soil::prepare(soil::read_run_description(run_file));
+    const soil::PreparedRun prepared = soil::prepare(
+        soil::read_run_description(run_file), {.check_only = check, .allow_large = allow_large});
     if (root) soil::print_report(prepared);
     if (root && prepared.resolution.under_resolved)
       std::cerr << "soilfe: warning: the element size resolves the shortest wavelength with fewer "

@@ -73,6 +73,13 @@ Eigen::Vector4d Receivers::ppv(std::size_t r) const {
 }
 
 void Receivers::write(const std::string& directory, double max_frequency) const {
+  // Nothing non-finite is written: a run that produced it has failed.
+  for (std::size_t r = 0; r < points_.size(); ++r)
+    for (std::size_t i = 0; i < times_.size(); ++i)
+      if (!motion_[r][i].allFinite())
+        throw std::runtime_error(fmt::format(
+            "receiver {} at ({}, {}): non-finite motion at t = {:.4g} s; nothing written", r,
+            points_[r].at[0], points_[r].at[1], times_[i]));
   std::filesystem::create_directories(directory);
   std::string history = "t,receiver,x,y,ux,uy,uz,vx,vy,vz\n";
   for (std::size_t i = 0; i < times_.size(); ++i)

@@ -84,15 +84,35 @@ Material material(const Object& o) {
   return m;
 }
 
-}  // namespace
-
-RunDescription parse_run_description(const std::string& text, const std::string& file) {
+// JSON allows a key twice in one object and keeps the last: a run file that sets a field twice
+// is refused instead, naming the key.
+json parse_refusing_duplicates(const std::string& text, const std::string& file) {
+  std::vector<std::set<std::string>> keys;  // of each object being read
+  std::string duplicate;
+  const json::parser_callback_t callback = [&](int, json::parse_event_t event, json& parsed) {
+    if (event == json::parse_event_t::object_start) keys.emplace_back();
+    if (event == json::parse_event_t::object_end && !keys.empty()) keys.pop_back();
+    if (event == json::parse_event_t::key && !keys.empty() &&
+        !keys.back().insert(parsed.get<std::string>()).second && duplicate.empty())
+      duplicate = parsed.get<std::string>();
+    return true;
+  };
   json j;
   try {
-    j = json::parse(text);
+    j = json::parse(text, callback);
   } catch (const json::parse_error& e) {
     throw std::invalid_argument(fmt::format("{}: not valid JSON: {}", file, e.what()));
   }
+  if (!duplicate.empty())
+    throw std::invalid_argument(
+        fmt::format("{}: the key \"{}\" appears twice in one object", file, duplicate));
+  return j;
+}
+
+}  // namespace
+
+RunDescription parse_run_description(const std::string& text, const std::string& file) {
+  const json j = parse_refusing_duplicates(text, file);
   RunDescription r;
   r.file = file;
   const Object root(j, "", file,
@@ -212,6 +232,7 @@ RunDescription parse_run_description(const std::string& text, const std::string&
   // Receivers: points, or a line across the road at given distances.
   const Object rc = root.object("receivers", {"points", "line"});
   if (rc.has("points")) {
+    if (!rc.at("points").is_array()) rc.fail("points", "must be a list of [x, y]");
     for (const auto& point : rc.at("points")) {
       if (!point.is_array() || point.size() != 2 || !point[0].is_number() || !point[1].is_number())
         rc.fail("points", "each point must be [x, y]");
@@ -221,6 +242,7 @@ RunDescription parse_run_description(const std::string& text, const std::string&
   if (rc.has("line")) {
     const Object line = rc.object("line", {"x", "distances"});
     const double x = line.has("x") ? line.number("x") : 0.0;
+    if (!line.at("distances").is_array()) line.fail("distances", "must be a list of numbers");
     for (const auto& distance : line.at("distances")) {
       if (!distance.is_number() || !(distance.get<double>() >= 0))
         line.fail("distances", "must be non-negative numbers");

@@ -51,32 +51,37 @@ std::string case_directory(const RunDescription& run, const std::string& out, st
   return name.empty() ? out : out + "/" + name;
 }
 
-PreparedRun prepare(const RunDescription& run) {
-  PreparedRun p{run, {}, resolve(run), {}, {}};
-  for (const LoadCase& c : run.load_cases) p.loads.push_back(read_load_history(c.file));
+PreparedRun prepare(const RunDescription& run, const PrepareOptions& options) {
+  PreparedRun p{run, {}, resolve(run), {}, {}, {}};
+  for (const LoadCase& c : run.load_cases) {
+    p.loads.push_back(read_load_history(c.file));
+    p.loads.back().check_covers(run.duration, c.file);
+  }
   p.layout = plan_domain(run, p.resolution, p.loads);
+  p.estimate = estimate_run(run, p.resolution, p.layout);
+  if (!p.estimate.excess.empty() && !options.allow_large) {
+    if (options.check_only) return p;
+    throw std::invalid_argument(fmt::format(
+        "{}: the run would need {} ({} hexahedra, {} DOFs, {:.3g} steps, about {:.0f} s of "
+        "stepping): lower resolution.fmax, domain.radius or time.duration, or run it all the same "
+        "with --allow-large",
+        run.file, p.estimate.excess, p.estimate.hexahedra, p.estimate.dofs, p.estimate.steps,
+        p.estimate.stepping_seconds));
+  }
   p.mesh = make_hemisphere_mesh(p.layout.mesh);
   return p;
 }
 
 namespace {
 
-// Size, memory and time of a spectral run, estimated (measured on the reference case: the
-// O-grid's corner cells allow 0.35 of the cubes' step; about 15 ns per DOF and step on two
-// cores; per DOF and case about 12 vectors and 3 memory variables, per GLL point 11 numbers).
+// Size (counted on the mesh), memory and time (estimated: run_estimate.h) of a spectral run.
 void print_spectral_estimate(const PreparedRun& p) {
-  const RunDescription& run = p.run;
-  const long nodes = spectral_node_count(p.mesh, run.order);
-  const long points = static_cast<long>(p.mesh.elements.size()) * (run.order + 1) *
-                      (run.order + 1) * (run.order + 1);
-  const long cases = static_cast<long>(run.load_cases.size()) + (run.pulse ? 1 : 0);
-  const double dt = 0.35 * p.resolution.explicit_stable_step;
-  const double steps = std::ceil(run.duration / dt);
-  const double memory = (11.0 * points + 3 * points + 3.0 * nodes * 15 * cases) * 8 / 1e6;
+  const long nodes = spectral_node_count(p.mesh, p.run.order);
+  const RunEstimate& e = p.estimate;
   fmt::print(
-      "  spectral elements of order {}: about {} GLL nodes, {} DOFs; estimated: step {:.3g} s "
-      "({:.0f} steps), memory {:.0f} MB, stepping {:.0f} s on two cores\n",
-      run.order, nodes, 3 * nodes, dt, steps, memory, steps * 3 * nodes * cases * 15e-9);
+      "  spectral elements of order {}: {} GLL nodes, {} DOFs; estimated: {:.0f} steps, memory "
+      "{:.0f} MB, stepping {:.0f} s on two cores\n",
+      p.run.order, nodes, 3 * nodes, e.steps, e.memory_mb, e.stepping_seconds);
 }
 
 }  // namespace
@@ -106,6 +111,14 @@ void print_report(const PreparedRun& p) {
              r.element_size, run.order * r.shortest_wavelength / r.element_size,
              run.order == 1 ? "elements" : "GLL intervals", r.shortest_wavelength,
              r.under_resolved ? "  WARNING: under-resolved" : "");
+  if (p.mesh.elements.empty()) {
+    fmt::print(
+        "estimated, not built: {} hexahedra, {} DOFs, {:.3g} steps, about {:.0f} MB, {:.0f} s of "
+        "stepping on two cores\n  TOO LARGE: {} (soilfe refuses it without --allow-large)\n",
+        p.estimate.hexahedra, p.estimate.dofs, p.estimate.steps, p.estimate.memory_mb,
+        p.estimate.stepping_seconds, p.estimate.excess);
+    return;
+  }
   const HemisphereMesh& m = p.mesh;
   fmt::print(
       "{} of radius {:.1f} m around ({:.2f}, {:.2f}), core half-width {:.2f} m: {} hexahedra, "

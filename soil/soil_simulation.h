@@ -12,6 +12,7 @@
 #include "receivers.h"
 #include "resolution.h"
 #include "run_description.h"
+#include "run_estimate.h"
 
 namespace soil {
 
@@ -20,10 +21,18 @@ struct PreparedRun {
   std::vector<LoadHistory> loads;  // one per load case; none for a test pulse
   Resolution resolution;
   DomainLayout layout;
-  HemisphereMesh mesh;
+  RunEstimate estimate;
+  HemisphereMesh mesh;  // empty when the estimate exceeded the bounds and only a check was asked
 };
 
-PreparedRun prepare(const RunDescription& run);
+struct PrepareOptions {
+  bool check_only = false;   // a run too large is estimated and reported, not built
+  bool allow_large = false;  // build and run it all the same
+};
+
+// Throws std::invalid_argument for bad input, and for a run whose estimate exceeds the
+// machine or the bounds (RunEstimate::excess) unless allowed or only checked.
+PreparedRun prepare(const RunDescription& run, const PrepareOptions& options = {});
 
 // Where load case i's outputs go under `out`: out itself for a single unnamed case.
 std::string case_directory(const RunDescription& run, const std::string& out, std::size_t i);

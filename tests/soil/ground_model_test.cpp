@@ -344,6 +344,35 @@ TEST_CASE("soilfe refuses an unusable --out before any work") {
   std::filesystem::remove_all(dir);
 }
 
+TEST_CASE("soilfe estimates a run too large for the machine and refuses it without building it") {
+  const std::filesystem::path dir = pulse_run("large");
+  std::string text;
+  {
+    std::ifstream in(dir / "run.json");
+    text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  text.replace(text.find("\"radius\": 10"), 12, "\"radius\": 60");
+  text.replace(text.find("\"fmax\": 20"), 10, "\"fmax\": 1000");
+  std::ofstream(dir / "run.json", std::ios::trunc) << text;
+  auto run = [&](const std::string& args) {
+    const std::string command = std::string(SOILFE) + " " + (dir / "run.json").string() + " " +
+                                args + " > " + (dir / "log").string() + " 2>&1";
+    const int status = WEXITSTATUS(std::system(command.c_str()));
+    std::ifstream log(dir / "log");
+    return std::pair(status, std::string((std::istreambuf_iterator<char>(log)),
+                                         std::istreambuf_iterator<char>()));
+  };
+  const auto [checked, report] = run("--check");  // billions of DOFs: estimated in a moment
+  CHECK(checked == 0);
+  CHECK_THAT(report, Catch::Contains("estimated, not built") && Catch::Contains("TOO LARGE"));
+  const auto [refused, message] = run("--out " + (dir / "out").string());
+  CHECK(refused == 1);
+  CHECK_THAT(message, Catch::Contains("of memory, more than 80 % of this machine's") &&
+                          Catch::Contains("--allow-large"));
+  CHECK_FALSE(std::filesystem::exists(dir / "out"));
+  std::filesystem::remove_all(dir);
+}
+
 TEST_CASE("soilfe runs a pulse end to end: PPV falls with distance, files complete") {
   const std::filesystem::path dir = pulse_run("soilfe", R"(,
     "outputs": {"snapshots": 0.02})");

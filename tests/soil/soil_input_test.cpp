@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 
 #include "domain_layout.h"
 #include "load_history.h"
@@ -130,6 +131,10 @@ TEST_CASE("bad run files name the field") {
   CHECK_THAT(error_of(with("\"radius\": 20", "\"radius\": 20, \"centre\": [1]")),
              Catch::Contains("run.json: domain.centre: must be [x, y]"));
   CHECK_THAT(error_of("{"), Catch::Contains("run.json: not valid JSON"));
+  CHECK_THAT(error_of(with("\"radius\": 20", "\"radius\": 20, \"radius\": 40")),
+             Catch::Contains("run.json: the key \"radius\" appears twice in one object"));
+  CHECK_THAT(error_of(with("[2, 4, 8, 16]", "8")),
+             Catch::Contains("run.json: receivers.line.distances: must be a list of numbers"));
   const std::string pulse = R"("pulse": {"kind": "hann", "amplitude": 1000, "duration": 0.02})";
   CHECK_THAT(error_of(with(pulse, R"("file": "a.csv", )" + pulse)),
              Catch::Contains("run.json: load: give one of file, cases or pulse"));
@@ -152,6 +157,15 @@ TEST_CASE("bad run files name the field") {
   const RunDescription coarse =
       parse_run_description(with("\"elements_per_wavelength\": 8", "\"element_size\": 1.0"), "r");
   CHECK(resolve(coarse).under_resolved);
+}
+
+std::string error_text(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "no error";
 }
 
 TEST_CASE("load files: read per tyre; unsorted times and malformed rows are errors") {
@@ -188,6 +202,34 @@ TEST_CASE("load files: read per tyre; unsorted times and malformed rows are erro
       error("missing.csv",
             "0,front,0,1,1,0,0,0.1,0.1\n0,rear,0,1,1,0,0,0.1,0.1\n0.001,front,0,1,1,0,0,0.1,0.1\n"),
       Catch::Contains("the last sample lacks some tyres"));
+  // Physical sense, row by row, with the row and the field named.
+  const std::string ok = "0.001,front,0,1,1,0,0,0.1,0.1\n";
+  CHECK_THAT(error("pull.csv", "0,front,0,1,-5,0,0,0.1,0.1\n" + ok),
+             Catch::Contains("pull.csv:3: fz = -5 N: must not be negative"));
+  CHECK_THAT(error("huge.csv", "0,front,0,1,1e300,0,0,0.1,0.1\n" + ok),
+             Catch::Contains("huge.csv:3: fz = 1e+300 N: beyond 1e+07 N"));
+  CHECK_THAT(error("flat.csv", "0,front,0,1,1000,0,0,0,0.1\n" + ok),
+             Catch::Contains("flat.csv:3: a = 0 m while the tyre presses"));
+  CHECK_THAT(error("anon.csv", "0,,0,1,1,0,0,0.1,0.1\n" + ok),
+             Catch::Contains("anon.csv:3: wheel: the name is empty"));
+  CHECK(error("lifted.csv", "0,front,0,1,0,0,0,0,0\n" + ok) == "no error");  // lift-off
+  std::ofstream(dir / "v2.csv") << "# bumpwave load file, format 2 (docs/load-format.md)\n"
+                                << "t,wheel,x,y,fz,fx,fy,a,b\n"
+                                << ok;
+  CHECK_THAT(
+      error_text([&] { read_load_history((dir / "v2.csv").string()); }),
+      Catch::Contains("v2.csv:1: load file format '2' is unknown (this soilfe reads format 1)"));
+  // The samples must cover the soil run: from 0 to its duration.
+  CHECK_NOTHROW(h.check_covers(0.001, "good.csv"));
+  CHECK_THAT(error_text([&] { h.check_covers(1.5, "good.csv"); }),
+             Catch::Contains("good.csv: the loads end at t = 0.001 s, before the run's "
+                             "time.duration = 1.5 s"));
+  std::ofstream(dir / "late.csv") << header << "0.5,front,0,1,1,0,0,0.1,0.1\n"
+                                  << "0.501,front,0,1,1,0,0,0.1,0.1\n";
+  CHECK_THAT(error_text([&] {
+               read_load_history((dir / "late.csv").string()).check_covers(0.5, "late.csv");
+             }),
+             Catch::Contains("late.csv: the loads start at t = 0.5 s"));
   fs::remove_all(dir);
 }
 
