@@ -9,7 +9,8 @@ target_link_libraries(bumpwave_test_main PUBLIC Catch2::Catch2)
 add_executable(generator_tests
   generator/model_errors_test.cpp
   generator/expression_graph_test.cpp
-  generator/mbsgen_cli_test.cpp)
+  generator/mbsgen_cli_test.cpp
+  generator/parser_fuzz_test.cpp)
 target_link_libraries(generator_tests PRIVATE bumpwave_test_main mbsgen_core)
 target_compile_definitions(generator_tests PRIVATE
   MBSGEN_EXECUTABLE="$<TARGET_FILE:mbsgen>"

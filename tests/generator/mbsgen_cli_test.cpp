@@ -108,6 +108,39 @@ TEST_CASE("check mode passes on current code and shows a diff on stale code") {
   CHECK(slurp(source) == text);  // --check writes nothing
 }
 
+// The review workflow's bar: an edit to one frame changes only that frame's code and what reads
+// it, not temporaries' numbers to the end of the file.
+TEST_CASE("a one-line edit of truck3d changes few generated lines") {
+  const fs::path work = scratch("ripple");
+  const std::string model = slurp(models + "truck3d.mbs");
+  auto changed_lines = [&](const std::string& from, const std::string& to) {
+    std::string text = model;
+    REQUIRE(text.find(from) != std::string::npos);
+    text.replace(text.find(from), from.size(), to);
+    std::ofstream(work / "truck3d.mbs") << text;
+    const Run r =
+        mbsgen((work / "truck3d.mbs").string() + " --check --out " + generated + "truck3d", work);
+    REQUIRE(r.exit_code == 1);
+    std::pair<int, int> counts{0, 0};  // added, removed
+    std::istringstream diff(r.out);
+    for (std::string line; std::getline(diff, line);) {
+      if (line.starts_with("+++") || line.starts_with("---")) continue;
+      counts.first += line.starts_with("+"), counts.second += line.starts_with("-");
+    }
+    return counts;
+  };
+  const auto [added, removed] =
+      changed_lines("  transform Tdisp(0, -track/2, 0) Troty(s_rr)",
+                    "  transform Tdisp(0, -track/2 - 0.01, 0) Troty(s_rr)");
+  CHECK(added + removed <= 150);  // 811 when temporaries were numbered through the file
+  const auto [new_point, moved] =
+      changed_lines("  point mount_rr_upper Tdisp(x_mr - x_c, -b_m, z_m0 - z_c0)\n",
+                    "  point mount_rr_upper Tdisp(x_mr - x_c, -b_m, z_m0 - z_c0)\n"
+                    "  point mirror_left Tdisp(x_mf - x_c, b_m + 0.3, z_m0 - z_c0 + 0.5)\n");
+  CHECK(new_point > 50);
+  CHECK(new_point + moved <= 2 * (new_point - moved));  // changed <= 2x the content added
+}
+
 TEST_CASE("stats report the model size and operation counts") {
   const fs::path work = scratch("stats");
   const Run run = mbsgen(models + "fl6_planar.mbs --stats", work);
