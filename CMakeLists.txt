@@ -1,10 +1,12 @@
 cmake_minimum_required(VERSION 3.25)
-project(Bumpwave LANGUAGES CXX
+project(Bumpwave VERSION 0.6.0 LANGUAGES CXX
   DESCRIPTION "Ground-borne vibration from heavy vehicles crossing speed bumps")
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
+# Every program answers --version and writes it into its outputs' headers.
+add_compile_definitions(BUMPWAVE_VERSION="${PROJECT_VERSION}")
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)

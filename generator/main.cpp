@@ -66,6 +66,7 @@ int run(const Options& options) {
 int main(int argc, char** argv) {
   Options options;
   CLI::App app{"mbsgen: generates C++ kinematics of a multibody model (docs/model-format.md)"};
+  app.set_version_flag("--version", "mbsgen (Bumpwave " BUMPWAVE_VERSION ")");
   app.add_option("model", options.model_file, "model file (.mbs)")->required();
   app.add_option("--out", options.out_dir, "directory for the generated header and source");
   app.add_flag(

@@ -33,6 +33,7 @@ ContactLoadFile::ContactLoadFile(const std::string& path, const std::string& pre
     : tyres_(tyres(model)), loads_(path_for(tyres_, path)) {
   std::ofstream& out = loads_.stream();
   out << "# bumpwave load file, format 1 (docs/load-format.md)\n";
+  out << "# written by Bumpwave " BUMPWAVE_VERSION "\n";
   for (const auto& line : header.lines) out << "# " << line << "\n";
   out << "# units: t [s], x y [m] contact centre in ground axes, fz fx fy [N] forces on the road"
          " in ground axes (fz > 0 presses down), a b [m] contact half-length and half-width\n";

@@ -298,6 +298,7 @@ int run_vehicle_cli(int argc, char** argv, const VehicleDescription& vehicle) {
   Options o;
   CLI::App app{fmt::format("{}: vehicle solver for model {} ({})", program, vehicle.model.name,
                            vehicle.model.description)};
+  app.set_version_flag("--version", program + " (Bumpwave " BUMPWAVE_VERSION ")");
   app.add_option("--param", o.parameter_files, "parameter file of name = value lines (repeatable)");
   app.add_option("--set", o.assignments, "override one parameter: name=value (repeatable)");
   app.add_option("--init", o.initial, "initial free coordinate or rate: name=value, name_d=value");

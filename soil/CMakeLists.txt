@@ -33,6 +33,7 @@ add_library(soil_core STATIC
   resolution.cpp
   run_description.cpp
   soil_profile.cpp
+  output_staging.cpp
   run_estimate.cpp
   soil_simulation.cpp
   sparse_product.cpp

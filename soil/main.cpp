@@ -12,7 +12,9 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 
+#include "output_staging.h"
 #include "parallel.h"
 #include "soil_simulation.h"
 
@@ -54,6 +56,7 @@ void check_output_directory(const std::string& dir) {
 int main(int argc, char** argv) {
   MPI_Init(&argc, &argv);
   share_cores();
+  soil::catch_interruptions();
   const int status = run(argc, argv);
   if (status != 0 && soil::world().size > 1) MPI_Abort(MPI_COMM_WORLD, status);
   MPI_Finalize();
@@ -66,6 +69,7 @@ int run(int argc, char** argv) {
   std::string run_file, out_dir;
   bool check = false, quiet = false, allow_large = false;
   CLI::App app{"soilfe: time-domain finite element model of the ground under moving tyre loads"};
+  app.set_version_flag("--version", "soilfe (Bumpwave " BUMPWAVE_VERSION ")");
   app.add_option("run", run_file, "run file (JSON, docs/soil-run-format.md)")->required();
   app.add_option("--out", out_dir, "output directory");
   app.add_flag("--check", check,
@@ -86,16 +90,22 @@ int run(int argc, char** argv) {
                 << prepared.run.elements_per_wavelength << " elements\n";
     if (check) return 0;
     if (root) check_output_directory(out_dir);
+    // The root writes everything into a staging folder and commits it as a whole at the end.
+    std::optional<soil::OutputStaging> staging;
+    if (root) staging.emplace(out_dir);
+    const std::string write_to = root ? staging->path().string() : out_dir;
     soil::SimulationSummary summary;
     const auto receivers =
-        soil::simulate(prepared, {.progress = !quiet, .output_directory = out_dir}, &summary);
+        soil::simulate(prepared, {.progress = !quiet, .output_directory = write_to}, &summary);
     if (!root) return 0;
     std::string written;
     for (std::size_t i = 0; i < receivers.size(); ++i) {
+      receivers[i].write(soil::case_directory(prepared.run, write_to, i),
+                         prepared.run.max_frequency);
       const std::string dir = soil::case_directory(prepared.run, out_dir, i);
-      receivers[i].write(dir, prepared.run.max_frequency);
       written += (written.empty() ? "" : ", ") + dir;
     }
+    staging->commit();
     fmt::print(
         "{} steps of {:.3g} s: setup {:.1f} s, stepping {:.1f} s ({:.3g} s per step), peak "
         "memory {:.0f} MB\nwrote receivers.csv, ppv.csv, spectra.csv, third_octaves.csv to {}\n",
@@ -104,7 +114,7 @@ int run(int argc, char** argv) {
     return 0;
   } catch (const std::exception& e) {
     std::cerr << "soilfe: error: " << e.what() << "\n";
-    return 1;
+    return soil::interrupted() ? 128 + soil::interrupted() : 1;
   }
 }
 

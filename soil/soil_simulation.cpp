@@ -14,6 +14,7 @@
 #include "finite_element_model.h"
 #include "moving_loads.h"
 #include "newmark_stepper.h"
+#include "output_staging.h"
 #include "parallel.h"
 #include "rayleigh_damping.h"
 #include "spectral_model.h"
@@ -194,6 +195,9 @@ class CaseOutputs {
     for (int o : owner) owned_.push_back(o == world().rank);
   }
   void sample(const SteppingState& s) {
+    if (const int signal = interrupted())
+      throw std::runtime_error(fmt::format(
+          "interrupted (signal {}) at t = {:.3f} s; the earlier outputs are kept", signal, s.t));
     if (s.t + 1e-12 >= next_output_) {
       for (long j = 0; j < cases(); ++j) receivers_[j].record(s.t, s.u, s.v, j);
       next_output_ += interval_;

@@ -90,7 +90,7 @@ catch_discover_tests(tyre_tests TEST_PREFIX "tyre: ")
 add_executable(soil_tests soil/soil_input_test.cpp soil/hex8_element_test.cpp
   soil/surface_load_test.cpp soil/ground_model_test.cpp soil/spectra_test.cpp
   soil/lamb_problem_test.cpp soil/lamb_closed_form.cpp soil/infinite_element_test.cpp
-  soil/spectral_lamb_test.cpp soil/spectral_elements_test.cpp)
+  soil/spectral_lamb_test.cpp soil/spectral_elements_test.cpp soil/output_staging_test.cpp)
 target_link_libraries(soil_tests PRIVATE bumpwave_test_main soil_core)
 target_compile_definitions(soil_tests PRIVATE SOILFE="$<TARGET_FILE:soilfe>")
 add_dependencies(soil_tests soilfe)
@@ -108,5 +108,10 @@ add_test(NAME "pipeline: a tiny prediction writes every output; PPV falls with d
   COMMAND ${PROJECT_SOURCE_DIR}/tests/pipeline/prediction_pipeline_test.sh ${CMAKE_BINARY_DIR})
 
 # soil on two MPI processes: the same receivers as on one.
+add_test(NAME "tools: --help without side effects, --version on every program"
+  COMMAND ${PROJECT_SOURCE_DIR}/tests/pipeline/help_version_test.sh ${PROJECT_SOURCE_DIR}
+          ${CMAKE_BINARY_DIR} ${PROJECT_VERSION})
+add_test(NAME "soil: outputs committed whole through SIGTERM, SIGINT and SIGKILL"
+  COMMAND ${PROJECT_SOURCE_DIR}/tests/soil/output_commit_test.sh ${CMAKE_BINARY_DIR})
 add_test(NAME "soil: two MPI processes give the receivers of one, bit for bit"
   COMMAND ${PROJECT_SOURCE_DIR}/tests/soil/processes_test.sh ${CMAKE_BINARY_DIR})

@@ -10,9 +10,14 @@
 #include <map>
 #include <numbers>
 #include <sstream>
+#include <string>
 #include <vector>
 
 int main(int argc, char** argv) {
+  if (argc == 2 && std::string(argv[1]) == "--version")
+    return std::cout << "axle_loads (Bumpwave " BUMPWAVE_VERSION ")\n", 0;
+  if (argc == 2 && (std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h"))
+    return std::cout << "usage: axle_loads LOADS.csv HISTORY.csv SPECTRUM.csv\n", 0;
   if (argc != 4) {
     std::cerr << "usage: axle_loads LOADS.csv HISTORY.csv SPECTRUM.csv\n";
     return 2;

@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <array>
+#include <ctime>
 #include <fstream>
 #include <iostream>
 #include <map>
@@ -144,6 +145,7 @@ void write_ppv(std::ostream& out, const std::string& soil) {
 int main(int argc, char** argv) {
   std::string loads, axles, soil, site, out_path;
   CLI::App app{"prediction_report: the prediction's Markdown report with its assessment"};
+  app.set_version_flag("--version", "prediction_report (Bumpwave " BUMPWAVE_VERSION ")");
   app.add_option("--loads", loads, "the vehicle's load file")->required();
   app.add_option("--axles", axles, "axle loads (tools/plots/axle-loads' axle_loads.csv)")
       ->required();
@@ -155,8 +157,14 @@ int main(int argc, char** argv) {
     bumpwave::AtomicOutputFile file(out_path);
     std::ostream& out = file.stream();
     out << "# Bumpwave prediction\n\n## Run\n\n";
+    const std::time_t now = std::time(nullptr);
+    char date[32];
+    std::strftime(date, sizeof date, "%Y-%m-%d %H:%M UTC", std::gmtime(&now));
+    out << "- report: Bumpwave " BUMPWAVE_VERSION ", " << date << "\n";
     for (const std::string& line : comment_lines(loads))
-      if (!line.starts_with("units") && !line.starts_with("bumpwave")) out << "- " << line << "\n";
+      if (!line.starts_with("units") && !line.starts_with("bumpwave") &&
+          !line.starts_with("written by"))
+        out << "- " << line << "\n";
     out << "- site: " << site << "\n\n";
     write_axles(out, axles);
     write_soil_model(out, soil);
