@@ -1,19 +1,77 @@
 #include "atomic_output_file.h"
 
+#include <signal.h>
 #include <unistd.h>
 
+#include <cerrno>
+#include <csignal>
 #include <cstdio>
+#include <cstring>
+#include <filesystem>
 #include <stdexcept>
 
 namespace bumpwave {
+namespace {
+
+// The temporaries being written, for the signal handler: fixed storage, as a handler may not
+// allocate. SIGINT and SIGTERM remove them, then end the process as the signal would.
+constexpr int max_open = 16;
+char open_temporaries[max_open][4096];
+volatile std::sig_atomic_t in_use[max_open];
+
+extern "C" void remove_temporaries_and_exit(int signal) {
+  for (int i = 0; i < max_open; ++i)
+    if (in_use[i]) ::unlink(open_temporaries[i]);
+  std::signal(signal, SIG_DFL);
+  std::raise(signal);
+}
+
+int register_temporary(const std::string& path) {
+  static const bool installed = [] {
+    std::signal(SIGINT, remove_temporaries_and_exit);
+    std::signal(SIGTERM, remove_temporaries_and_exit);
+    return true;
+  }();
+  (void)installed;
+  for (int i = 0; i < max_open; ++i)
+    if (!in_use[i] && path.size() < sizeof open_temporaries[i]) {
+      std::strcpy(open_temporaries[i], path.c_str());
+      in_use[i] = 1;
+      return i;
+    }
+  return -1;  // not removed on a signal; the next run's sweep removes it
+}
+
+// TARGET.tmpPID files of runs that were killed outright (their PID is gone).
+void remove_stale_temporaries(const std::string& target) {
+  namespace fs = std::filesystem;
+  std::error_code error;
+  const fs::path path(target);
+  const fs::path folder = path.has_parent_path() ? path.parent_path() : fs::path(".");
+  const std::string prefix = path.filename().string() + ".tmp";
+  for (const auto& entry : fs::directory_iterator(folder, error)) {
+    const std::string name = entry.path().filename().string();
+    if (!name.starts_with(prefix)) continue;
+    const std::string pid = name.substr(prefix.size());
+    if (pid.empty() || pid.find_first_not_of("0123456789") != std::string::npos) continue;
+    const long owner = std::stol(pid);
+    if (owner != ::getpid() && ::kill(static_cast<pid_t>(owner), 0) != 0 && errno == ESRCH)
+      fs::remove(entry.path(), error);
+  }
+}
+
+}  // namespace
 
 AtomicOutputFile::AtomicOutputFile(std::string path)
     : path_(std::move(path)), temporary_(path_ + ".tmp" + std::to_string(::getpid())) {
+  remove_stale_temporaries(path_);
+  slot_ = register_temporary(temporary_);
   stream_.open(temporary_);
-  if (!stream_) throw std::runtime_error(path_ + ": cannot write");
+  if (!stream_) throw std::runtime_error(path_ + ": cannot write: " + std::strerror(errno));
 }
 
 AtomicOutputFile::~AtomicOutputFile() {
+  if (slot_ >= 0) in_use[slot_] = 0;
   if (committed_) return;
   stream_.close();
   std::remove(temporary_.c_str());
@@ -21,8 +79,13 @@ AtomicOutputFile::~AtomicOutputFile() {
 
 void AtomicOutputFile::commit() {
   stream_.close();
-  if (!stream_ || std::rename(temporary_.c_str(), path_.c_str()) != 0)
-    throw std::runtime_error(path_ + ": cannot write");
+  if (!stream_)
+    throw std::runtime_error(path_ + ": cannot write: " + std::strerror(errno) +
+                             " (a full disk or a lost folder)");
+  if (std::rename(temporary_.c_str(), path_.c_str()) != 0)
+    throw std::runtime_error(
+        path_ + ": cannot rename the finished file into place: " + std::strerror(errno));
+  if (slot_ >= 0) in_use[slot_] = 0;
   committed_ = true;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 // An output file that appears only when complete: written to a temporary beside it and
-// renamed by commit(); destroyed without commit(), it leaves nothing behind.
+// renamed by commit(); destroyed without commit(), or on SIGINT or SIGTERM, it leaves nothing
+// behind; the temporaries of a run killed outright are removed by the next one.
 #include <fstream>
 #include <string>
 
@@ -20,6 +21,7 @@ class AtomicOutputFile {
   std::string path_, temporary_;
   std::ofstream stream_;
   bool committed_ = false;
+  int slot_ = -1;  // in the signal handler's list
 };
 
 }  // namespace bumpwave

@@ -111,6 +111,8 @@ add_test(NAME "pipeline: a tiny prediction writes every output; PPV falls with d
 add_test(NAME "tools: --help without side effects, --version on every program"
   COMMAND ${PROJECT_SOURCE_DIR}/tests/pipeline/help_version_test.sh ${PROJECT_SOURCE_DIR}
           ${CMAKE_BINARY_DIR} ${PROJECT_VERSION})
+add_test(NAME "runtime: fl6-sim's outputs survive SIGTERM and SIGINT; a killed run's temporaries are swept"
+  COMMAND ${PROJECT_SOURCE_DIR}/tests/runtime/vehicle_signal_test.sh ${CMAKE_BINARY_DIR})
 add_test(NAME "soil: outputs committed whole through SIGTERM, SIGINT and SIGKILL"
   COMMAND ${PROJECT_SOURCE_DIR}/tests/soil/output_commit_test.sh ${CMAKE_BINARY_DIR})
 add_test(NAME "soil: two MPI processes give the receivers of one, bit for bit"
