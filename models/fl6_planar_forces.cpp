@@ -2,10 +2,15 @@
 // values parameters of models/fl6_planar.mbs): suspension struts and cab mounts along the
 // chassis z axis, and a tyre on each wheel track (half the axle's tyre stiffness each),
 // after Fromm by default or a point contact.
+#include <fmt/format.h>
+
+#include <stdexcept>
+
 #include "elements/axial_element.h"
 #include "elements/fromm_tyre.h"
 #include "elements/point_contact_tyre.h"
 #include "fl6_planar_model.h"
+#include "parameter_ranges.h"
 #include "vehicle_model.h"
 
 namespace bumpwave {
@@ -36,8 +41,49 @@ std::unique_ptr<AxialElement> strut(const std::string& name, FrameRef a, FrameRe
                                   std::make_unique<LinearSpringDamper>(k, c, preload));
 }
 
+// Zero masses or stiffnesses make the system singular, negative ones unphysical.
+void check_ranges(const ModelDefinition& def, const Eigen::VectorXd& p) {
+  using R = Range;
+  check_parameter_ranges(def, p,
+                         {{"m_s", R::positive, "the chassis mass"},
+                          {"m_c", R::positive, "the cab mass"},
+                          {"m_f", R::positive, "the front axle mass"},
+                          {"m_r", R::positive, "the rear axle mass"},
+                          {"Iyy_s", R::positive, "the chassis pitch inertia"},
+                          {"Iyy_c", R::positive, "the cab pitch inertia"},
+                          {"I_a", R::positive, "an axle's inertia"},
+                          {"k_sf", R::positive, "a suspension stiffness"},
+                          {"k_sr", R::positive, "a suspension stiffness"},
+                          {"k_mf", R::positive, "a cab-mount stiffness"},
+                          {"k_mr", R::positive, "a cab-mount stiffness"},
+                          {"k_tf", R::positive, "a tyre stiffness"},
+                          {"k_tr", R::positive, "a tyre stiffness"},
+                          {"c_sf", R::non_negative, "a damping"},
+                          {"c_sr", R::non_negative, "a damping"},
+                          {"c_mf", R::non_negative, "a damping"},
+                          {"c_mr", R::non_negative, "a damping"},
+                          {"c_tf", R::non_negative, "a damping"},
+                          {"c_tr", R::non_negative, "a damping"},
+                          {"r0", R::positive, "the tyre radius"},
+                          {"w_tf", R::positive, "a tyre width"},
+                          {"w_tr", R::positive, "a tyre width"},
+                          {"c_px", R::positive, "a brush stiffness"},
+                          {"c_py", R::positive, "a brush stiffness"},
+                          {"mu", R::non_negative, "the friction"},
+                          {"track", R::positive, "the track width"},
+                          {"g", R::non_negative, "gravity"},
+                          {"v0", R::non_negative, "the forward speed"}});
+  if (p[P::x_mf] == p[P::x_mr])
+    throw std::invalid_argument("parameters x_mf and x_mr: the cab mounts must not coincide");
+  if (p[P::x_r] >= 0)
+    throw std::invalid_argument(fmt::format(
+        "parameter x_r = {:g} m: must be less than 0 (the rear axle behind the front one)",
+        p[P::x_r]));
+}
+
 ForceElements make_elements(const ModelDefinition& def, const VehicleSetup& setup) {
   const Eigen::VectorXd& p = setup.parameters;
+  check_ranges(def, p);
   const Preloads pre = static_shares(p);
   auto point = [&](int index) { return FrameRef::of_point(def, index); };
   auto body = [](int index) { return FrameRef::of_body(index); };

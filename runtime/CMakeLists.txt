@@ -18,6 +18,7 @@ add_library(bumpwave_runtime STATIC
   mass_properties_check.cpp
   modes.cpp
   parameter_overrides.cpp
+  parameter_ranges.cpp
   road/iso8608_roughness.cpp
   road/measured_profile.cpp
   road/profile_shapes.cpp

@@ -2,8 +2,11 @@
 
 #include <fmt/format.h>
 
+#include <cerrno>
 #include <charconv>
 #include <cmath>
+#include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <stdexcept>
 
@@ -51,8 +54,13 @@ void apply_assignment(const ModelDefinition& model, Eigen::VectorXd& parameters,
 
 void apply_parameter_file(const ModelDefinition& model, Eigen::VectorXd& parameters,
                           const std::string& path) {
+  std::error_code error;
+  if (std::filesystem::is_directory(path, error))
+    throw std::invalid_argument(fmt::format("{}: is a directory, not a parameter file", path));
   std::ifstream in(path);
-  if (!in) throw std::invalid_argument(fmt::format("{}: cannot open parameter file", path));
+  if (!in)
+    throw std::invalid_argument(
+        fmt::format("{}: cannot open parameter file: {}", path, std::strerror(errno)));
   std::string line;
   for (int number = 1; std::getline(in, line); ++number) {
     line = trim(line.substr(0, line.find('#')));

@@ -2,6 +2,8 @@
 
 #include <unistd.h>
 
+#include <cerrno>
+#include <cstring>
 #include <fstream>
 #include <stdexcept>
 
@@ -13,8 +15,10 @@ void write_atomically(const std::filesystem::path& path, const std::string& text
   out << text;
   out.close();
   if (!out) {
-    std::filesystem::remove(temporary);
-    throw std::runtime_error(path.string() + ": cannot write");
+    const std::string reason = std::strerror(errno);
+    std::error_code error;
+    std::filesystem::remove(temporary, error);
+    throw std::runtime_error(path.string() + ": cannot write: " + reason);
   }
   std::filesystem::rename(temporary, path);
 }

@@ -3,7 +3,9 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -11,6 +13,10 @@
 namespace bumpwave {
 
 MeasuredProfile MeasuredProfile::from_file(const std::string& path, double offset) {
+  constexpr std::size_t max_points = 1'000'000;
+  std::error_code error;
+  if (std::filesystem::is_directory(path, error))
+    throw std::invalid_argument(fmt::format("{}: is a directory, not a profile file", path));
   std::ifstream in(path);
   if (!in) throw std::invalid_argument(fmt::format("{}: cannot open profile file", path));
   std::vector<double> s, z;
@@ -23,13 +29,25 @@ MeasuredProfile MeasuredProfile::from_file(const std::string& path, double offse
     double distance, height;
     std::string rest;
     if (!(fields >> distance >> height) || (fields >> rest)) {
-      if (s.empty() && z.empty() && number == 1) continue;  // a header row
+      // A header row: the first line, starting with a name, not a number.
+      const auto first = line.find_first_not_of(" \t");
+      if (s.empty() && number == 1 && first != std::string::npos &&
+          std::isalpha(static_cast<unsigned char>(line[first])))
+        continue;
       throw std::invalid_argument(
           fmt::format("{}:{}: expected two numbers: distance, height", path, number));
     }
     if (!std::isfinite(distance) || !std::isfinite(height))
       throw std::invalid_argument(
           fmt::format("{}:{}: distance and height must be finite", path, number));
+    if (std::abs(height) > 0.5)
+      throw std::invalid_argument(
+          fmt::format("{}:{}: height {} m: must lie within -0.5 to 0.5 m (about a tyre's radius)",
+                      path, number, height));
+    if (s.size() >= max_points)
+      throw std::invalid_argument(fmt::format(
+          "{}:{}: more than {} points (a point every centimetre over 10 km); thin the profile",
+          path, number, max_points));
     if (!s.empty() && !(distance + offset > s.back()))
       throw std::invalid_argument(
           fmt::format("{}:{}: distance {} does not increase", path, number, distance));

@@ -134,6 +134,8 @@ TEST_CASE("fl6-sim: bad values, unbounded runs and colliding outputs are refused
   const fs::path dir = fs::temp_directory_path() / ("bumpwave-fl6b-" + std::to_string(::getpid()));
   fs::create_directories(dir);
   const std::string out = (dir / "history.csv").string(), loads = (dir / "loads.csv").string();
+  std::ofstream(dir / "bad_profile.csv") << "1.0, abc\n2.0, 0.01\n3.0, 0\n";
+  std::ofstream(dir / "high_profile.csv") << "s,z\n4.0, 0\n5.0, 0.8\n6.0, 0\n";
   const std::pair<std::string, std::string> cases[] = {
       {"--speed-kmh -30", "--speed-kmh: must lie in (0, 250] km/h, got -30"},
       {"--speed-kmh nan", "--speed-kmh: must lie in (0, 250] km/h, got nan"},
@@ -149,6 +151,18 @@ TEST_CASE("fl6-sim: bad values, unbounded runs and colliding outputs are refused
       {"--bump iso8608:class=B,seed=1.5", "seed must be a whole number from 0 to 4294967295"},
       {"--bump iso8608:class=B,seed=-1", "seed must be a whole number"},
       {"--duration 1e9", "would write 1e+12 rows per file"},
+      {"--set k_sr=-3e5", "parameter k_sr = -300000 N/m: must be greater than 0"},
+      {"--set m_s=0", "parameter m_s = 0 kg: must be greater than 0 (the chassis mass)"},
+      {"--set I_a=0", "parameter I_a = 0"},
+      {"--set k_mf=0", "a cab-mount stiffness"},
+      {"--set track=0", "the track width"},
+      {"--set c_px=-1", "a brush stiffness"},
+      {"--set c_sf=-10", "parameter c_sf = -10"},
+      {"--param " + dir.string(), "is a directory, not a parameter file"},
+      {"--bump profile:file=" + (dir / "bad_profile.csv").string(),
+       "bad_profile.csv:1: expected two numbers"},
+      {"--bump profile:file=" + (dir / "high_profile.csv").string(),
+       "height 0.8 m: must lie within"},
       {"--speed-kmh 0.001 --bump trapezoid:height=0.05,length=1.7,ramp=0.4", "rows per file"},
   };
   for (const auto& [args, expected] : cases) {

@@ -1,6 +1,8 @@
-// Writes the prediction's short report (Markdown): what was run (from the load file's
-// header), the axle loads, and per receiver the PPV with its dominant frequency, assessed
-// against DIN 4150-3, BS 7385-2 and BS 5228-2 (vibration_criteria.h).
+// Writes the prediction's report (Markdown): what was run (from the load file's header, the
+// version and date), the axle loads (lift-off flagged), the soil model in a table, per
+// receiver the PPV in each standard's definition with its dominant frequency and distances
+// from the centre line and the nearest wheel track, the assessment against DIN 4150-3,
+// BS 7385-2 and BS 5228-2 (vibration_criteria.h), a conclusion, assumptions and limits.
 // Usage: prediction_report --loads LOADS.csv --axles AXLE_LOADS.csv --soil SOIL_DIR
 //        --site TEXT --out REPORT.md
 #include <fmt/format.h>
@@ -8,9 +10,11 @@
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <ctime>
 #include <fstream>
 #include <iostream>
+#include <iterator>
 #include <map>
 #include <sstream>
 #include <stdexcept>
@@ -79,65 +83,178 @@ void write_axles(std::ostream& out, const std::string& path) {
   for (std::string n; std::getline(h, n, ',');) names.push_back(n);
   out << "## Axle loads\n\n| axle | static [kN] | peak [kN] | minimum [kN] | peak / static |\n"
          "|---|---|---|---|---|\n";
+  std::vector<std::string> lifted;
   for (std::size_t c = 1; c < names.size(); ++c) {
     double peak = rows[0][c], low = rows[0][c];
     for (const Row& r : rows) peak = std::max(peak, r[c]), low = std::min(low, r[c]);
-    out << fmt::format("| {} | {:.1f} | {:.1f} | {:.1f} | {:.2f} |\n",
-                       names[c].substr(0, names[c].find("_kN")), rows[0][c], peak, low,
+    const std::string axle = names[c].substr(0, names[c].find("_kN"));
+    out << fmt::format("| {} | {:.1f} | {:.1f} | {:.1f} | {:.2f} |\n", axle, rows[0][c], peak, low,
                        peak / rows[0][c]);
+    if (low < 0.01 * rows[0][c]) lifted.push_back(axle);
   }
+  for (const std::string& axle : lifted)
+    out << fmt::format(
+        "\n**The {} axle leaves the road** (its load falls to zero): its tyres lose contact "
+        "over the bump and land again; the landing's impact is in the loads, but the tyre model's "
+        "behaviour there (no rebound of the tread) is the least certain part of them.\n",
+        axle);
   out << "\n![axle loads](axle_loads.png)\n![axle load spectra](axle_spectra.png)\n\n";
 }
 
-// The soil model as soilfe reported it (its log beside the results), verbatim.
-void write_soil_model(std::ostream& out, const std::string& soil) {
-  std::ifstream log(soil + "/soilfe.log");
-  if (!log) return;
-  out << "## Soil model\n\n```\n";
-  for (std::string line; std::getline(log, line);)
-    if (!line.starts_with("wrote")) out << line << "\n";
-  out << "```\n\n";
+// The wheel tracks' lateral positions (y of each tyre at the first sample).
+std::vector<double> wheel_tracks(const std::string& loads) {
+  std::string header;
+  const auto rows = read_table(loads, &header);
+  std::vector<double> ys;
+  const double t0 = rows.front()[0];
+  for (const Row& r : rows) {
+    if (r[0] != t0) break;
+    if (std::find(ys.begin(), ys.end(), r[3]) == ys.end()) ys.push_back(r[3]);
+  }
+  return ys;
 }
 
-void write_ppv(std::ostream& out, const std::string& soil) {
+// The whole line of soilfe's log holding `key`, or "-".
+std::string line_with(const std::string& log, const std::string& key) {
+  const auto at = log.find(key);
+  if (at == std::string::npos) return "-";
+  const auto before = log.rfind('\n', at), end = log.find('\n', at);
+  const std::size_t begin = before == std::string::npos ? 0 : before + 1;
+  return log.substr(begin, end == std::string::npos ? std::string::npos : end - begin);
+}
+
+// A value from soilfe's log: the text after `key` up to `until`, or "-".
+std::string log_value(const std::string& log, const std::string& key, const std::string& until) {
+  const auto at = log.find(key);
+  if (at == std::string::npos) return "-";
+  const auto from = at + key.size(), to = log.find(until, from);
+  return log.substr(from, to == std::string::npos ? std::string::npos : to - from);
+}
+
+// The soil model in a few lines (from soilfe's log beside the results, which has it all).
+void write_soil_model(std::ostream& out, const std::string& soil, const std::string& site) {
+  std::ifstream in(soil + "/soilfe.log");
+  if (!in) return;
+  const std::string log((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  out << "## Soil model\n\n| | |\n|---|---|\n"
+      << "| site | " << site << " |\n"
+      << "| damping | " << log_value(log, "damping: ", "\n") << " |\n"
+      << "| mesh | " << log_value(log, "element size ", " m (") << " m cells, "
+      << log_value(log, "core half-width ", ":") << " core half-width; "
+      << log_value(log, "spectral elements of order ", ":") << "th-order spectral elements, "
+      << log_value(log, "GLL nodes, ", " DOFs") << " DOFs |\n"
+      << "| domain | hemisphere of radius " << log_value(log, "of radius ", " m")
+      << " m around the "
+      << "bump; infinite elements for the static state, dashpots and springs while stepping |\n"
+      << "| time | " << line_with(log, " steps of ") << " |\n\n"
+      << "soilfe's full report: `soil/soilfe.log`.\n\n";
+}
+
+// Per receiver: the PPV each standard uses, with its dominant frequency. DIN 4150-3 and
+// BS 7385-2 take the largest of the three components' peaks (at the foundation), BS 5228-2
+// the peak particle velocity (here also the largest component), the reference study |v_z|
+// (its Eq. 5); the vector sum is the largest of all.
+struct Assessed {
+  double distance, track, vector, component, vertical, frequency;
+};
+
+std::vector<Assessed> write_ppv(std::ostream& out, const std::string& soil,
+                                const std::vector<double>& tracks) {
   const auto ppv = read_table(soil + "/ppv.csv");
   const auto spectra = read_table(soil + "/spectra.csv");
-  out << "## Peak particle velocity\n\n"
-         "| distance [m] | PPV x [mm/s] | PPV y [mm/s] | PPV z [mm/s] | PPV [mm/s] | dominant "
-         "f [Hz] |\n|---|---|---|---|---|---|\n";
-  struct Assessed {
-    double distance, ppv, frequency;
-  };
+  out << "## Peak particle velocity\n\nDistances from the vehicle's centre line, and from the "
+         "nearest wheel track.\n\n"
+         "| from the centre line [m] | from the nearest track [m] | PPV x [mm/s] | PPV y [mm/s] | "
+         "PPV z [mm/s] | largest component [mm/s] | vector sum [mm/s] | dominant f [Hz] |\n"
+         "|---|---|---|---|---|---|---|---|\n";
   std::vector<Assessed> assessed;
   for (const Row& r : ppv) {
     // The dominant frequency of the component with the largest peak.
     const int c = static_cast<int>(std::max_element(r.begin() + 4, r.begin() + 7) - r.begin()) - 3;
     const double f = dominant_frequency(spectra, static_cast<int>(r[0]), c);
-    out << fmt::format("| {:.1f} | {:.3f} | {:.3f} | {:.3f} | {:.3f} | {:.1f} |\n", r[3],
-                       1e3 * r[4], 1e3 * r[5], 1e3 * r[6], 1e3 * r[7], f);
-    assessed.push_back({r[3], 1e3 * r[7], f});
+    double track = 1e300;
+    for (double y : tracks) track = std::min(track, std::abs(r[2] - y));
+    const double largest = 1e3 * std::max({r[4], r[5], r[6]});
+    out << fmt::format(
+        "| {:.1f} | {:.1f} | {:.3f} | {:.3f} | {:.3f} | {:.3f} | {:.3f} | {:.1f} |\n", r[3], track,
+        1e3 * r[4], 1e3 * r[5], 1e3 * r[6], largest, 1e3 * r[7], f);
+    assessed.push_back({r[3], track, 1e3 * r[7], largest, 1e3 * r[6], f});
   }
   out << "\n![PPV against distance](soil/ppv_distance.png)\n"
          "![velocity history](soil/velocity_history.png)\n"
-         "![velocity spectrum](soil/velocity_spectrum.png)\n\n"
-         "## Assessment\n\nGuide values at each receiver's dominant frequency, and the share of "
-         "each that the PPV uses.\n\n"
-         "| distance [m] | PPV [mm/s] | f [Hz] | DIN 4150-3 line 1 | line 2 (dwellings) | line 3 "
-         "(sensitive) | BS 7385-2 line 2 | BS 5228-2 (people) |\n"
+         "![velocity spectrum](soil/velocity_spectrum.png)\n"
+         "![one-third octave bands](soil/third_octaves.png)\n\n";
+  return assessed;
+}
+
+void write_assessment(std::ostream& out, const std::vector<Assessed>& assessed) {
+  out << "## Assessment\n\nEach standard with the PPV it defines: DIN 4150-3 and BS 7385-2 the "
+         "largest component, BS 5228-2 the peak particle velocity (largest component); guide "
+         "values at each receiver's dominant frequency, and the share of each that the PPV "
+         "uses.\n\n"
+         "| from the centre line [m] | largest component [mm/s] | f [Hz] | DIN 4150-3 line 1 | "
+         "line "
+         "2 (dwellings) | line 3 (sensitive) | BS 7385-2 line 2 | BS 5228-2 (people) |\n"
          "|---|---|---|---|---|---|---|---|\n";
   auto share = [](double ppv, double limit) {
     return fmt::format("{:.1f} mm/s ({:.0f} %)", limit, 100 * ppv / limit);
   };
-  for (const Assessed& a : assessed)
+  double worst_share = 0, worst_distance = 0;
+  for (const Assessed& a : assessed) {
+    const double line3 = report::din4150_guide_value(3, a.frequency);
+    if (a.component / line3 > worst_share)
+      worst_share = a.component / line3, worst_distance = a.distance;
     out << fmt::format(
-        "| {:.1f} | {:.3f} | {:.1f} | {} | {} | {} | {}{} | {} |\n", a.distance, a.ppv, a.frequency,
-        share(a.ppv, report::din4150_guide_value(1, a.frequency)),
-        share(a.ppv, report::din4150_guide_value(2, a.frequency)),
-        share(a.ppv, report::din4150_guide_value(3, a.frequency)),
-        share(a.ppv, report::bs7385_guide_value(2, a.frequency)),
-        a.frequency < 4 ? " (below 4 Hz: 4 Hz value)" : "", report::bs5228_perception(a.ppv));
-  out << "\nDIN 4150-3 and BS 7385-2 values apply to the foundation of a building; these are "
-         "free-field predictions, without the building's own response.\n\n";
+        "| {:.1f} | {:.3f} | {:.1f} | {} | {} | {} | {}{} | {} |\n", a.distance, a.component,
+        a.frequency, share(a.component, report::din4150_guide_value(1, a.frequency)),
+        share(a.component, report::din4150_guide_value(2, a.frequency)), share(a.component, line3),
+        share(a.component, report::bs7385_guide_value(2, a.frequency)),
+        a.frequency < 4 ? " (below 4 Hz: 4 Hz value)" : "", report::bs5228_perception(a.component));
+  }
+  out << "\nThe reference study assesses |v_z| (its Eq. 5): ";
+  for (std::size_t i = 0; i < assessed.size(); ++i)
+    out << fmt::format("{}{:.3f} mm/s at {:.0f} m", i ? ", " : "", assessed[i].vertical,
+                       assessed[i].distance);
+  out << ".\n\nDIN 4150-3 and BS 7385-2 values apply to the foundation of a building; these are "
+         "free-field predictions, without the building's own response. No human-response "
+         "criterion for traffic (BS 6472-1's VDV, DIN 4150-2's KB) is evaluated yet; BS 5228-2's "
+         "perception scale stands in for it.\n\n";
+  const Assessed& nearest = assessed.front();
+  out << fmt::format(
+      "**Conclusion.** The largest component of the ground's velocity is {:.2f} mm/s at {:.0f} m "
+      "from the centre line ({:.1f} m from the nearest wheel track), {:.0f} % of DIN 4150-3's "
+      "guide value for sensitive buildings at its {:.1f} Hz (the largest share, at {:.0f} m: "
+      "{:.0f} %): {}.\n\n",
+      nearest.component, nearest.distance, nearest.track,
+      100 * nearest.component / report::din4150_guide_value(3, nearest.frequency),
+      nearest.frequency, worst_distance, 100 * worst_share,
+      worst_share < 1 ? "below the guide values for building damage at every receiver"
+                      : "ABOVE the guide value for sensitive buildings at some receivers");
+}
+
+void write_assumptions(std::ostream& out, const std::string& loads) {
+  std::string changed = "-";
+  for (const std::string& line : comment_lines(loads))
+    if (line.starts_with("parameters changed from defaults: "))
+      changed = line.substr(std::string("parameters changed from defaults: ").size());
+  out << "## Assumptions and limits\n\n"
+         "- **Vehicle data**: a representative FL6-class truck (`shared/reference`), not a "
+         "measured vehicle; parameters changed from those: "
+      << changed
+      << ".\n"
+         "- **Vehicle model**: planar (bounce and pitch of chassis and cab, axle bounce), the "
+         "same profile under both tracks; no roll.\n"
+         "- **Loads straight on the soil**: the tyre pressures act on the ground's surface; "
+         "the pavement's layers and stiffness are not modelled.\n"
+         "- **Linear, damped ground** (constant Q over 1 Hz-f_max), layered as given; "
+         "free field, no buildings.\n"
+         "- **The window**: the soil model steps the time span of its run file (default 1.5 s: "
+         "the bump crossing); motion after it is not in the PPV.\n"
+         "- **The border**: its echo can reach about 7 % of the direct peak at receivers within "
+         "half the radius (docs/validation.md), more beyond; the farthest receiver should stay "
+         "within R/2.\n"
+         "- **Resolution**: ground motion up to the run's f_max; the PPV at 2-16 m is within "
+         "2 % of one order higher (docs/validation.md).\n\n";
 }
 
 }  // namespace
@@ -167,8 +284,10 @@ int main(int argc, char** argv) {
         out << "- " << line << "\n";
     out << "- site: " << site << "\n\n";
     write_axles(out, axles);
-    write_soil_model(out, soil);
-    write_ppv(out, soil);
+    write_soil_model(out, soil, site);
+    const auto assessed = write_ppv(out, soil, wheel_tracks(loads));
+    write_assessment(out, assessed);
+    write_assumptions(out, loads);
     file.commit();
     std::cout << "prediction_report: wrote " << out_path << "\n";
     return 0;
