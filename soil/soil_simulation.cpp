@@ -11,6 +11,7 @@
 
 #include "element_partition.h"
 #include "explicit_stepper.h"
+#include "file_checksum.h"
 #include "finite_element_model.h"
 #include "moving_loads.h"
 #include "newmark_stepper.h"
@@ -91,10 +92,10 @@ void print_report(const PreparedRun& p) {
   const RunDescription& run = p.run;
   const Resolution& r = p.resolution;
   for (std::size_t i = 0; i < p.loads.size(); ++i)
-    fmt::print("loads{}: {} tyres, {} samples from {:.3f} s to {:.3f} s\n",
+    fmt::print("loads{}: {} tyres, {} samples from {:.3f} s to {:.3f} s (file checksum {})\n",
                run.load_cases[i].name.empty() ? "" : " " + run.load_cases[i].name,
                p.loads[i].tyres.size(), p.loads[i].times.size(), p.loads[i].times.front(),
-               p.loads[i].times.back());
+               p.loads[i].times.back(), file_checksum(run.load_cases[i].file));
   print_site(run);
   const auto rayleigh = damping_of(run);
   if (run.order == 1)

@@ -13,9 +13,10 @@ fail() { echo "FAILED: $*" >&2; exit 1; }
 tiny=(--fmax 15 --radius 12 --duration 0.6 --distances "2, 4, 8" --centre 0.5 --build-dir "$build")
 "$here/tools/predict" --out "$work/low" --height 0.04 "${tiny[@]}" >/dev/null
 "$here/tools/predict" --out "$work/high" --height 0.08 "${tiny[@]}" >/dev/null
-for f in loads.csv axle_loads.csv axle_loads.png axle_spectra.png report.md soil/receivers.csv \
-  soil/ppv.csv soil/spectra.csv soil/third_octaves.csv soil/velocity_history.png \
-  soil/velocity_spectrum.png soil/ppv_distance.png; do
+for f in loads.csv axle_loads.csv axle_loads.png axle_spectra.png report.md report.html \
+  soil/receivers.csv soil/ppv.csv soil/spectra.csv soil/third_octaves.csv \
+  soil/velocity_history.png soil/velocity_spectrum.png soil/third_octaves.png \
+  soil/ppv_distance.png; do
   [ -s "$work/low/$f" ] || fail "$f is missing or empty"
 done
 for f in loads.csv soil/receivers.csv soil/ppv.csv soil/spectra.csv; do
@@ -23,6 +24,19 @@ for f in loads.csv soil/receivers.csv soil/ppv.csv soil/spectra.csv; do
     "$work/low/$f" || fail "$f holds a non-finite value"
 done
 grep -q "## Assessment" "$work/low/report.md" || fail "report.md has no assessment"
+grep -q "Conclusion" "$work/low/report.md" || fail "report.md has no conclusion"
+grep -q "## Assumptions and limits" "$work/low/report.md" || fail "report.md has no assumptions"
+[ "$(grep -c 'src="data:image/png;base64,' "$work/low/report.html")" -ge 6 ] ||
+  fail "report.html does not embed its plots"
+! compgen -G "$work/low.*" >/dev/null || fail "a staging folder was left beside the prediction"
+# The report refuses soil results of other loads (a stage of another run).
+if "$build/tools/report/prediction_report" --loads "$work/high/loads.csv" \
+  --axles "$work/low/axle_loads.csv" --soil "$work/low/soil" --site test \
+  --out "$work/mixed.md" 2>"$work/mixed.err"; then
+  fail "the report mixed the loads of one run with the soil results of another"
+fi
+grep -q "computed from another load file" "$work/mixed.err" || fail "mixed stages: $(cat "$work/mixed.err")"
+[ ! -e "$work/mixed.md" ] || fail "mixed stages: a report was written"
 ppv() { awk -F, 'NR > 1 {print $8}' "$1/soil/ppv.csv"; }
 mapfile -t low < <(ppv "$work/low")
 mapfile -t high < <(ppv "$work/high")

@@ -12,6 +12,7 @@
 #include <array>
 #include <cmath>
 #include <ctime>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <iterator>
@@ -21,6 +22,8 @@
 #include <vector>
 
 #include "atomic_output_file.h"
+#include "file_checksum.h"
+#include "html_page.h"
 #include "vibration_criteria.h"
 
 namespace {
@@ -232,6 +235,25 @@ void write_assessment(std::ostream& out, const std::vector<Assessed>& assessed) 
                       : "ABOVE the guide value for sensitive buildings at some receivers");
 }
 
+// The soil results must come from these loads: soilfe's log names its load file's checksum.
+void check_same_run(const std::string& loads, const std::string& soil) {
+  std::ifstream in(soil + "/soilfe.log");
+  if (!in) throw std::invalid_argument(soil + "/soilfe.log: missing (the soil run's report)");
+  const std::string log((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  // A study's soil run holds several load cases: one of them must be this file.
+  const std::string key = "file checksum ", actual = soil::file_checksum(loads);
+  std::string recorded;
+  for (auto at = log.find(key); at != std::string::npos; at = log.find(key, at + 1)) {
+    const std::string sum = log.substr(at + key.size(), 16);
+    if (sum == actual) return;
+    recorded += (recorded.empty() ? "" : ", ") + sum;
+  }
+  throw std::invalid_argument(
+      fmt::format("{}: the soil results were computed from another load file (checksum {}; {} "
+                  "has {}): run the soil stage again before the report",
+                  soil, recorded.empty() ? "none recorded" : recorded, loads, actual));
+}
+
 void write_assumptions(std::ostream& out, const std::string& loads) {
   std::string changed = "-";
   for (const std::string& line : comment_lines(loads))
@@ -268,11 +290,13 @@ int main(int argc, char** argv) {
       ->required();
   app.add_option("--soil", soil, "soilfe's output directory")->required();
   app.add_option("--site", site, "a line describing the site")->required();
-  app.add_option("--out", out_path, "report file (Markdown)")->required();
+  app.add_option("--out", out_path,
+                 "report file (Markdown); a self-contained HTML page is written beside it")
+      ->required();
   CLI11_PARSE(app, argc, argv);
   try {
-    bumpwave::AtomicOutputFile file(out_path);
-    std::ostream& out = file.stream();
+    check_same_run(loads, soil);
+    std::ostringstream out;
     out << "# Bumpwave prediction\n\n## Run\n\n";
     const std::time_t now = std::time(nullptr);
     char date[32];
@@ -288,8 +312,15 @@ int main(int argc, char** argv) {
     const auto assessed = write_ppv(out, soil, wheel_tracks(loads));
     write_assessment(out, assessed);
     write_assumptions(out, loads);
-    file.commit();
-    std::cout << "prediction_report: wrote " << out_path << "\n";
+    const std::filesystem::path html_path =
+        std::filesystem::path(out_path).replace_extension(".html");
+    bumpwave::AtomicOutputFile markdown(out_path), html(html_path.string());
+    markdown.stream() << out.str();
+    html.stream() << report::html_page(out.str(), std::filesystem::path(out_path).parent_path(),
+                                       "Bumpwave prediction");
+    markdown.commit();
+    html.commit();
+    std::cout << "prediction_report: wrote " << out_path << " and " << html_path.string() << "\n";
     return 0;
   } catch (const std::exception& e) {
     std::cerr << "prediction_report: error: " << e.what() << "\n";
