@@ -60,6 +60,28 @@ std::vector<Row> read_table(const std::string& path, std::string* header = nullp
   return rows;
 }
 
+// A CSV file's columns found by name in its header, so that a reordered or missing column is
+// an error naming it instead of a silently wrong number.
+class Table {
+ public:
+  explicit Table(const std::string& path) : path_(path) {
+    std::string header;
+    rows = read_table(path, &header);
+    std::stringstream names(header);
+    for (std::string name; std::getline(names, name, ',');) names_.push_back(name);
+  }
+  int column(const std::string& name) const {
+    const auto it = std::find(names_.begin(), names_.end(), name);
+    if (it == names_.end()) throw std::invalid_argument(path_ + ": no column '" + name + "'");
+    return static_cast<int>(it - names_.begin());
+  }
+  std::vector<Row> rows;
+
+ private:
+  std::string path_;
+  std::vector<std::string> names_;
+};
+
 std::vector<std::string> comment_lines(const std::string& path) {
   std::ifstream in(path);
   std::vector<std::string> lines;
@@ -68,13 +90,14 @@ std::vector<std::string> comment_lines(const std::string& path) {
   return lines;
 }
 
-// The frequency (>= 1 Hz) of the largest amplitude in the receiver's spectrum of component c
-// (1 = x, 2 = y, 3 = z in spectra.csv's columns after the frequency).
-double dominant_frequency(const std::vector<Row>& spectra, int receiver, int component) {
+// The frequency (>= 1 Hz) of the largest amplitude in the receiver's spectrum of the velocity
+// component named (vx, vy, vz).
+double dominant_frequency(const Table& spectra, int receiver, const std::string& component) {
+  const int id = spectra.column("receiver"), f = spectra.column("f"), v = spectra.column(component);
   double best = -1, frequency = 0;
-  for (const Row& r : spectra)
-    if (static_cast<int>(r[0]) == receiver && r[1] >= 1 && r[1 + component] > best)
-      best = r[1 + component], frequency = r[1];
+  for (const Row& r : spectra.rows)
+    if (static_cast<int>(r[id]) == receiver && r[f] >= 1 && r[v] > best)
+      best = r[v], frequency = r[f];
   return frequency;
 }
 
@@ -106,13 +129,13 @@ void write_axles(std::ostream& out, const std::string& path) {
 
 // The wheel tracks' lateral positions (y of each tyre at the first sample).
 std::vector<double> wheel_tracks(const std::string& loads) {
-  std::string header;
-  const auto rows = read_table(loads, &header);
+  const Table table(loads);
+  const int t = table.column("t"), y = table.column("y");
   std::vector<double> ys;
-  const double t0 = rows.front()[0];
-  for (const Row& r : rows) {
-    if (r[0] != t0) break;
-    if (std::find(ys.begin(), ys.end(), r[3]) == ys.end()) ys.push_back(r[3]);
+  const double t0 = table.rows.front()[t];
+  for (const Row& r : table.rows) {
+    if (r[t] != t0) break;
+    if (std::find(ys.begin(), ys.end(), r[y]) == ys.end()) ys.push_back(r[y]);
   }
   return ys;
 }
@@ -163,25 +186,29 @@ struct Assessed {
 
 std::vector<Assessed> write_ppv(std::ostream& out, const std::string& soil,
                                 const std::vector<double>& tracks) {
-  const auto ppv = read_table(soil + "/ppv.csv");
-  const auto spectra = read_table(soil + "/spectra.csv");
+  const Table ppv(soil + "/ppv.csv"), spectra(soil + "/spectra.csv");
+  const int id = ppv.column("receiver"), y = ppv.column("y"), d = ppv.column("distance"),
+            px = ppv.column("ppv_x"), py = ppv.column("ppv_y"), pz = ppv.column("ppv_z"),
+            vector = ppv.column("ppv");
   out << "## Peak particle velocity\n\nDistances from the vehicle's centre line, and from the "
          "nearest wheel track.\n\n"
          "| from the centre line [m] | from the nearest track [m] | PPV x [mm/s] | PPV y [mm/s] | "
          "PPV z [mm/s] | largest component [mm/s] | vector sum [mm/s] | dominant f [Hz] |\n"
          "|---|---|---|---|---|---|---|---|\n";
   std::vector<Assessed> assessed;
-  for (const Row& r : ppv) {
+  for (const Row& r : ppv.rows) {
     // The dominant frequency of the component with the largest peak.
-    const int c = static_cast<int>(std::max_element(r.begin() + 4, r.begin() + 7) - r.begin()) - 3;
-    const double f = dominant_frequency(spectra, static_cast<int>(r[0]), c);
+    const double largest = 1e3 * std::max({r[px], r[py], r[pz]});
+    const std::string component = r[pz] >= std::max(r[px], r[py]) ? "vz"
+                                  : r[py] >= r[px]                ? "vy"
+                                                                  : "vx";
+    const double f = dominant_frequency(spectra, static_cast<int>(r[id]), component);
     double track = 1e300;
-    for (double y : tracks) track = std::min(track, std::abs(r[2] - y));
-    const double largest = 1e3 * std::max({r[4], r[5], r[6]});
+    for (double at : tracks) track = std::min(track, std::abs(r[y] - at));
     out << fmt::format(
-        "| {:.1f} | {:.1f} | {:.3f} | {:.3f} | {:.3f} | {:.3f} | {:.3f} | {:.1f} |\n", r[3], track,
-        1e3 * r[4], 1e3 * r[5], 1e3 * r[6], largest, 1e3 * r[7], f);
-    assessed.push_back({r[3], track, 1e3 * r[7], largest, 1e3 * r[6], f});
+        "| {:.1f} | {:.1f} | {:.3f} | {:.3f} | {:.3f} | {:.3f} | {:.3f} | {:.1f} |\n", r[d], track,
+        1e3 * r[px], 1e3 * r[py], 1e3 * r[pz], largest, 1e3 * r[vector], f);
+    assessed.push_back({r[d], track, 1e3 * r[vector], largest, 1e3 * r[pz], f});
   }
   out << "\n![PPV against distance](soil/ppv_distance.png)\n"
          "![velocity history](soil/velocity_history.png)\n"
