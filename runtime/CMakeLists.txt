@@ -1,7 +1,9 @@
 # The runtime: turns generated kinematics into a vehicle solver. model_interface.h is the
 # contract that generated code implements; the rest assembles and integrates Eq. (1).
 add_library(bumpwave_model_interface INTERFACE)
-target_include_directories(bumpwave_model_interface INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(bumpwave_model_interface INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/bumpwave>)
+set_target_properties(bumpwave_model_interface PROPERTIES EXPORT_NAME model_interface)
 target_link_libraries(bumpwave_model_interface INTERFACE Eigen3::Eigen)
 
 find_package(SUNDIALS 6 REQUIRED)
@@ -27,7 +29,9 @@ add_library(bumpwave_runtime STATIC
   time_history_file.cpp
   vehicle_cli.cpp
   vehicle_model.cpp)
-target_include_directories(bumpwave_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(bumpwave_runtime PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/bumpwave>)
+set_target_properties(bumpwave_runtime PROPERTIES EXPORT_NAME runtime)
 target_link_libraries(bumpwave_runtime
   PUBLIC bumpwave_model_interface fmt::fmt
   PRIVATE CLI11::CLI11 SUNDIALS::ida_shared SUNDIALS::nvecserial_shared
@@ -46,4 +50,19 @@ function(bumpwave_add_vehicle)
   target_link_libraries(${V_NAME}-sim PRIVATE vehicle_${V_NAME})
   target_compile_definitions(${V_NAME}-sim PRIVATE BUMPWAVE_VEHICLE=${V_MODEL})
   bumpwave_warnings(${V_NAME}-sim)
+  install(TARGETS ${V_NAME}-sim RUNTIME DESTINATION bin)
 endfunction()
+
+# The installed toolkit (find_package(Bumpwave) then bumpwave_add_vehicle: BumpwaveConfig.cmake.in).
+install(TARGETS bumpwave_runtime bumpwave_model_interface EXPORT BumpwaveTargets
+  ARCHIVE DESTINATION lib)
+install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/ DESTINATION include/bumpwave
+  FILES_MATCHING PATTERN "*.h")
+install(FILES vehicle_main.cpp DESTINATION share/bumpwave)
+install(EXPORT BumpwaveTargets NAMESPACE Bumpwave:: DESTINATION lib/cmake/Bumpwave)
+include(CMakePackageConfigHelpers)
+configure_file(BumpwaveConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/BumpwaveConfig.cmake @ONLY)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/BumpwaveConfigVersion.cmake
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/BumpwaveConfig.cmake
+  ${CMAKE_CURRENT_BINARY_DIR}/BumpwaveConfigVersion.cmake DESTINATION lib/cmake/Bumpwave)

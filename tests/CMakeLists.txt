@@ -108,6 +108,8 @@ add_test(NAME "pipeline: a tiny prediction writes every output; PPV falls with d
   COMMAND ${PROJECT_SOURCE_DIR}/tests/pipeline/prediction_pipeline_test.sh ${CMAKE_BINARY_DIR})
 
 # soil on two MPI processes: the same receivers as on one.
+add_test(NAME "install: a vehicle of one's own builds against the installed toolkit and stands"
+  COMMAND ${PROJECT_SOURCE_DIR}/tests/pipeline/install_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
 add_test(NAME "tools: --help without side effects, --version on every program"
   COMMAND ${PROJECT_SOURCE_DIR}/tests/pipeline/help_version_test.sh ${PROJECT_SOURCE_DIR}
           ${CMAKE_BINARY_DIR} ${PROJECT_VERSION})
