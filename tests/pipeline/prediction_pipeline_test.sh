@@ -57,4 +57,22 @@ for case in low:0.04 high:0.08; do
     fail "the study's PPV for the ${case#*:} m bump differs from the prediction's alone"
 done
 [ -s "$work/study/summary.md" ] && [ -s "$work/study/ppv_distance.png" ] || fail "study outputs missing"
+# A scenario of one's own: a two-layer site and receivers at 3, 6, 12 m, no script edited.
+cat >"$work/mine.json" <<'JSON'
+{"description": "two layers", "speed_kmh": 35,
+ "road": {"bump": "halfsine:height=0.05,length=1.5,at=3"},
+ "site": {"layers": [{"thickness": 2, "cs": 140, "nu": 0.35, "rho": 1750, "damping": 0.04}],
+          "halfspace": {"cs": 260, "nu": 0.3, "rho": 1950, "damping": 0.02}},
+ "receivers": {"line": {"x": 3.75, "distances": [3, 6, 12]}},
+ "soil": {"fmax": 10, "radius": 14, "duration": 0.6, "centre": 0.5}}
+JSON
+"$here/tools/predict" "$work/mine.json" --out "$work/mine" --build-dir "$build" >/dev/null
+[ "$(awk -F, 'NR > 1 {printf "%s ", $4 + 0}' "$work/mine/soil/ppv.csv")" = "3 6 12 " ] ||
+  fail "the scenario's receivers are not at 3, 6, 12 m"
+grep -q '"thickness":2' "$work/mine/soil/run.json" || fail "the scenario's site did not reach soilfe"
+grep -q "2 m of c_s 140 m/s" "$work/mine/report.md" || fail "the report does not name the scenario's site"
+echo '{"speed_kmh": 35, "sight": {}}' >"$work/bad.json"
+if "$here/tools/predict" "$work/bad.json" --out "$work/bad" 2>"$work/bad.err"; then fail "a bad scenario ran"; fi
+grep -q "unknown field 'sight'" "$work/bad.err" || fail "bad scenario: $(cat "$work/bad.err")"
+[ ! -e "$work/bad" ] || fail "a bad scenario wrote output"
 echo "pipeline: PPV ${low[*]} (40 mm) and ${high[*]} (80 mm) m/s at 2, 4, 8 m"
