@@ -115,6 +115,8 @@ add_test(NAME "tools: --help without side effects, --version on every program"
           ${CMAKE_BINARY_DIR} ${PROJECT_VERSION})
 add_test(NAME "runtime: fl6-sim's outputs survive SIGTERM and SIGINT; a killed run's temporaries are swept"
   COMMAND ${PROJECT_SOURCE_DIR}/tests/runtime/vehicle_signal_test.sh ${CMAKE_BINARY_DIR})
+add_test(NAME "soil: a corpus of bad run and load files, each refused with its field and nothing written"
+  COMMAND ${PROJECT_SOURCE_DIR}/tests/soil/bad_input_corpus.sh ${CMAKE_BINARY_DIR})
 add_test(NAME "soil: outputs committed whole through SIGTERM, SIGINT and SIGKILL"
   COMMAND ${PROJECT_SOURCE_DIR}/tests/soil/output_commit_test.sh ${CMAKE_BINARY_DIR})
 add_test(NAME "soil: two MPI processes give the receivers of one, bit for bit"

@@ -1,0 +1,64 @@
+#!/usr/bin/env bash
+# soilfe's bad-input corpus: each case a run file or load file gone wrong and the message it
+# must give; every case exits 1 with "soilfe: error:" and the field or line named, and writes
+# nothing into --out.
+# Usage: bad_input_corpus.sh BUILD_DIR
+set -euo pipefail
+build=${1:?usage: bad_input_corpus.sh BUILD_DIR}
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+fail() { echo "FAIL: $*" >&2; exit 1; }
+good_run='{"site": {"halfspace": {"cs": 200, "nu": 0.3333333333333333, "rho": 1800, "damping": 0.02}},
+ "domain": {"radius": 12}, "resolution": {"fmax": 10}, "time": {"duration": 0.2},
+ "load": {"file": "loads.csv"}, "receivers": {"line": {"x": 0, "distances": [2, 4]}}}'
+good_loads='# bumpwave load file, format 1
+t,wheel,x,y,fz,fx,fy,a,b
+0.0,front,0,1,20000,0,0,0.15,0.15
+0.0,front_r,0,-1,20000,0,0,0.15,0.15
+0.1,front,0.8,1,20000,0,0,0.15,0.15
+0.1,front_r,0.8,-1,20000,0,0,0.15,0.15
+0.2,front,1.6,1,20000,0,0,0.15,0.15
+0.2,front_r,1.6,-1,20000,0,0,0.15,0.15'
+# case name | what to replace in the run file (sed expression, or -) | in the load file | message
+cases=(
+  "good|-|-|"
+  "nu 0.5|s/\"nu\": 0.3333333333333333/\"nu\": 0.5/|-|site.halfspace.nu: must be in [0, 0.5)"
+  "negative cs|s/\"cs\": 200/\"cs\": -200/|-|site.halfspace.cs"
+  "duplicate key|s/\"radius\": 12/\"radius\": 12, \"radius\": 20/|-|the key \"radius\" appears twice"
+  "unknown field|s/\"radius\": 12/\"radius\": 12, \"radious\": 3/|-|domain.radious: unknown field"
+  "number for a list|s/\[2, 4\]/4/|-|receivers.line.distances: must be a list of numbers"
+  "receiver outside|s/\[2, 4\]/[2, 40]/|-|receiver (0, 40) lies outside the domain"
+  "order 9|s/\"fmax\": 10/\"fmax\": 10, \"order\": 9/|-|resolution.order: must be a whole number from 1 to 8"
+  "path split 5|s/\"fmax\": 10/\"fmax\": 10, \"path_split\": 5/|-|resolution.path_split: must be a whole number from 1 to 4"
+  "zero duration|s/\"duration\": 0.2/\"duration\": 0/|-|time.duration: must be positive"
+  "run longer than loads|s/\"duration\": 0.2/\"duration\": 0.5/|-|before the run's time.duration = 0.5 s"
+  "too large|s/\"fmax\": 10/\"fmax\": 2000/|-|of memory, more than 80 % of this machine's"
+  "not JSON|s/}}$/}/|-|not valid JSON"
+  "pulling tyre|-|s/0.1,front,0.8,1,20000/0.1,front,0.8,1,-5/|fz = -5 N: must not be negative"
+  "huge force|-|s/0.1,front,0.8,1,20000/0.1,front,0.8,1,1e300/|beyond 1e+07 N"
+  "no patch|-|s/0.1,front,0.8,1,20000,0,0,0.15/0.1,front,0.8,1,20000,0,0,0/|a = 0 m while the tyre presses"
+  "format 2|-|s/format 1/format 2/|load file format '2' is unknown"
+  "nan|-|s/0.1,front,0.8,1,20000/0.1,front,0.8,1,nan/|fz 'nan' is not a finite number"
+  "time backwards|-|s/^0.2,/0.05,/|does not follow 0.1 (times must increase)"
+  "late start|-|s/^0.0,/0.01,/|the loads start at t = 0.01 s"
+  "missing column|-|s/^t,wheel,x,y,fz,fx,fy,a,b/t,wheel,x,y,fz,fx,fy,a/|expected the columns"
+  "empty wheel|-|s/^0.1,front,/0.1,,/|wheel: the name is empty"
+)
+for entry in "${cases[@]}"; do
+  IFS='|' read -r name run_edit loads_edit expected <<<"$entry"
+  dir="$work/$(tr ' ' _ <<<"$name")"
+  mkdir -p "$dir"
+  if [ "$run_edit" = - ]; then echo "$good_run" >"$dir/run.json"; else sed "$run_edit" <<<"$good_run" >"$dir/run.json"; fi
+  if [ "$loads_edit" = - ]; then echo "$good_loads" >"$dir/loads.csv"; else sed "$loads_edit" <<<"$good_loads" >"$dir/loads.csv"; fi
+  status=0
+  "$build/soil/soilfe" "$dir/run.json" --out "$dir/out" --quiet >"$dir/stdout" 2>"$dir/stderr" || status=$?
+  if [ -z "$expected" ]; then
+    [ "$status" = 0 ] || fail "$name: the good case failed: $(cat "$dir/stderr")"
+    continue
+  fi
+  [ "$status" = 1 ] || fail "$name: exit $status, expected 1"
+  grep -qF "soilfe: error:" "$dir/stderr" || fail "$name: no error line: $(cat "$dir/stderr")"
+  grep -qF -- "$expected" "$dir/stderr" || fail "$name: expected '$expected', got: $(cat "$dir/stderr")"
+  [ ! -e "$dir/out" ] || fail "$name: --out was written"
+done
+echo "soilfe: ${#cases[@]} cases of bad input refused as expected (and the good one ran)"
