@@ -32,6 +32,14 @@ function(bumpwave_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Werror)
 endfunction()
 
+# Installs a program and its man page, made from its --help (tools/man/help-to-man).
+function(bumpwave_install_program target)
+  install(TARGETS ${target} RUNTIME DESTINATION bin)
+  install(CODE "execute_process(COMMAND ${PROJECT_SOURCE_DIR}/tools/man/help-to-man
+    \"\${CMAKE_INSTALL_PREFIX}/bin/${target}\" ${target}
+    \"\${CMAKE_INSTALL_PREFIX}/share/man/man1/${target}.1\" COMMAND_ERROR_IS_FATAL ANY)")
+endfunction()
+
 add_subdirectory(generator)
 add_subdirectory(runtime)
 add_subdirectory(generated)

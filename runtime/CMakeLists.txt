@@ -50,7 +50,7 @@ function(bumpwave_add_vehicle)
   target_link_libraries(${V_NAME}-sim PRIVATE vehicle_${V_NAME})
   target_compile_definitions(${V_NAME}-sim PRIVATE BUMPWAVE_VEHICLE=${V_MODEL})
   bumpwave_warnings(${V_NAME}-sim)
-  install(TARGETS ${V_NAME}-sim RUNTIME DESTINATION bin)
+  bumpwave_install_program(${V_NAME}-sim)
 endfunction()
 
 # The installed toolkit (find_package(Bumpwave) then bumpwave_add_vehicle: BumpwaveConfig.cmake.in).

@@ -11,6 +11,10 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 fail() { echo "FAIL: $*" >&2; exit 1; }
 cmake --install "$build" --prefix "$work/prefix" >/dev/null
+for program in mbsgen soilfe fl6-sim; do
+  grep -q '^\.TH "'"${program^^}"'" 1' "$work/prefix/share/man/man1/$program.1" ||
+    fail "no man page for $program"
+done
 mkdir -p "$work/project"
 # A heavier quarter car under another name: 600 kg on 80 kg.
 sed -e 's/^model quarter_car .*/model my_corner "A corner of my vehicle"/' \

@@ -83,6 +83,16 @@ TEST_CASE("spectral elements, Lamb nu = 1/3 at the default resolution: RMS error
   CHECK(e[2] < 0.03);
 }
 
+// The trilinear engine's own Lamb case (nu = 1/4, Pekeris' classic), on the spectral elements.
+// Measured: 1.1, 0.51, 1.4 % at 5, 10, 20 m.
+TEST_CASE("spectral elements, Lamb nu = 1/4 at the default resolution: RMS error at 5, 10, 20 m") {
+  const auto e = lamb_errors({.nu = 0.25});
+  INFO("RMS errors " << e[0] << " (5 m), " << e[1] << " (10 m), " << e[2] << " (20 m)");
+  CHECK(e[0] < 0.03);
+  CHECK(e[1] < 0.02);
+  CHECK(e[2] < 0.03);
+}
+
 TEST_CASE("spectral elements, Lamb nu = 0.45 at the default resolution: RMS error at 5, 10, 20 m") {
   // R = 80 m: with R = 40 m the border's echo of the fast P wave (c_p = 3.3 c_s) reaches 20 m
   // within the pulse's passage (5.4 % there; 2.0 % with R = 80 m). Measured: 3.9, 0.86, 2.0 %.
