@@ -71,6 +71,18 @@ JSON
   fail "the scenario's receivers are not at 3, 6, 12 m"
 grep -q '"thickness":2' "$work/mine/soil/run.json" || fail "the scenario's site did not reach soilfe"
 grep -q "2 m of c_s 140 m/s" "$work/mine/report.md" || fail "the report does not name the scenario's site"
+# The same scenario as a study over its own axes: its site and receivers in every case.
+jq '. + {"study": {"shapes": ["halfsine"], "heights": [0.03, 0.06], "speeds": [35]}}' \
+  "$work/mine.json" >"$work/mine-study.json"
+"$here/tools/study" "$work/mine-study.json" --out "$work/mine-study" --build-dir "$build" >/dev/null
+for h in 0.03 0.06; do
+  [ "$(awk -F, 'NR > 1 {printf "%s ", $4 + 0}' "$work/mine-study/halfsine_h${h}_v35/soil/ppv.csv")" = "3 6 12 " ] ||
+    fail "the study's $h m case lost the scenario's receivers"
+done
+grep -q "2 m of c_s 140 m/s" "$work/mine-study/halfsine_h0.06_v35/report.md" ||
+  fail "the study's report does not name the scenario's site"
+paste -d, "$work/mine-study/halfsine_h0.03_v35/soil/ppv.csv" "$work/mine-study/halfsine_h0.06_v35/soil/ppv.csv" |
+  awk -F, 'NR > 1 && !($16 > $8) {exit 1}' || fail "the study's heights did not reach the road"
 echo '{"speed_kmh": 35, "sight": {}}' >"$work/bad.json"
 if "$here/tools/predict" "$work/bad.json" --out "$work/bad" 2>"$work/bad.err"; then fail "a bad scenario ran"; fi
 grep -q "unknown field 'sight'" "$work/bad.err" || fail "bad scenario: $(cat "$work/bad.err")"

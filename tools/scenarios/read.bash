@@ -34,7 +34,7 @@ read_scenario() {
   local error
   error=$(jq empty "$scenario" 2>&1) || scenario_fail "not valid JSON: ${error#jq: error (at *): }"
   [ "$(jq -r type "$scenario")" = object ] || scenario_fail "must be a JSON object"
-  scenario_fields . vehicle speed_kmh road site receivers soil description
+  scenario_fields . vehicle speed_kmh road site receivers soil description study
   local vehicle
   vehicle=$(jq -r '.vehicle // "fl6"' "$scenario")
   [ "$vehicle" = fl6 ] || scenario_fail "vehicle: '$vehicle' is not built here (vehicles: fl6)"
