@@ -2,6 +2,11 @@
 #include "vibration_criteria.h"
 
 #include <catch2/catch.hpp>
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include "vibration_dose.h"
 
 using namespace report;
 
@@ -40,4 +45,29 @@ TEST_CASE("BS 5228-2: the perception scale's thresholds 0.14, 0.3, 1 and 10 mm/s
   CHECK(bs5228_perception(0.5) == "just perceptible in residential settings");
   CHECK(bs5228_perception(2) == "likely to cause complaint; tolerable with prior warning");
   CHECK(bs5228_perception(20) == "likely intolerable for more than a brief exposure");
+}
+
+TEST_CASE("BS 6472-1 weightings: W_b and W_d have the shapes of BS 6841 / ISO 2631-1") {
+  // W_d: flat (1) below its 2 Hz transition, then falling as 1/f.
+  CHECK(weighting(Weighting::wd_horizontal, 1.0) == Approx(1.0).epsilon(0.1));
+  CHECK(weighting(Weighting::wd_horizontal, 16.0) == Approx(2.0 / 16.0).epsilon(0.1));
+  // W_b: the upward step from (2.5/4)^2 = 0.39 at low frequencies to 1 above 4 Hz, flat to
+  // 16 Hz, then 1/f; the band limits at 0.4 and 100 Hz.
+  CHECK(weighting(Weighting::wb_vertical, 1.0) == Approx(0.39).epsilon(0.15));
+  CHECK(weighting(Weighting::wb_vertical, 8.0) == Approx(1.0).epsilon(0.1));
+  CHECK(weighting(Weighting::wb_vertical, 64.0) == Approx(16.0 / 64.0).epsilon(0.15));
+  CHECK(weighting(Weighting::wb_vertical, 0.1) < 0.1);
+}
+
+TEST_CASE("vibration dose of a steady sinusoid: (3 T / 8)^(1/4) times its weighted amplitude") {
+  // v = V sin(omega t) over T: a = omega V cos(omega t), a_w = |W(f)| a; for whole periods
+  // the integral of cos^4 is 3 T / 8.
+  const double f = 8.0, V = 1e-3, T = 2.0, dt = 1e-3;
+  std::vector<double> v;
+  for (int i = 0; i < static_cast<int>(T / dt); ++i)
+    v.push_back(V * std::sin(2 * std::numbers::pi * f * i * dt));
+  const double amplitude = 2 * std::numbers::pi * f * V * weighting(Weighting::wb_vertical, f);
+  const double expected = amplitude * std::pow(3 * T / 8, 0.25);
+  // The record starts and stops abruptly: its ends' transients cost a little.
+  CHECK(vibration_dose(v, dt, Weighting::wb_vertical) == Approx(expected).epsilon(0.03));
 }

@@ -25,6 +25,7 @@
 #include "file_checksum.h"
 #include "html_page.h"
 #include "vibration_criteria.h"
+#include "vibration_dose.h"
 
 namespace {
 
@@ -246,9 +247,7 @@ void write_assessment(std::ostream& out, const std::vector<Assessed>& assessed) 
     out << fmt::format("{}{:.3f} mm/s at {:.0f} m", i ? ", " : "", assessed[i].vertical,
                        assessed[i].distance);
   out << ".\n\nDIN 4150-3 and BS 7385-2 values apply to the foundation of a building; these are "
-         "free-field predictions, without the building's own response. No human-response "
-         "criterion for traffic (BS 6472-1's VDV, DIN 4150-2's KB) is evaluated yet; BS 5228-2's "
-         "perception scale stands in for it.\n\n";
+         "free-field predictions, without the building's own response.\n\n";
   const Assessed& nearest = assessed.front();
   out << fmt::format(
       "**Conclusion.** The largest component of the ground's velocity is {:.2f} mm/s at {:.0f} m "
@@ -279,6 +278,47 @@ void check_same_run(const std::string& loads, const std::string& soil) {
       fmt::format("{}: the soil results were computed from another load file (checksum {}; {} "
                   "has {}): run the soil stage again before the report",
                   soil, recorded.empty() ? "none recorded" : recorded, loads, actual));
+}
+
+// BS 6472-1: the vibration dose of one passage per receiver, the governing axis (W_b vertical,
+// W_d horizontal), and how many passages a day or night reach the lower bound of "low
+// probability of adverse comment" in residential buildings.
+void write_human_response(std::ostream& out, const std::string& soil) {
+  const Table receivers(soil + "/receivers.csv");
+  const int t = receivers.column("t"), id = receivers.column("receiver"), y = receivers.column("y");
+  const int v[3] = {receivers.column("vx"), receivers.column("vy"), receivers.column("vz")};
+  std::map<int, std::array<std::vector<double>, 3>> histories;
+  std::map<int, double> distance;
+  std::vector<double> times;
+  for (const Row& r : receivers.rows) {
+    const int k = static_cast<int>(r[id]);
+    for (int c = 0; c < 3; ++c) histories[k][c].push_back(r[v[c]]);
+    distance[k] = std::abs(r[y]);
+    if (k == 0) times.push_back(r[t]);
+  }
+  const double dt = times.size() > 1 ? times[1] - times[0] : 1e-3;
+  out << "## Human response (BS 6472-1)\n\nVibration dose value of one passage, from the "
+         "frequency-weighted acceleration (W_d across and along the road, W_b vertical), and the "
+         "passages that would bring a residential building's day (16 h) to 0.2 m/s^1.75 and its "
+         "night (8 h) to 0.1 m/s^1.75, the lower bounds of \"low probability of adverse "
+         "comment\" (Table 1). Free field: the building's floors may amplify it.\n\n"
+         "| from the centre line [m] | VDV x [m/s^1.75] | VDV y | VDV z | governing | passages "
+         "per day | per night |\n|---|---|---|---|---|---|---|\n";
+  for (const auto& [k, h] : histories) {
+    double vdv[3];
+    for (int c = 0; c < 3; ++c)
+      vdv[c] = report::vibration_dose(
+          h[c], dt, c == 2 ? report::Weighting::wb_vertical : report::Weighting::wd_horizontal);
+    const double worst = std::max({vdv[0], vdv[1], vdv[2]});
+    auto passages = [&](double limit) { return std::pow(limit / worst, 4); };
+    out << fmt::format("| {:.1f} | {:.2e} | {:.2e} | {:.2e} | {} | {:.3g} | {:.3g} |\n",
+                       distance[k], vdv[0], vdv[1], vdv[2],
+                       worst == vdv[2]   ? "z"
+                       : worst == vdv[1] ? "y"
+                                         : "x",
+                       passages(report::vdv_day_low), passages(report::vdv_night_low));
+  }
+  out << "\n";
 }
 
 void write_assumptions(std::ostream& out, const std::string& loads) {
@@ -338,6 +378,7 @@ int main(int argc, char** argv) {
     write_soil_model(out, soil, site);
     const auto assessed = write_ppv(out, soil, wheel_tracks(loads));
     write_assessment(out, assessed);
+    write_human_response(out, soil);
     write_assumptions(out, loads);
     const std::filesystem::path html_path =
         std::filesystem::path(out_path).replace_extension(".html");

@@ -1,0 +1,75 @@
+#include "vibration_dose.h"
+
+#include <cmath>
+#include <numbers>
+
+namespace report {
+namespace {
+
+using Complex = std::complex<double>;
+
+// ISO 2631-1 Annex A: band limiting (high-pass f1, low-pass f2, second order Butterworth),
+// the acceleration-velocity transition (f3, f4, Q4) and the upward step (f5, Q5, f6, Q6).
+struct Parameters {
+  double f1, f2, f3, f4, q4, f5, q5, f6, q6;
+  bool step;
+};
+
+Parameters parameters_of(Weighting w) {
+  if (w == Weighting::wb_vertical) return {0.4, 100, 16, 16, 0.55, 2.5, 0.9, 4, 0.95, true};
+  return {0.4, 100, 2, 2, 0.63, 0, 0, 0, 0, false};  // W_d
+}
+
+Complex transfer(const Parameters& p, double f) {
+  const double tau = 2 * std::numbers::pi;
+  const Complex s(0, tau * f);
+  const double w1 = tau * p.f1, w2 = tau * p.f2, w3 = tau * p.f3, w4 = tau * p.f4;
+  const Complex high = 1.0 / (1.0 + std::sqrt(2.0) * w1 / s + (w1 / s) * (w1 / s));
+  const Complex low = 1.0 / (1.0 + std::sqrt(2.0) * s / w2 + (s / w2) * (s / w2));
+  const Complex transition = (1.0 + s / w3) / (1.0 + s / (p.q4 * w4) + (s / w4) * (s / w4));
+  Complex step = 1;
+  if (p.step) {
+    const double w5 = tau * p.f5, w6 = tau * p.f6;
+    step = (1.0 + s / (p.q5 * w5) + (s / w5) * (s / w5)) /
+           (1.0 + s / (p.q6 * w6) + (s / w6) * (s / w6)) * (w5 / w6) * (w5 / w6);
+  }
+  return high * low * transition * step;
+}
+
+}  // namespace
+
+double weighting(Weighting w, double frequency) {
+  return std::abs(transfer(parameters_of(w), frequency));
+}
+
+// The weighting is applied in the frequency domain (a discrete Fourier transform of the
+// record, zero-padded to twice its length against wrap-around), the acceleration being
+// i omega V there.
+double vibration_dose(const std::vector<double>& velocity, double dt, Weighting w) {
+  const std::size_t n = 2 * velocity.size();
+  if (n == 0 || !(dt > 0)) return 0;
+  const Parameters p = parameters_of(w);
+  const double tau = 2 * std::numbers::pi;
+  std::vector<Complex> turn(n);  // e^(2 pi i m / n)
+  for (std::size_t m = 0; m < n; ++m) turn[m] = std::polar(1.0, tau * double(m) / double(n));
+  std::vector<Complex> spectrum(n / 2 + 1);
+  for (std::size_t k = 0; k <= n / 2; ++k) {
+    Complex sum = 0;
+    for (std::size_t i = 0; i < velocity.size(); ++i)
+      sum += velocity[i] * std::conj(turn[k * i % n]);
+    const double f = double(k) / (double(n) * dt);
+    spectrum[k] = k == 0 ? Complex(0) : sum * Complex(0, tau * f) * transfer(p, f);
+  }
+  double dose = 0;
+  for (std::size_t i = 0; i < velocity.size(); ++i) {
+    // The inverse transform of a real signal's half spectrum.
+    double a = spectrum[0].real();
+    for (std::size_t k = 1; k < n / 2; ++k) a += 2 * (spectrum[k] * turn[k * i % n]).real();
+    a += (spectrum[n / 2] * turn[(n / 2) * i % n]).real();
+    a /= double(n);
+    dose += a * a * a * a * dt;
+  }
+  return std::pow(dose, 0.25);
+}
+
+}  // namespace report
