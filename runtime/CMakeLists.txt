@@ -27,16 +27,22 @@ add_library(bumpwave_runtime STATIC
   road/road_spec.cpp
   statics.cpp
   time_history_file.cpp
-  vehicle_cli.cpp
   vehicle_model.cpp)
 target_include_directories(bumpwave_runtime PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/bumpwave>)
 set_target_properties(bumpwave_runtime PROPERTIES EXPORT_NAME runtime)
 target_link_libraries(bumpwave_runtime
   PUBLIC bumpwave_model_interface fmt::fmt
-  PRIVATE CLI11::CLI11 SUNDIALS::ida_shared SUNDIALS::nvecserial_shared
+  PRIVATE SUNDIALS::ida_shared SUNDIALS::nvecserial_shared
           SUNDIALS::sunmatrixdense_shared SUNDIALS::sunlinsoldense_shared)
 bumpwave_warnings(bumpwave_runtime)
+
+# The vehicle solvers' command line, apart from the runtime so that the library itself does
+# not carry CLI11 (tests and tools link the runtime alone).
+add_library(bumpwave_vehicle_cli STATIC vehicle_cli.cpp)
+target_link_libraries(bumpwave_vehicle_cli PUBLIC bumpwave_runtime PRIVATE CLI11::CLI11)
+set_target_properties(bumpwave_vehicle_cli PROPERTIES EXPORT_NAME vehicle_cli)
+bumpwave_warnings(bumpwave_vehicle_cli)
 
 # bumpwave_add_vehicle(NAME fl6 MODEL fl6_planar SOURCES fl6_planar_forces.cpp)
 # builds <NAME>-sim: the model's generated code and its force definitions (which define
@@ -47,14 +53,14 @@ function(bumpwave_add_vehicle)
   target_link_libraries(vehicle_${V_NAME} PUBLIC bumpwave_runtime model_${V_MODEL})
   bumpwave_warnings(vehicle_${V_NAME})
   add_executable(${V_NAME}-sim ${PROJECT_SOURCE_DIR}/runtime/vehicle_main.cpp)
-  target_link_libraries(${V_NAME}-sim PRIVATE vehicle_${V_NAME})
+  target_link_libraries(${V_NAME}-sim PRIVATE vehicle_${V_NAME} bumpwave_vehicle_cli)
   target_compile_definitions(${V_NAME}-sim PRIVATE BUMPWAVE_VEHICLE=${V_MODEL})
   bumpwave_warnings(${V_NAME}-sim)
   bumpwave_install_program(${V_NAME}-sim)
 endfunction()
 
 # The installed toolkit (find_package(Bumpwave) then bumpwave_add_vehicle: BumpwaveConfig.cmake.in).
-install(TARGETS bumpwave_runtime bumpwave_model_interface EXPORT BumpwaveTargets
+install(TARGETS bumpwave_runtime bumpwave_vehicle_cli bumpwave_model_interface EXPORT BumpwaveTargets
   ARCHIVE DESTINATION lib)
 install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/ DESTINATION include/bumpwave
   FILES_MATCHING PATTERN "*.h")
