@@ -12,6 +12,12 @@ find_library(METIS_LIBRARY metis REQUIRED)
 find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
 find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
 
+# Spectra and frequency-domain filters of a record: soilfe's receivers and the report's
+# vibration dose share them, without the rest of the soil model.
+add_library(soil_spectra STATIC spectra.cpp)
+target_include_directories(soil_spectra PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+bumpwave_warnings(soil_spectra)
+
 add_library(soil_core STATIC
   atomic_write.cpp
   domain_layout.cpp
@@ -41,12 +47,11 @@ add_library(soil_core STATIC
   spectral_mesh.cpp
   spectral_model.cpp
   static_preconditioner.cpp
-  spectra.cpp
   surface_load.cpp
   surface_snapshots.cpp
   viscoelastic_damping.cpp)
 target_include_directories(soil_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(soil_core PUBLIC fmt::fmt Eigen3::Eigen MPI::MPI_CXX PRIVATE OpenMP::OpenMP_CXX
+target_link_libraries(soil_core PUBLIC soil_spectra fmt::fmt Eigen3::Eigen MPI::MPI_CXX PRIVATE OpenMP::OpenMP_CXX
   nlohmann_json::nlohmann_json ${CHOLMOD_LIBRARY} ${METIS_LIBRARY})
 target_include_directories(soil_core PRIVATE ${CHOLMOD_INCLUDE_DIR} ${METIS_INCLUDE_DIR})
 bumpwave_warnings(soil_core)

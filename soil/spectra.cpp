@@ -47,7 +47,9 @@ std::vector<Band> third_octave_bands(const std::vector<double>& signal, double d
   return bands;
 }
 
-std::vector<double> low_pass(const std::vector<double>& x, double dt, double cutoff) {
+std::vector<double> filtered(const std::vector<double>& x, double dt,
+                             const std::function<std::complex<double>(double)>& response,
+                             double f_stop) {
   const std::size_t n = 2 * x.size();
   const double pi = std::numbers::pi;
   std::vector<double> y(x.size(), 0.0);
@@ -55,15 +57,23 @@ std::vector<double> low_pass(const std::vector<double>& x, double dt, double cut
   for (std::size_t k = 0; k < n; ++k) turn[k] = std::polar(1.0, 2 * pi * k / n);
   for (std::size_t m = 0; m <= n / 2; ++m) {
     const double f = m / (n * dt);
-    if (f >= cutoff) break;
-    const double gain =
-        f <= 0.8 * cutoff ? 1.0 : 0.5 + 0.5 * std::cos(pi * (f - 0.8 * cutoff) / (0.2 * cutoff));
+    if (f >= f_stop) break;
     std::complex<double> X = 0;
     for (std::size_t i = 0; i < x.size(); ++i) X += x[i] * std::conj(turn[(m * i) % n]);
-    const double weight = (m == 0 || 2 * m == n ? 1.0 : 2.0) * gain / n;
+    X *= response(f);
+    const double weight = (m == 0 || 2 * m == n ? 1.0 : 2.0) / n;
     for (std::size_t i = 0; i < x.size(); ++i) y[i] += weight * std::real(X * turn[(m * i) % n]);
   }
   return y;
+}
+
+std::vector<double> low_pass(const std::vector<double>& x, double dt, double cutoff) {
+  const double pi = std::numbers::pi;
+  auto taper = [&](double f) {
+    return std::complex<double>(
+        f <= 0.8 * cutoff ? 1.0 : 0.5 + 0.5 * std::cos(pi * (f - 0.8 * cutoff) / (0.2 * cutoff)));
+  };
+  return filtered(x, dt, taper, cutoff);
 }
 
 }  // namespace soil

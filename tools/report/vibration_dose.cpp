@@ -3,6 +3,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "spectra.h"
+
 namespace report {
 namespace {
 
@@ -42,33 +44,16 @@ double weighting(Weighting w, double frequency) {
   return std::abs(transfer(parameters_of(w), frequency));
 }
 
-// The weighting is applied in the frequency domain (a discrete Fourier transform of the
-// record, zero-padded to twice its length against wrap-around), the acceleration being
-// i omega V there.
+// The acceleration i omega V weighted in the frequency domain (soil::filtered), up to Nyquist.
 double vibration_dose(const std::vector<double>& velocity, double dt, Weighting w) {
-  const std::size_t n = 2 * velocity.size();
-  if (n == 0 || !(dt > 0)) return 0;
+  if (velocity.empty() || !(dt > 0)) return 0;
   const Parameters p = parameters_of(w);
-  const double tau = 2 * std::numbers::pi;
-  std::vector<Complex> turn(n);  // e^(2 pi i m / n)
-  for (std::size_t m = 0; m < n; ++m) turn[m] = std::polar(1.0, tau * double(m) / double(n));
-  std::vector<Complex> spectrum(n / 2 + 1);
-  for (std::size_t k = 0; k <= n / 2; ++k) {
-    Complex sum = 0;
-    for (std::size_t i = 0; i < velocity.size(); ++i)
-      sum += velocity[i] * std::conj(turn[k * i % n]);
-    const double f = double(k) / (double(n) * dt);
-    spectrum[k] = k == 0 ? Complex(0) : sum * Complex(0, tau * f) * transfer(p, f);
-  }
+  const auto weighted_acceleration = [&](double f) {
+    return f > 0 ? Complex(0, 2 * std::numbers::pi * f) * transfer(p, f) : Complex(0);
+  };
   double dose = 0;
-  for (std::size_t i = 0; i < velocity.size(); ++i) {
-    // The inverse transform of a real signal's half spectrum.
-    double a = spectrum[0].real();
-    for (std::size_t k = 1; k < n / 2; ++k) a += 2 * (spectrum[k] * turn[k * i % n]).real();
-    a += (spectrum[n / 2] * turn[(n / 2) * i % n]).real();
-    a /= double(n);
+  for (double a : soil::filtered(velocity, dt, weighted_acceleration, 1e300))
     dose += a * a * a * a * dt;
-  }
   return std::pow(dose, 0.25);
 }
 
