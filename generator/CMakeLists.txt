@@ -3,6 +3,8 @@ pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac)
 
 add_library(mbsgen_core STATIC
   cpp_emitter.cpp
+  element_validation.cpp
+  element_values.cpp
   expression_graph.cpp
   expression_syntax.cpp
   kinematics_derivation.cpp

@@ -4,6 +4,8 @@
 
 #include <filesystem>
 
+#include "element_values.h"
+
 namespace mbsgen {
 namespace {
 
@@ -92,7 +94,8 @@ std::string tables(const Model& model) {
     int parent = -1;
     for (std::size_t i = 0; i < model.bodies.size(); ++i)
       if (model.bodies[i].name == b.parent) parent = static_cast<int>(i);
-    t += fmt::format("    {{{}, {}, {}}},\n", quoted(b.name), parent, quoted(chain_text(b.chain)));
+    t += fmt::format("    {{{}, {}, {}, {}}},\n", quoted(b.name), parent,
+                     quoted(chain_text(b.chain)), quoted(b.mass.text));
   }
   t += "}};\n\n";
   std::string rows;
@@ -107,6 +110,100 @@ std::string tables(const Model& model) {
   return t;
 }
 
+std::string frame_index(const Model& model, const std::string& name) {
+  int point = 0;
+  for (std::size_t i = 0; i < model.bodies.size(); ++i) {
+    if (model.bodies[i].name == name) return fmt::format("{{false, {}}}", i);
+    for (const auto& p : model.bodies[i].points) {
+      if (p.name == name) return fmt::format("{{true, {}}}", point);
+      ++point;
+    }
+  }
+  return "{false, -1}";  // validation refused unknown frames
+}
+
+const Field* field(const std::vector<Field>& fields, const std::string& name) {
+  for (const auto& f : fields)
+    if (f.name == name) return &f;
+  return nullptr;
+}
+
+int axis_code(const std::string& axis) {
+  if (axis.empty()) return -1;
+  const int base = axis.back() - 'x';
+  return axis.front() == '-' ? base + 3 : base;
+}
+
+std::string force_row(const Model& model, const ValueLayout& v, const ForceDeclaration& f) {
+  auto at = [&](const char* name) { return v.first(f.name, name); };
+  auto rows = [&](const char* name) { return v.count(f.name, name) / 2; };
+  const Field* preload = field(f.fields, "preload");
+  return fmt::format(
+      "    {{{}, bumpwave::ForceLaw::{}, {}, {}, {},\n     {}, {}, {}, {}, {}, {}, {}, {}, {}, {}, "
+      "{}}},\n",
+      quoted(f.name), f.law, frame_index(model, f.from), frame_index(model, f.to),
+      axis_code(f.axis), at("stiffness"), at("damping"), at("preload"), at("length"), at("gap"),
+      preload && preload->word == "static" ? "true" : "false", at("force_deflection"),
+      rows("force_deflection"), at("force_velocity"), rows("force_velocity"),
+      quoted(f.description));
+}
+
+std::string tyre_row(const Model& model, const ValueLayout& v, const TyreDeclaration& t) {
+  auto at = [&](const char* name) { return v.first(t.name, name); };
+  const int brush = at("brush");
+  int axle = -1;
+  for (std::size_t i = 0; i < model.axles.size(); ++i)
+    for (const auto& tyre : model.axles[i].tyres)
+      if (tyre == t.name) axle = static_cast<int>(i);
+  const Field* track = field(t.fields, "track");
+  const Field* kind = field(t.fields, "model");
+  return fmt::format(
+      "    {{{}, {}, {}, {}, {}, {}, {}, {}, {},\n     bumpwave::RoadTrack::{}, "
+      "bumpwave::TyreModel::{}, {}, {}}},\n",
+      quoted(t.name), frame_index(model, t.at), at("radius"), at("stiffness"), at("damping"),
+      at("width"), brush, brush < 0 ? -1 : brush + 1, at("friction"), track ? track->word : "left",
+      kind && kind->word == "point" ? "point_contact" : "fromm", axle, quoted(t.description));
+}
+
+// A table of rows, or nothing when the model declares none (the definition then passes {}).
+template <class Items, class Row>
+std::string table(const char* type, const char* name, const Items& items, Row row,
+                  const char* comment = "") {
+  if (items.empty()) return {};
+  std::string t = comment;
+  t += fmt::format("constexpr std::array<bumpwave::{}, {}> {}{{{{\n", type, items.size(), name);
+  for (const auto& item : items) t += row(item);
+  return t + "}};\n\n";
+}
+
+// Force elements, tyres, axles and the values they point into.
+std::string element_tables(const Model& model) {
+  const ValueLayout v = value_layout(model);
+  std::string t = table("ValueInfo", "values", v.slots, [](const ValueSlot& s) {
+    return fmt::format("    {{{}, {}, {}}},\n", quoted(s.owner), quoted(s.field),
+                       quoted(s.expression.text));
+  });
+  t += table(
+      "ForceElementInfo", "forces", model.forces,
+      [&](const ForceDeclaration& f) { return force_row(model, v, f); },
+      "// name, law, from, to, axis (-1: along the line; 0-5: +x +y +z -x -y -z of from's body),\n"
+      "// values: stiffness, damping, preload, length, gap, static preload, tables, description\n");
+  t += table(
+      "TyreInfo", "tyres", model.tyres,
+      [&](const TyreDeclaration& tyre) { return tyre_row(model, v, tyre); },
+      "// name, centre, values: radius, stiffness, damping, width, brush x, y, friction;\n"
+      "// track, model, axle, description\n");
+  // Requirements take the last slots, in file order (element_values.h).
+  std::size_t next = v.slots.size() - model.requirements.size();
+  t += table("RequirementInfo", "requirements", model.requirements, [&](const Requirement& r) {
+    return fmt::format("    {{{}, {}, {}}},\n", quoted(r.text), quoted(r.why), next++);
+  });
+  t += table("AxleInfo", "axles", model.axles, [](const AxleDeclaration& a) {
+    return fmt::format("    {{{}, {}}},\n", quoted(a.name), quoted(a.description));
+  });
+  return t;
+}
+
 }  // namespace
 
 GeneratedFiles emit_cpp(const Model& model, const DerivedModel& derived) {
@@ -116,6 +213,7 @@ GeneratedFiles emit_cpp(const Model& model, const DerivedModel& derived) {
   files.header = header(model);
   files.kinematics = emit_straight_line_code(derived.kinematics, "  ");
   files.mass_properties = emit_straight_line_code(derived.mass_properties, "  ");
+  files.element_values = emit_straight_line_code(derived.element_values, "  ");
 
   std::string s = banner(model);
   s += fmt::format("#include \"{}\"\n\n#include <array>\n#include <cmath>\n#include <numbers>\n\n",
@@ -123,6 +221,7 @@ GeneratedFiles emit_cpp(const Model& model, const DerivedModel& derived) {
   s += fmt::format("namespace bumpwave::generated::{} {{\nnamespace {{\n\n", model.name);
   s += "[[maybe_unused]] inline double square(double x) { return x * x; }\n\n";
   s += tables(model);
+  s += element_tables(model);
   s += "// Kinematics of every body's G frame and every point, in ground axes, at (q_, qd_, qdd_, "
        "t).\n";
   s += "void evaluate([[maybe_unused]] bumpwave::VectorRef q_, [[maybe_unused]] "
@@ -136,12 +235,34 @@ GeneratedFiles emit_cpp(const Model& model, const DerivedModel& derived) {
        "                     std::vector<bumpwave::MassProperties>& out_) {\n";
   s += fmt::format("  out_.resize({});\n", model.bodies.size());
   s += files.mass_properties.text;
-  s += "}\n\n}  // namespace\n\n";
+  s += "}\n\n";
+  const ValueLayout layout = value_layout(model);
+  if (!layout.slots.empty()) {
+    s += "// The values of the force elements, tyres and gravity (the table `values`).\n";
+    s += "void element_values([[maybe_unused]] bumpwave::VectorRef param_, Eigen::VectorXd& "
+         "out_) {\n";
+    s += fmt::format("  out_.resize({});\n", layout.slots.size());
+    s += files.element_values.text;
+    s += "}\n\n";
+  }
+  s += "}  // namespace\n\n";
   s += "const bumpwave::ModelDefinition& definition() {\n";
   s += fmt::format("  static const bumpwave::ModelDefinition model{{{}, {}, {},\n",
                    quoted(model.name), quoted(model.description),
                    quoted(std::filesystem::path(model.source_file).filename().string()));
-  s += "      parameters, coordinates, bodies, points, evaluate, mass_properties};\n";
+  int speed = -1;
+  for (std::size_t i = 0; i < model.parameters.size(); ++i)
+    if (model.parameters[i].name == model.speed) speed = static_cast<int>(i);
+  auto or_empty = [](bool any, const char* name) { return any ? name : "{}"; };
+  s += "      parameters, coordinates, bodies, points, evaluate, mass_properties";
+  if (!layout.slots.empty() || speed >= 0)
+    s += fmt::format(
+        ",\n      {}, {}, {}, {}, {}, {}, {}, {}", or_empty(!model.forces.empty(), "forces"),
+        or_empty(!model.tyres.empty(), "tyres"), or_empty(!model.axles.empty(), "axles"),
+        or_empty(!layout.slots.empty(), "values"),
+        or_empty(!model.requirements.empty(), "requirements"),
+        layout.slots.empty() ? "nullptr" : "element_values", layout.first("", "gravity"), speed);
+  s += "};\n";
   s += "  return model;\n}\n\n";
   s += fmt::format("}}  // namespace bumpwave::generated::{}\n", model.name);
   files.source = std::move(s);

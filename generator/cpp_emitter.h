@@ -11,7 +11,7 @@ namespace mbsgen {
 struct GeneratedFiles {
   std::string header_name, header;
   std::string source_name, source;
-  StraightLineCode kinematics, mass_properties;  // for statistics
+  StraightLineCode kinematics, mass_properties, element_values;  // for statistics
 };
 
 GeneratedFiles emit_cpp(const Model& model, const DerivedModel& derived);

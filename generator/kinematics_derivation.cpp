@@ -4,6 +4,7 @@
 
 #include <array>
 
+#include "element_values.h"
 #include "model_validation.h"
 
 namespace mbsgen {
@@ -123,6 +124,26 @@ class Derivation {
           s.statements.push_back({fmt::format("{}.inertia({},{})", b.name, col[k], row[k]), I[k]});
       }
       program.sections.push_back(std::move(s));
+    }
+    return program;
+  }
+
+  // The force elements', tyres' and gravity's values, one slot each (element_values.h).
+  Program element_values() {
+    Program program;
+    program.inputs = parameter_inputs();
+    const ValueLayout layout = value_layout(model_.model());
+    Section* section = nullptr;
+    std::string owner = "?";
+    for (std::size_t i = 0; i < layout.slots.size(); ++i) {
+      const ValueSlot& slot = layout.slots[i];
+      if (!section || slot.owner != owner) {
+        owner = slot.owner;
+        program.sections.emplace_back();
+        section = &program.sections.back();
+        section->comment.push_back(owner.empty() ? " gravity" : " " + owner);
+      }
+      section->statements.push_back({fmt::format("out_[{}]", i), model_.parse(slot.expression)});
     }
     return program;
   }
@@ -274,7 +295,7 @@ std::string chain_text(const std::vector<Transform>& chain) {
 
 DerivedModel derive_model(const SymbolicModel& model) {
   Derivation derivation(model);
-  return {derivation.kinematics(), derivation.mass_properties()};
+  return {derivation.kinematics(), derivation.mass_properties(), derivation.element_values()};
 }
 
 }  // namespace mbsgen

@@ -16,6 +16,7 @@ namespace mbsgen {
 struct DerivedModel {
   Program kinematics;       // evaluate(q, qd, qdd, t, param) -> Kinematics
   Program mass_properties;  // mass_properties(param) -> mass and inertia at G per body
+  Program element_values;   // element_values(param) -> force elements', tyres' values
 };
 
 DerivedModel derive_model(const SymbolicModel& model);

@@ -57,6 +57,50 @@ struct Body {
   std::vector<Point> points;
 };
 
+// One named value of a force element or tyre: `stiffness k_sf`, `brush c_px, c_py`, a table's
+// rows `force_deflection (0, 0), (0.05, 2e3)`, or a word (`preload static`, `track left`).
+struct Field {
+  std::string name;
+  std::vector<ExpressionText> values;  // expressions of parameters; a table: x1, y1, x2, y2, ...
+  std::string word;                    // a keyword value instead of expressions
+  SourceLocation where;                // of the field's name
+};
+
+// A force element between two frames (bodies or points): a spring-damper or a bump stop,
+// along the line through the frames or along an axis of the first frame's body.
+struct ForceDeclaration {
+  std::string name, law;  // law: spring_damper or bump_stop
+  std::string from, to;
+  std::string axis;  // "" (along the line) or x, y, z, -x, -y, -z
+  std::vector<Field> fields;
+  std::string description;
+  SourceLocation where, law_where, from_where, to_where, axis_where;
+};
+
+// A tyre at a wheel centre (a point or a body) on one road track.
+struct TyreDeclaration {
+  std::string name, at;
+  std::vector<Field> fields;
+  std::string description;
+  SourceLocation where, at_where;
+};
+
+struct AxleDeclaration {
+  std::string name;
+  std::vector<std::string> tyres;
+  std::vector<SourceLocation> tyre_where;
+  std::string description;
+  SourceLocation where;
+};
+
+// A condition on parameter values that every run must meet: `require x_r < 0 "why"`.
+struct Requirement {
+  ExpressionText left, right;
+  std::string comparison;  // >, >=, <, <=, !=
+  std::string text, why;   // the condition as written, and the reason
+  SourceLocation where;
+};
+
 struct Model {
   std::string name;
   SourceLocation name_where;
@@ -65,6 +109,13 @@ struct Model {
   std::vector<Parameter> parameters;
   std::vector<Coordinate> coordinates;
   std::vector<Body> bodies;  // in file order; topological order is derived later
+  std::vector<ForceDeclaration> forces;
+  std::vector<TyreDeclaration> tyres;
+  std::vector<AxleDeclaration> axles;
+  std::vector<Requirement> requirements;
+  ExpressionText gravity;  // acceleration along -z of ground; empty text: none
+  std::string speed;       // the parameter that is the forward speed; empty: none
+  SourceLocation gravity_where, speed_where;
 };
 
 }  // namespace mbsgen

@@ -66,6 +66,12 @@ class LineCursor {
     skip_space();
     return pos_ < text_.size() ? text_[pos_] : '\0';
   }
+  // Whether the rest of the line is exactly `word` (consumes nothing).
+  bool rest_is(const std::string& word) {
+    skip_space();
+    const std::size_t end = text_.find_last_not_of(" \t\r");
+    return end != std::string::npos && text_.compare(pos_, end + 1 - pos_, word) == 0;
+  }
   // A trailing "description" ends the line; it is cut off and returned.
   std::string take_trailing_string() {
     std::size_t end = text_.find_last_not_of(" \t\r");
@@ -184,6 +190,55 @@ std::vector<Transform> parse_chain(LineCursor& line) {
   return chain;
 }
 
+// A table row `(x, y)`: two expressions with their own locations.
+std::pair<ExpressionText, ExpressionText> table_row(const ExpressionText& item) {
+  const std::string& t = item.text;
+  if (t.size() < 2 || t.front() != '(' || t.back() != ')')
+    throw ModelError(item.where, "expected a table row (x, y)");
+  int depth = 0;
+  for (std::size_t i = 1; i + 1 < t.size(); ++i) {
+    depth += (t[i] == '(') - (t[i] == ')');
+    if (t[i] == ',' && depth == 0) {
+      auto trimmed = [&](std::size_t from, std::size_t to) {
+        while (from < to && std::isspace(static_cast<unsigned char>(t[from]))) ++from;
+        while (to > from && std::isspace(static_cast<unsigned char>(t[to - 1]))) --to;
+        if (from == to) throw ModelError(shifted(item.where, from), "empty value in a table row");
+        return ExpressionText{t.substr(from, to - from), shifted(item.where, from)};
+      };
+      return {trimmed(1, i), trimmed(i + 1, t.size() - 1)};
+    }
+  }
+  throw ModelError(item.where, "a table row takes two values (x, y)");
+}
+
+// Fields whose value is a word rather than expressions.
+bool word_field(const std::string& field, LineCursor& line) {
+  if (field == "track" || field == "model") return true;
+  if (field != "preload") return false;
+  return line.rest_is("static");
+}
+
+Field parse_field(const std::string& name, const SourceLocation& where, LineCursor& line) {
+  Field f{name, {}, {}, where};
+  if (line.at_end()) line.fail("expected a value for '" + name + "'");
+  if (word_field(name, line)) {
+    f.word = line.identifier("a word for '" + name + "'");
+    if (!line.at_end()) line.fail("unexpected text after '" + f.word + "'");
+    return f;
+  }
+  const std::vector<ExpressionText> items = line.list();
+  if (name == "force_deflection" || name == "force_velocity") {
+    for (const auto& item : items) {
+      auto [x, y] = table_row(item);
+      f.values.push_back(std::move(x));
+      f.values.push_back(std::move(y));
+    }
+  } else {
+    f.values = items;
+  }
+  return f;
+}
+
 class ModelReader {
  public:
   explicit ModelReader(std::string file) { model_.source_file = std::move(file); }
@@ -198,9 +253,15 @@ class ModelReader {
       LineCursor line(strip_comment(raw), {model_.source_file, number, 1});
       if (!line.at_end()) statement(line);
     }
-    if (body_)
+    if (block_ == Block::body)
       throw ModelError(model_.bodies.back().where,
                        "body '" + model_.bodies.back().name + "' has no 'end'");
+    if (block_ == Block::force)
+      throw ModelError(model_.forces.back().where,
+                       "force '" + model_.forces.back().name + "' has no 'end'");
+    if (block_ == Block::tyre)
+      throw ModelError(model_.tyres.back().where,
+                       "tyre '" + model_.tyres.back().name + "' has no 'end'");
     if (model_.name.empty())
       throw ModelError({model_.source_file, std::max(number, 1), 1},
                        "missing 'model NAME' statement");
@@ -210,7 +271,7 @@ class ModelReader {
 
  private:
   Model model_;
-  bool body_ = false;  // inside body ... end
+  enum class Block { none, body, force, tyre } block_ = Block::none;  // inside NAME ... end
 
   // A NUL or other control byte would reach messages and the generated code raw.
   void refuse_control_characters(const std::string& raw, int number) const {
@@ -225,13 +286,144 @@ class ModelReader {
   void statement(LineCursor& line) {
     const SourceLocation where = line.here();
     const std::string keyword = line.identifier("a statement");
-    if (body_) return body_statement(keyword, where, line);
+    if (block_ == Block::body) return body_statement(keyword, where, line);
+    if (block_ == Block::force)
+      return element_statement(model_.forces.back().fields, keyword, where, line);
+    if (block_ == Block::tyre)
+      return element_statement(model_.tyres.back().fields, keyword, where, line);
     if (keyword == "model") return model_statement(where, line);
     if (keyword == "param") return param_statement(where, line);
     if (keyword == "coord") return coord_statement(where, line);
     if (keyword == "body") return body_start(where, line);
-    throw ModelError(where,
-                     "unknown statement '" + keyword + "' (expected model, param, coord or body)");
+    if (keyword == "force") return force_start(line);
+    if (keyword == "tyre") return tyre_start(line);
+    if (keyword == "axle") return axle_statement(where, line);
+    if (keyword == "gravity") return gravity_statement(where, line);
+    if (keyword == "speed") return speed_statement(where, line);
+    if (keyword == "require") return require_statement(where, line);
+    throw ModelError(where, "unknown statement '" + keyword +
+                                "' (expected model, param, coord, body, force, tyre, axle, "
+                                "gravity, speed or require)");
+  }
+
+  // force NAME LAW FROM TO [along AXIS] ["description"]
+  void force_start(LineCursor& line) {
+    ForceDeclaration f;
+    f.description = line.take_trailing_string();
+    f.where = line.here();
+    f.name = line.identifier("a force element's name");
+    f.law_where = line.here();
+    f.law = line.identifier("the force law (spring_damper or bump_stop)");
+    if (f.law != "spring_damper" && f.law != "bump_stop")
+      throw ModelError(f.law_where,
+                       "unknown force law '" + f.law + "' (expected spring_damper or bump_stop)");
+    f.from_where = line.here();
+    f.from = line.identifier("the first frame (a point or a body)");
+    f.to_where = line.here();
+    f.to = line.identifier("the second frame (a point or a body)");
+    if (!line.at_end()) {
+      const SourceLocation along_at = line.here();
+      if (line.identifier("'along'") != "along")
+        throw ModelError(along_at, "expected 'along AXIS' or the end of the line");
+      f.axis_where = line.here();
+      const bool minus = line.accept('-');
+      f.axis = line.identifier("an axis (x, y, z, -x, -y, -z)");
+      if (minus) f.axis.insert(f.axis.begin(), '-');
+      if (f.axis != "x" && f.axis != "y" && f.axis != "z" && f.axis != "-x" && f.axis != "-y" &&
+          f.axis != "-z")
+        throw ModelError(f.axis_where, "unknown axis '" + f.axis +
+                                           "' (expected x, y, z, -x, -y or -z of the first "
+                                           "frame's body)");
+      if (!line.at_end()) line.fail("unexpected text after the axis");
+    }
+    model_.forces.push_back(std::move(f));
+    block_ = Block::force;
+  }
+
+  // tyre NAME at FRAME ["description"]
+  void tyre_start(LineCursor& line) {
+    TyreDeclaration t;
+    t.description = line.take_trailing_string();
+    t.where = line.here();
+    t.name = line.identifier("a tyre's name");
+    const SourceLocation at = line.here();
+    if (line.identifier("'at'") != "at")
+      throw ModelError(at, "expected 'at' (tyre NAME at WHEEL_CENTRE)");
+    t.at_where = line.here();
+    t.at = line.identifier("the wheel centre (a point or a body)");
+    if (!line.at_end()) line.fail("unexpected text after the wheel centre");
+    model_.tyres.push_back(std::move(t));
+    block_ = Block::tyre;
+  }
+
+  void element_statement(std::vector<Field>& fields, const std::string& keyword,
+                         const SourceLocation& where, LineCursor& line) {
+    if (keyword == "end") {
+      if (!line.at_end()) line.fail("unexpected text after 'end'");
+      block_ = Block::none;
+      return;
+    }
+    for (const Field& f : fields)
+      if (f.name == keyword)
+        throw ModelError(
+            where, "second '" + keyword + "' (first at line " + std::to_string(f.where.line) + ")");
+    fields.push_back(parse_field(keyword, where, line));
+  }
+
+  // axle NAME TYRE... ["description"]
+  void axle_statement(const SourceLocation&, LineCursor& line) {
+    AxleDeclaration a;
+    a.description = line.take_trailing_string();
+    a.where = line.here();
+    a.name = line.identifier("an axle's name");
+    while (!line.at_end()) {
+      a.tyre_where.push_back(line.here());
+      a.tyres.push_back(line.identifier("a tyre's name"));
+    }
+    if (a.tyres.empty()) line.fail("expected the axle's tyres (axle NAME TYRE...)");
+    model_.axles.push_back(std::move(a));
+  }
+
+  void gravity_statement(const SourceLocation& where, LineCursor& line) {
+    if (!model_.gravity.text.empty()) throw ModelError(where, "second 'gravity' statement");
+    model_.gravity_where = where;
+    model_.gravity = line.rest("the acceleration of gravity (along -z), e.g. g");
+  }
+
+  // require LEFT OP RIGHT ["why"], OP one of > >= < <= !=
+  void require_statement(const SourceLocation& where, LineCursor& line) {
+    Requirement r;
+    r.where = where;
+    r.why = line.take_trailing_string();
+    const ExpressionText all = line.rest("a condition on parameters, e.g. x_r < 0");
+    int depth = 0;
+    for (std::size_t i = 0; i < all.text.size(); ++i) {
+      const char c = all.text[i];
+      depth += (c == '(') - (c == ')');
+      if (depth != 0 || (c != '<' && c != '>' && c != '!')) continue;
+      const bool two = i + 1 < all.text.size() && all.text[i + 1] == '=';
+      if (c == '!' && !two) break;
+      r.comparison = all.text.substr(i, two ? 2 : 1);
+      auto part = [&](std::size_t from, std::size_t to) {
+        while (from < to && std::isspace(static_cast<unsigned char>(all.text[from]))) ++from;
+        while (to > from && std::isspace(static_cast<unsigned char>(all.text[to - 1]))) --to;
+        if (from == to) throw ModelError(shifted(all.where, i), "a comparison needs two sides");
+        return ExpressionText{all.text.substr(from, to - from), shifted(all.where, from)};
+      };
+      r.left = part(0, i);
+      r.right = part(i + r.comparison.size(), all.text.size());
+      r.text = all.text;
+      model_.requirements.push_back(std::move(r));
+      return;
+    }
+    throw ModelError(all.where, "expected a comparison (>, >=, <, <= or !=)");
+  }
+
+  void speed_statement(const SourceLocation& where, LineCursor& line) {
+    if (!model_.speed.empty()) throw ModelError(where, "second 'speed' statement");
+    model_.speed_where = line.here();
+    model_.speed = line.identifier("the parameter that is the forward speed");
+    if (!line.at_end()) line.fail("unexpected text after the speed parameter");
   }
 
   void model_statement(const SourceLocation& where, LineCursor& line) {
@@ -289,14 +481,14 @@ class ModelReader {
     b.parent = line.identifier("the parent's name (ground or a body)");
     if (!line.at_end()) line.fail("unexpected text after the parent's name");
     model_.bodies.push_back(std::move(b));
-    body_ = true;
+    block_ = Block::body;
   }
 
   void body_statement(const std::string& keyword, const SourceLocation& where, LineCursor& line) {
     Body& b = model_.bodies.back();
     if (keyword == "end") {
       if (!line.at_end()) line.fail("unexpected text after 'end'");
-      body_ = false;
+      block_ = Block::none;
     } else if (keyword == "transform") {
       if (!b.chain.empty()) throw ModelError(where, "second 'transform' in body '" + b.name + "'");
       b.chain = parse_chain(line);

@@ -48,6 +48,9 @@ void check_names(const Model& model) {
     declared.push_back({b.name, "body", b.where});
     for (const auto& p : b.points) declared.push_back({p.name, "point", p.where});
   }
+  for (const auto& f : model.forces) declared.push_back({f.name, "force element", f.where});
+  for (const auto& t : model.tyres) declared.push_back({t.name, "tyre", t.where});
+  for (const auto& a : model.axles) declared.push_back({a.name, "axle", a.where});
   // In file order, so that the second of two equal names is the one reported.
   std::stable_sort(declared.begin(), declared.end(), [](const Declared& a, const Declared& b) {
     return std::tie(a.where.line, a.where.column) < std::tie(b.where.line, b.where.column);
@@ -78,8 +81,6 @@ void check_free_coordinates_used(const Model& model) {
                                     "matrix would be singular; use it, lock it or remove it");
 }
 
-enum class Allowed { constants, parameters, time_and_parameters, everything };
-
 std::string refusal(const Model& model, const std::string& name, Allowed allowed,
                     const std::string& context) {
   if (name == "pi") return {};
@@ -97,12 +98,6 @@ std::string refusal(const Model& model, const std::string& name, Allowed allowed
                  ? std::string{}
                  : "coordinate '" + name + "' cannot appear in " + context;
   return "unknown symbol '" + name + "'";
-}
-
-void check_expression(const Model& model, const ExpressionText& e, Allowed allowed,
-                      const std::string& context) {
-  check_expression_syntax(
-      e, [&](const std::string& name) { return refusal(model, name, allowed, context); });
 }
 
 void check_chain(const Model& model, const std::vector<Transform>& chain) {
@@ -127,6 +122,12 @@ void check_expressions(const Model& model) {
 }
 
 }  // namespace
+
+void check_expression(const Model& model, const ExpressionText& e, Allowed allowed,
+                      const std::string& context) {
+  check_expression_syntax(
+      e, [&](const std::string& name) { return refusal(model, name, allowed, context); });
+}
 
 std::vector<const Body*> bodies_parent_first(const Model& model) {
   std::map<std::string, const Body*> by_name;
@@ -163,6 +164,7 @@ void validate_model(const Model& model) {
   check_expressions(model);
   check_free_coordinates_used(model);
   if (model.bodies.empty()) throw ModelError({model.source_file, 1, 1}, "the model has no body");
+  validate_elements(model);
 }
 
 }  // namespace mbsgen

@@ -15,16 +15,17 @@ add_library(bumpwave_runtime STATIC
   elements/fromm_tyre.cpp
   elements/point_contact_tyre.cpp
   contact_load_file.cpp
+  declared_vehicle.cpp
   equations_of_motion.cpp
   integrator.cpp
   mass_properties_check.cpp
   modes.cpp
   parameter_overrides.cpp
-  parameter_ranges.cpp
   road/iso8608_roughness.cpp
   road/measured_profile.cpp
   road/profile_shapes.cpp
   road/road_spec.cpp
+  static_preloads.cpp
   statics.cpp
   time_history_file.cpp
   vehicle_model.cpp)
@@ -44,11 +45,17 @@ target_link_libraries(bumpwave_vehicle_cli PUBLIC bumpwave_runtime PRIVATE CLI11
 set_target_properties(bumpwave_vehicle_cli PROPERTIES EXPORT_NAME vehicle_cli)
 bumpwave_warnings(bumpwave_vehicle_cli)
 
-# bumpwave_add_vehicle(NAME fl6 MODEL fl6_planar SOURCES fl6_planar_forces.cpp)
-# builds <NAME>-sim: the model's generated code and its force definitions (which define
-# bumpwave::vehicles::<MODEL>()) against the runtime, with the common command line.
+# bumpwave_add_vehicle(NAME fl6 MODEL fl6_planar [SOURCES extra_forces.cpp])
+# builds <NAME>-sim: the model's generated code with the force elements and tyres it declares,
+# against the runtime, with the common command line. SOURCES, when given, replace the
+# declared elements: they define bumpwave::vehicles::<MODEL>() themselves.
 function(bumpwave_add_vehicle)
   cmake_parse_arguments(V "" "NAME;MODEL" "SOURCES" ${ARGN})
+  if(NOT V_SOURCES)
+    set(MODEL ${V_MODEL})
+    set(V_SOURCES ${CMAKE_CURRENT_BINARY_DIR}/${V_MODEL}_vehicle.cpp)
+    configure_file(${PROJECT_SOURCE_DIR}/runtime/declared_vehicle_source.cpp.in ${V_SOURCES} @ONLY)
+  endif()
   add_library(vehicle_${V_NAME} STATIC ${V_SOURCES})
   target_link_libraries(vehicle_${V_NAME} PUBLIC bumpwave_runtime model_${V_MODEL})
   bumpwave_warnings(vehicle_${V_NAME})
@@ -64,7 +71,7 @@ install(TARGETS bumpwave_runtime bumpwave_vehicle_cli bumpwave_model_interface E
   ARCHIVE DESTINATION lib)
 install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/ DESTINATION include/bumpwave
   FILES_MATCHING PATTERN "*.h")
-install(FILES vehicle_main.cpp DESTINATION share/bumpwave)
+install(FILES vehicle_main.cpp declared_vehicle_source.cpp.in DESTINATION share/bumpwave)
 install(EXPORT BumpwaveTargets NAMESPACE Bumpwave:: DESTINATION lib/cmake/Bumpwave)
 include(CMakePackageConfigHelpers)
 configure_file(BumpwaveConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/BumpwaveConfig.cmake @ONLY)

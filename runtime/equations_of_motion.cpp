@@ -1,5 +1,9 @@
 #include "equations_of_motion.h"
 
+#include <fmt/format.h>
+
+#include <stdexcept>
+
 namespace bumpwave {
 
 void residual(const VehicleModel& model, Workspace& ws, double t, VectorRef q, VectorRef qd,
@@ -33,6 +37,22 @@ Eigen::MatrixXd mass_matrix(const VehicleModel& model, const Workspace& ws) {
     M.noalias() += b.th.transpose() * Phi * b.th;
   }
   return M;
+}
+
+void check_mass_matrix(const VehicleModel& model, Workspace& ws, double t, VectorRef q) {
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(model.free_count());
+  model.definition->evaluate(q, zero, zero, t, model.parameters, ws.kinematics);
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(mass_matrix(model, ws));
+  const Eigen::VectorXd& values = eigen.eigenvalues();
+  if (values.size() == 0 || values[0] > 1e-9 * std::max(1.0, values.maxCoeff())) return;
+  Eigen::Index worst;
+  eigen.eigenvectors().col(0).cwiseAbs().maxCoeff(&worst);
+  for (const auto& c : model.definition->coordinates)
+    if (c.free_index == worst)
+      throw std::invalid_argument(fmt::format(
+          "coordinate '{}' moves no mass or inertia (the mass matrix is singular at the start): "
+          "check the masses and inertias of the bodies it moves",
+          c.name));
 }
 
 double kinetic_energy(const VehicleModel& model, const Workspace& ws) {

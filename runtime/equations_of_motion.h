@@ -16,6 +16,11 @@ void residual(const VehicleModel& model, Workspace& ws, double t, VectorRef q, V
 // kinematics left in `ws` by the last evaluation.
 Eigen::MatrixXd mass_matrix(const VehicleModel& model, const Workspace& ws);
 
+// Throws std::invalid_argument naming the coordinate when the mass matrix at (t, q) is
+// singular: a coordinate that moves no mass (a zero inertia of a body that only rotates
+// with it) would otherwise stop the integrator without a reason.
+void check_mass_matrix(const VehicleModel& model, Workspace& ws, double t, VectorRef q);
+
 // Kinetic energy and the potential of gravity (zero at z = 0), from the kinematics in `ws`.
 double kinetic_energy(const VehicleModel& model, const Workspace& ws);
 double gravity_potential(const VehicleModel& model, const Workspace& ws);

@@ -14,6 +14,11 @@ void check_mass_properties(const ModelDefinition& model, const std::vector<MassP
     if (!std::isfinite(m) || m < 0)
       throw std::invalid_argument(
           fmt::format("body '{}': mass {} kg is not a non-negative number", body, m));
+    // A declared mass of zero is a mistake more often than a massless body (omit `mass`).
+    if (m == 0 && !model.bodies[i].mass.empty())
+      throw std::invalid_argument(fmt::format(
+          "body '{}': mass {} = 0 kg: must be greater than 0 (omit 'mass' for a massless body)",
+          body, model.bodies[i].mass));
     const Eigen::Matrix3d& I = mass[i].inertia;
     if (!I.allFinite() || (I - I.transpose()).norm() > 1e-12 * (1 + I.norm()))
       throw std::invalid_argument(

@@ -34,12 +34,62 @@ struct BodyInfo {
   std::string_view name;
   int parent;  // index of the parent body, -1 for ground
   std::string_view transforms;
+  std::string_view mass = {};  // the mass expression, empty when the body is massless
 };
 
 struct PointInfo {
   std::string_view name;
   int body;
   std::string_view transforms;  // from the body's G frame
+};
+
+// A frame named in the model's force elements and tyres: a body's G frame or a point.
+struct FrameIndex {
+  bool point;
+  int index;  // into bodies or points
+};
+
+// One value of element_values(): who owns it, which field, and the model's expression.
+struct ValueInfo {
+  std::string_view owner, field, expression;
+};
+
+enum class ForceLaw { spring_damper, bump_stop };
+enum class RoadTrack { left, right };
+enum class TyreModel { point_contact, fromm };
+
+// A force element declared in the model file (docs/model-format.md, "Force elements").
+// Every number is an index into element_values(), -1 when the field is absent.
+struct ForceElementInfo {
+  std::string_view name;
+  ForceLaw law;
+  FrameIndex from, to;
+  int axis;  // -1: along the line from `from` to `to`; 0-2: +x, +y, +z, 3-5: -x, -y, -z of from's
+             // body
+  int stiffness, damping, preload, length, gap;
+  bool static_preload;  // preload from the vehicle's static equilibrium
+  int deflection_table, deflection_rows, velocity_table, velocity_rows;  // rows of (x, y)
+  std::string_view description;
+};
+
+struct TyreInfo {
+  std::string_view name;
+  FrameIndex centre;
+  int radius, stiffness, damping, width, longitudinal_brush, lateral_brush, friction;
+  RoadTrack track;
+  TyreModel model;  // as declared; a run may choose the other where the data allow
+  int axle;         // into axles, -1 when on none
+  std::string_view description;
+};
+
+// A condition on the parameters (`require x_r < 0 "why"`): values[value] = left - (right).
+struct RequirementInfo {
+  std::string_view condition, why;
+  int value;
+};
+
+struct AxleInfo {
+  std::string_view name, description;
 };
 
 // Kinematics of one frame (a body's G frame or a named point) relative to ground.
@@ -73,6 +123,15 @@ struct ModelDefinition {
   void (*evaluate)(VectorRef q, VectorRef qd, VectorRef qdd, double t, VectorRef param,
                    Kinematics& out);
   void (*mass_properties)(VectorRef param, std::vector<MassProperties>& out);
+  // Declared force elements, tyres and axles, and the function that evaluates their values.
+  std::span<const ForceElementInfo> forces = {};
+  std::span<const TyreInfo> tyres = {};
+  std::span<const AxleInfo> axles = {};
+  std::span<const ValueInfo> values = {};
+  std::span<const RequirementInfo> requirements = {};
+  void (*element_values)(VectorRef param, Eigen::VectorXd& out) = nullptr;
+  int gravity = -1;          // index into values: acceleration along -z; -1: none declared
+  int speed_parameter = -1;  // the parameter that is the forward speed; -1: none declared
 
   int free_count() const {
     int n = 0;

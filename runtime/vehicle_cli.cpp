@@ -25,7 +25,7 @@ struct Options {
   std::vector<std::string> parameter_files, assignments, initial;
   double duration = 5, rate = 1000, rtol = 1e-5, atol = 1e-8;
   long max_steps = 500000;
-  std::string out, loads, pressures, bump, bump_left, bump_right, tyre = "fromm";
+  std::string out, loads, pressures, bump, bump_left, bump_right, tyre;
   double speed_kmh = 0;
   bool speed_given = false, duration_given = false;
   std::vector<std::string> given_empty;  // options given with an empty value
@@ -150,6 +150,17 @@ Roads parse_roads(const Options& o, double default_start) {
   return r;
 }
 
+// fromm or point: the one chosen, or the one every tyre declares ("mixed" otherwise).
+std::string tyre_model_text(const ModelDefinition& def, const std::string& chosen) {
+  if (!chosen.empty()) return chosen;
+  std::string text;
+  for (const auto& t : def.tyres) {
+    const std::string kind = t.model == TyreModel::fromm ? "fromm" : "point";
+    text = text.empty() || text == kind ? kind : "mixed";
+  }
+  return text.empty() ? "none" : text;
+}
+
 LoadFileHeader header_of(const VehicleModel& model, const Options& o, const Roads& roads,
                          double speed) {
   LoadFileHeader h;
@@ -167,7 +178,7 @@ LoadFileHeader header_of(const VehicleModel& model, const Options& o, const Road
   h.lines.push_back(fmt::format("speed: {:.6g} m/s ({:.6g} km/h)", speed, speed * 3.6));
   h.lines.push_back(fmt::format("road, left track: {}", roads.left.text));
   h.lines.push_back(fmt::format("road, right track: {}", roads.right.text));
-  h.lines.push_back(fmt::format("tyre model: {}", o.tyre));
+  h.lines.push_back(fmt::format("tyre model: {}", tyre_model_text(def, o.tyre)));
   h.lines.push_back(fmt::format("output rate: {:.6g} Hz", o.rate));
   return h;
 }
@@ -179,22 +190,23 @@ VehicleSetup setup_from(const Options& o, const ModelDefinition& def) {
   for (const auto& file : o.parameter_files) apply_parameter_file(def, setup.parameters, file);
   for (const auto& a : o.assignments) apply_assignment(def, setup.parameters, a);
   if (o.speed_given) {
-    const int v0 = def.find_parameter("v0");
-    if (v0 < 0) throw std::invalid_argument("--speed-kmh: this vehicle has no speed parameter v0");
+    const int v0 = def.speed_parameter;
+    if (v0 < 0)
+      throw std::invalid_argument(
+          "--speed-kmh: this vehicle declares no forward speed (speed PARAMETER in its model)");
     if (!(o.speed_kmh > 0 && o.speed_kmh <= max_speed_kmh))
       throw std::invalid_argument(
           fmt::format("--speed-kmh: must lie in (0, {}] km/h, got {}", max_speed_kmh, o.speed_kmh));
     setup.parameters[v0] = o.speed_kmh / 3.6;
   }
-  if (o.tyre != "fromm" && o.tyre != "point")
+  if (!o.tyre.empty() && o.tyre != "fromm" && o.tyre != "point")
     throw std::invalid_argument(fmt::format("--tyre {}: expected fromm or point", o.tyre));
-  setup.tyre = o.tyre == "point" ? TyreModel::point_contact : TyreModel::fromm;
+  if (!o.tyre.empty()) setup.tyre = o.tyre == "point" ? TyreModel::point_contact : TyreModel::fromm;
   return setup;
 }
 
 double speed_of(const VehicleSetup& setup, const ModelDefinition& def) {
-  const int v0 = def.find_parameter("v0");
-  return v0 < 0 ? 0.0 : setup.parameters[v0];
+  return def.speed_parameter < 0 ? 0.0 : setup.parameters[def.speed_parameter];
 }
 
 // Places the road under the settled vehicle's tyres (whose contacts span [rear, front] at
@@ -286,6 +298,7 @@ int run(const Options& o, const VehicleDescription& vehicle) {
     q = s.q;
     if (o.statics) return print_statics(model, ws, s), 0;
   }
+  check_mass_matrix(model, ws, 0.0, q);
   if (o.modes) return print_modes(model, modes(linearise(model, ws, 0.0, q))), 0;
   simulate(o, model, ws, q, v, duration, header_of(model, o, roads, speed_of(setup, def)));
   return 0;
@@ -313,7 +326,8 @@ int run_vehicle_cli(int argc, char** argv, const VehicleDescription& vehicle) {
       "(kinds: trapezoid, halfsine, arc, step, cleat, profile, iso8608, flat; join with +)");
   app.add_option("--bump-left", o.bump_left, "road profile under the left track only");
   app.add_option("--bump-right", o.bump_right, "road profile under the right track only");
-  app.add_option("--tyre", o.tyre, "tyre model: fromm (default) or point");
+  app.add_option("--tyre", o.tyre,
+                 "tyre model of every tyre: fromm or point (default: as the model declares)");
   app.add_option("--loads", o.loads, "load file for soilfe (docs/load-format.md)");
   app.add_option("--pressures", o.pressures, "companion file: contact pressure along each patch");
   app.add_option("--rate", o.rate, "output rate [Hz]")->check(CLI::PositiveNumber);

@@ -1,12 +1,13 @@
 #include "vehicle_model.h"
 
+#include "declared_vehicle.h"
 #include "mass_properties_check.h"
 
 namespace bumpwave {
 
 VehicleModel build_vehicle(const VehicleDescription& description, Eigen::VectorXd parameters) {
   return build_vehicle(description,
-                       VehicleSetup{std::move(parameters), nullptr, nullptr, TyreModel::fromm});
+                       VehicleSetup{std::move(parameters), nullptr, nullptr, std::nullopt});
 }
 
 VehicleModel build_vehicle(const VehicleDescription& description, VehicleSetup setup) {
@@ -17,8 +18,7 @@ VehicleModel build_vehicle(const VehicleDescription& description, VehicleSetup s
   model.parameters = setup.parameters;
   description.model.mass_properties(model.parameters, model.mass);
   check_mass_properties(description.model, model.mass);
-  if (const int g = description.model.find_parameter("g"); g >= 0)
-    model.gravity = {0, 0, -model.parameters[g]};
+  model.gravity = {0, 0, -declared_gravity(description.model, model.parameters)};
   if (description.make_elements)
     model.elements = description.make_elements(description.model, setup);
   return model;

@@ -4,6 +4,7 @@
 // force elements); Workspace holds every intermediate result of an evaluation.
 #include <functional>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "force_element.h"
@@ -14,14 +15,12 @@ namespace bumpwave {
 
 using ForceElements = std::vector<std::unique_ptr<ForceElement>>;
 
-enum class TyreModel { point_contact, fromm };
-
 // Everything a run chooses beyond the model: parameter values, the road under each wheel
 // track, and the tyre model.
 struct VehicleSetup {
   Eigen::VectorXd parameters;
   std::shared_ptr<const RoadProfile> left_track, right_track;  // flat when null
-  TyreModel tyre = TyreModel::fromm;
+  std::optional<TyreModel> tyre;  // every tyre's model; unset: as each tyre declares
 };
 
 // What a vehicle's sources give the runtime: its generated model and how to build its force
@@ -41,8 +40,8 @@ struct VehicleModel {
   int free_count() const { return definition->free_count(); }
 };
 
-// Checks the mass properties and builds the elements; gravity is -g z when the model has a
-// parameter named g, none otherwise.
+// Checks the mass properties and builds the elements; gravity as the model declares it
+// (`gravity EXPR`: -EXPR along z), none otherwise.
 VehicleModel build_vehicle(const VehicleDescription& description, VehicleSetup setup);
 // The same on a flat road with Fromm tyres.
 VehicleModel build_vehicle(const VehicleDescription& description, Eigen::VectorXd parameters);

@@ -25,13 +25,17 @@ constexpr std::array<bumpwave::CoordinateInfo, 2> coordinates{{
 }};
 
 constexpr std::array<bumpwave::BodyInfo, 2> bodies{{
-    {"upper", -1, "Troty(th1) Tdisp(0, 0, -L1/2)"},
-    {"lower", 0, "Tdisp(0, 0, -L1/2) Troty(th2) Tdisp(0, 0, -L2/2)"},
+    {"upper", -1, "Troty(th1) Tdisp(0, 0, -L1/2)", "m1"},
+    {"lower", 0, "Tdisp(0, 0, -L1/2) Troty(th2) Tdisp(0, 0, -L2/2)", "m2"},
 }};
 
 constexpr std::array<bumpwave::PointInfo, 2> points{{
     {"elbow", 0, "Tdisp(0, 0, -L1/2)"},
     {"tip", 1, "Tdisp(0, 0, -L2/2)"},
+}};
+
+constexpr std::array<bumpwave::ValueInfo, 1> values{{
+    {"", "gravity", "g"},
 }};
 
 // Kinematics of every body's G frame and every point, in ground axes, at (q_, qd_, qdd_, t).
@@ -279,11 +283,21 @@ void mass_properties([[maybe_unused]] bumpwave::VectorRef param_,
   lower.inertia(2,1) = 0.0;
 }
 
+// The values of the force elements, tyres and gravity (the table `values`).
+void element_values([[maybe_unused]] bumpwave::VectorRef param_, Eigen::VectorXd& out_) {
+  out_.resize(1);
+  const double g = param_[4];  // [m/s^2] gravitational acceleration
+
+  // gravity
+  out_[0] = g;
+}
+
 }  // namespace
 
 const bumpwave::ModelDefinition& definition() {
   static const bumpwave::ModelDefinition model{"double_pendulum", "Double pendulum of two uniform rods, relative angles", "double_pendulum.mbs",
-      parameters, coordinates, bodies, points, evaluate, mass_properties};
+      parameters, coordinates, bodies, points, evaluate, mass_properties,
+      {}, {}, {}, values, {}, element_values, 0, -1};
   return model;
 }
 

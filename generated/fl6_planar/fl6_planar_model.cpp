@@ -67,10 +67,10 @@ constexpr std::array<bumpwave::CoordinateInfo, 7> coordinates{{
 }};
 
 constexpr std::array<bumpwave::BodyInfo, 4> bodies{{
-    {"chassis", -1, "Tdisp(x + x_s, 0, z_s0 + z_s) Troty(th_s)"},
-    {"cab", 0, "Tdisp(x_c - x_s, 0, z_c0 - z_s0 + z_c) Troty(th_c)"},
-    {"front_axle", 0, "Tdisp(-x_s, 0, z_a0 - z_s0 + z_f)"},
-    {"rear_axle", 0, "Tdisp(x_r - x_s, 0, z_a0 - z_s0 + z_r)"},
+    {"chassis", -1, "Tdisp(x + x_s, 0, z_s0 + z_s) Troty(th_s)", "m_s"},
+    {"cab", 0, "Tdisp(x_c - x_s, 0, z_c0 - z_s0 + z_c) Troty(th_c)", "m_c"},
+    {"front_axle", 0, "Tdisp(-x_s, 0, z_a0 - z_s0 + z_f)", "m_f"},
+    {"rear_axle", 0, "Tdisp(x_r - x_s, 0, z_a0 - z_s0 + z_r)", "m_r"},
 }};
 
 constexpr std::array<bumpwave::PointInfo, 10> points{{
@@ -84,6 +84,86 @@ constexpr std::array<bumpwave::PointInfo, 10> points{{
     {"front_right_wheel", 2, "Tdisp(0, -track/2, 0)"},
     {"rear_left_wheel", 3, "Tdisp(0, track/2, 0)"},
     {"rear_right_wheel", 3, "Tdisp(0, -track/2, 0)"},
+}};
+
+constexpr std::array<bumpwave::ValueInfo, 40> values{{
+    {"front_suspension", "stiffness", "k_sf"},
+    {"front_suspension", "damping", "c_sf"},
+    {"rear_suspension", "stiffness", "k_sr"},
+    {"rear_suspension", "damping", "c_sr"},
+    {"front_cab_mount", "stiffness", "k_mf"},
+    {"front_cab_mount", "damping", "c_mf"},
+    {"rear_cab_mount", "stiffness", "k_mr"},
+    {"rear_cab_mount", "damping", "c_mr"},
+    {"front_left_tyre", "radius", "r0"},
+    {"front_left_tyre", "stiffness", "k_tf/2"},
+    {"front_left_tyre", "damping", "c_tf/2"},
+    {"front_left_tyre", "width", "w_tf"},
+    {"front_left_tyre", "brush", "c_px"},
+    {"front_left_tyre", "brush", "c_py"},
+    {"front_left_tyre", "friction", "mu"},
+    {"front_right_tyre", "radius", "r0"},
+    {"front_right_tyre", "stiffness", "k_tf/2"},
+    {"front_right_tyre", "damping", "c_tf/2"},
+    {"front_right_tyre", "width", "w_tf"},
+    {"front_right_tyre", "brush", "c_px"},
+    {"front_right_tyre", "brush", "c_py"},
+    {"front_right_tyre", "friction", "mu"},
+    {"rear_left_tyre", "radius", "r0"},
+    {"rear_left_tyre", "stiffness", "k_tr/2"},
+    {"rear_left_tyre", "damping", "c_tr/2"},
+    {"rear_left_tyre", "width", "w_tr"},
+    {"rear_left_tyre", "brush", "c_px"},
+    {"rear_left_tyre", "brush", "c_py"},
+    {"rear_left_tyre", "friction", "mu"},
+    {"rear_right_tyre", "radius", "r0"},
+    {"rear_right_tyre", "stiffness", "k_tr/2"},
+    {"rear_right_tyre", "damping", "c_tr/2"},
+    {"rear_right_tyre", "width", "w_tr"},
+    {"rear_right_tyre", "brush", "c_px"},
+    {"rear_right_tyre", "brush", "c_py"},
+    {"rear_right_tyre", "friction", "mu"},
+    {"", "gravity", "g"},
+    {"", "require <", "x_r - (0)"},
+    {"", "require !=", "x_mf - (x_mr)"},
+    {"", "require >", "track - (0)"},
+}};
+
+// name, law, from, to, axis (-1: along the line; 0-5: +x +y +z -x -y -z of from's body),
+// values: stiffness, damping, preload, length, gap, static preload, tables, description
+constexpr std::array<bumpwave::ForceElementInfo, 4> forces{{
+    {"front_suspension", bumpwave::ForceLaw::spring_damper, {true, 0}, {false, 2}, 5,
+     0, 1, -1, -1, -1, true, -1, 0, -1, 0, "front leaf springs and dampers"},
+    {"rear_suspension", bumpwave::ForceLaw::spring_damper, {true, 1}, {false, 3}, 5,
+     2, 3, -1, -1, -1, true, -1, 0, -1, 0, "rear leaf springs and dampers"},
+    {"front_cab_mount", bumpwave::ForceLaw::spring_damper, {true, 2}, {true, 4}, 2,
+     4, 5, -1, -1, -1, true, -1, 0, -1, 0, ""},
+    {"rear_cab_mount", bumpwave::ForceLaw::spring_damper, {true, 3}, {true, 5}, 2,
+     6, 7, -1, -1, -1, true, -1, 0, -1, 0, ""},
+}};
+
+// name, centre, values: radius, stiffness, damping, width, brush x, y, friction;
+// track, model, axle, description
+constexpr std::array<bumpwave::TyreInfo, 4> tyres{{
+    {"front_left_tyre", {true, 6}, 8, 9, 10, 11, 12, 13, 14,
+     bumpwave::RoadTrack::left, bumpwave::TyreModel::fromm, 0, ""},
+    {"front_right_tyre", {true, 7}, 15, 16, 17, 18, 19, 20, 21,
+     bumpwave::RoadTrack::right, bumpwave::TyreModel::fromm, 0, ""},
+    {"rear_left_tyre", {true, 8}, 22, 23, 24, 25, 26, 27, 28,
+     bumpwave::RoadTrack::left, bumpwave::TyreModel::fromm, 1, ""},
+    {"rear_right_tyre", {true, 9}, 29, 30, 31, 32, 33, 34, 35,
+     bumpwave::RoadTrack::right, bumpwave::TyreModel::fromm, 1, ""},
+}};
+
+constexpr std::array<bumpwave::RequirementInfo, 3> requirements{{
+    {"x_r < 0", "the rear axle behind the front one", 37},
+    {"x_mf != x_mr", "two cab mounts, apart", 38},
+    {"track > 0", "two wheel tracks, apart", 39},
+}};
+
+constexpr std::array<bumpwave::AxleInfo, 2> axles{{
+    {"front", "front axle (single tyres)"},
+    {"rear", "rear axle (twin tyres)"},
 }};
 
 // Kinematics of every body's G frame and every point, in ground axes, at (q_, qd_, qdd_, t).
@@ -1178,11 +1258,102 @@ void mass_properties([[maybe_unused]] bumpwave::VectorRef param_,
   rear_axle.inertia(2,1) = 0.0;
 }
 
+// The values of the force elements, tyres and gravity (the table `values`).
+void element_values([[maybe_unused]] bumpwave::VectorRef param_, Eigen::VectorXd& out_) {
+  out_.resize(40);
+  const double x_r = param_[6];  // [m] rear axle, x (the wheelbase is -x_r)
+  const double x_mf = param_[8];  // [m] front cab mount, x
+  const double x_mr = param_[9];  // [m] rear cab mount, x
+  const double track = param_[11];  // [m] distance between the left and right wheel tracks
+  const double g = param_[23];  // [m/s^2] gravitational acceleration
+  const double k_sf = param_[24];  // [N/m] front suspension stiffness
+  const double c_sf = param_[25];  // [N s/m] front suspension damping
+  const double k_sr = param_[26];  // [N/m] rear suspension stiffness
+  const double c_sr = param_[27];  // [N s/m] rear suspension damping
+  const double k_mf = param_[28];  // [N/m] front cab mount stiffness
+  const double c_mf = param_[29];  // [N s/m] front cab mount damping
+  const double k_mr = param_[30];  // [N/m] rear cab mount stiffness
+  const double c_mr = param_[31];  // [N s/m] rear cab mount damping
+  const double k_tf = param_[32];  // [N/m] front tyres (2), radial stiffness
+  const double c_tf = param_[33];  // [N s/m] front tyres (2), damping
+  const double k_tr = param_[34];  // [N/m] rear tyres (4, twin), radial stiffness
+  const double c_tr = param_[35];  // [N s/m] rear tyres (4, twin), damping
+  const double r0 = param_[36];  // [m] tyre unloaded radius
+  const double w_tf = param_[37];  // [m] front tyre contact width
+  const double w_tr = param_[38];  // [m] rear twin tyres contact width (both tyres)
+  const double c_px = param_[39];  // [N/m^2] tyre longitudinal brush stiffness per unit contact area
+  const double c_py = param_[40];  // [N/m^2] tyre lateral brush stiffness per unit contact area
+  const double mu = param_[41];  // [-] tyre/road friction coefficient
+
+  // front_suspension
+  out_[0] = k_sf;
+  out_[1] = c_sf;
+
+  // rear_suspension
+  out_[2] = k_sr;
+  out_[3] = c_sr;
+
+  // front_cab_mount
+  out_[4] = k_mf;
+  out_[5] = c_mf;
+
+  // rear_cab_mount
+  out_[6] = k_mr;
+  out_[7] = c_mr;
+
+  // front_left_tyre
+  out_[8] = r0;
+  const double t_fb3918 = 1.0/2.0*k_tf;
+  out_[9] = t_fb3918;
+  const double t_5ed722 = 1.0/2.0*c_tf;
+  out_[10] = t_5ed722;
+  out_[11] = w_tf;
+  out_[12] = c_px;
+  out_[13] = c_py;
+  out_[14] = mu;
+
+  // front_right_tyre
+  out_[15] = r0;
+  out_[16] = t_fb3918;
+  out_[17] = t_5ed722;
+  out_[18] = w_tf;
+  out_[19] = c_px;
+  out_[20] = c_py;
+  out_[21] = mu;
+
+  // rear_left_tyre
+  out_[22] = r0;
+  const double t_fb0084 = 1.0/2.0*k_tr;
+  out_[23] = t_fb0084;
+  const double t_5e592e = 1.0/2.0*c_tr;
+  out_[24] = t_5e592e;
+  out_[25] = w_tr;
+  out_[26] = c_px;
+  out_[27] = c_py;
+  out_[28] = mu;
+
+  // rear_right_tyre
+  out_[29] = r0;
+  out_[30] = t_fb0084;
+  out_[31] = t_5e592e;
+  out_[32] = w_tr;
+  out_[33] = c_px;
+  out_[34] = c_py;
+  out_[35] = mu;
+
+  // gravity
+  out_[36] = g;
+  out_[37] = x_r;
+  out_[38] = x_mf - x_mr;
+  out_[39] = track;
+}
+
 }  // namespace
 
 const bumpwave::ModelDefinition& definition() {
   static const bumpwave::ModelDefinition model{"fl6_planar", "Volvo FL6-class two-axle truck, planar (7 coordinates)", "fl6_planar.mbs",
-      parameters, coordinates, bodies, points, evaluate, mass_properties};
+      parameters, coordinates, bodies, points, evaluate, mass_properties,
+      forces, tyres, axles, values, requirements, element_values, 36, 1};
   return model;
 }
 

@@ -23,11 +23,15 @@ constexpr std::array<bumpwave::CoordinateInfo, 1> coordinates{{
 }};
 
 constexpr std::array<bumpwave::BodyInfo, 1> bodies{{
-    {"bob", -1, "Troty(th) Tdisp(0, 0, -L)"},
+    {"bob", -1, "Troty(th) Tdisp(0, 0, -L)", "m"},
 }};
 
 constexpr std::array<bumpwave::PointInfo, 1> points{{
     {"pivot", 0, "Tdisp(0, 0, L)"},
+}};
+
+constexpr std::array<bumpwave::ValueInfo, 1> values{{
+    {"", "gravity", "g"},
 }};
 
 // Kinematics of every body's G frame and every point, in ground axes, at (q_, qd_, qdd_, t).
@@ -140,11 +144,21 @@ void mass_properties([[maybe_unused]] bumpwave::VectorRef param_,
   bob.inertia(2,1) = 0.0;
 }
 
+// The values of the force elements, tyres and gravity (the table `values`).
+void element_values([[maybe_unused]] bumpwave::VectorRef param_, Eigen::VectorXd& out_) {
+  out_.resize(1);
+  const double g = param_[3];  // [m/s^2] gravitational acceleration
+
+  // gravity
+  out_[0] = g;
+}
+
 }  // namespace
 
 const bumpwave::ModelDefinition& definition() {
   static const bumpwave::ModelDefinition model{"pendulum", "Simple pendulum in the x-z plane", "pendulum.mbs",
-      parameters, coordinates, bodies, points, evaluate, mass_properties};
+      parameters, coordinates, bodies, points, evaluate, mass_properties,
+      {}, {}, {}, values, {}, element_values, 0, -1};
   return model;
 }
 

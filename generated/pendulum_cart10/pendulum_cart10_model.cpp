@@ -51,17 +51,17 @@ constexpr std::array<bumpwave::CoordinateInfo, 11> coordinates{{
 }};
 
 constexpr std::array<bumpwave::BodyInfo, 11> bodies{{
-    {"cart", -1, "Tdisp(q0, 0, 0)"},
-    {"mass1", 0, "Trotz(q1) Tdisp(l1, 0, 0)"},
-    {"mass2", 1, "Trotz(q2 - q1) Tdisp(l2, 0, 0)"},
-    {"mass3", 2, "Trotz(q3 - q2) Tdisp(l3, 0, 0)"},
-    {"mass4", 3, "Trotz(q4 - q3) Tdisp(l4, 0, 0)"},
-    {"mass5", 4, "Trotz(q5 - q4) Tdisp(l5, 0, 0)"},
-    {"mass6", 5, "Trotz(q6 - q5) Tdisp(l6, 0, 0)"},
-    {"mass7", 6, "Trotz(q7 - q6) Tdisp(l7, 0, 0)"},
-    {"mass8", 7, "Trotz(q8 - q7) Tdisp(l8, 0, 0)"},
-    {"mass9", 8, "Trotz(q9 - q8) Tdisp(l9, 0, 0)"},
-    {"mass10", 9, "Trotz(q10 - q9) Tdisp(l10, 0, 0)"},
+    {"cart", -1, "Tdisp(q0, 0, 0)", "m0"},
+    {"mass1", 0, "Trotz(q1) Tdisp(l1, 0, 0)", "m1"},
+    {"mass2", 1, "Trotz(q2 - q1) Tdisp(l2, 0, 0)", "m2"},
+    {"mass3", 2, "Trotz(q3 - q2) Tdisp(l3, 0, 0)", "m3"},
+    {"mass4", 3, "Trotz(q4 - q3) Tdisp(l4, 0, 0)", "m4"},
+    {"mass5", 4, "Trotz(q5 - q4) Tdisp(l5, 0, 0)", "m5"},
+    {"mass6", 5, "Trotz(q6 - q5) Tdisp(l6, 0, 0)", "m6"},
+    {"mass7", 6, "Trotz(q7 - q6) Tdisp(l7, 0, 0)", "m7"},
+    {"mass8", 7, "Trotz(q8 - q7) Tdisp(l8, 0, 0)", "m8"},
+    {"mass9", 8, "Trotz(q9 - q8) Tdisp(l9, 0, 0)", "m9"},
+    {"mass10", 9, "Trotz(q10 - q9) Tdisp(l10, 0, 0)", "m10"},
 }};
 
 constexpr std::array<bumpwave::PointInfo, 0> points{{

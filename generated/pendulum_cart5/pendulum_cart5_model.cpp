@@ -36,12 +36,12 @@ constexpr std::array<bumpwave::CoordinateInfo, 6> coordinates{{
 }};
 
 constexpr std::array<bumpwave::BodyInfo, 6> bodies{{
-    {"cart", -1, "Tdisp(q0, 0, 0)"},
-    {"mass1", 0, "Trotz(q1) Tdisp(l1, 0, 0)"},
-    {"mass2", 1, "Trotz(q2 - q1) Tdisp(l2, 0, 0)"},
-    {"mass3", 2, "Trotz(q3 - q2) Tdisp(l3, 0, 0)"},
-    {"mass4", 3, "Trotz(q4 - q3) Tdisp(l4, 0, 0)"},
-    {"mass5", 4, "Trotz(q5 - q4) Tdisp(l5, 0, 0)"},
+    {"cart", -1, "Tdisp(q0, 0, 0)", "m0"},
+    {"mass1", 0, "Trotz(q1) Tdisp(l1, 0, 0)", "m1"},
+    {"mass2", 1, "Trotz(q2 - q1) Tdisp(l2, 0, 0)", "m2"},
+    {"mass3", 2, "Trotz(q3 - q2) Tdisp(l3, 0, 0)", "m3"},
+    {"mass4", 3, "Trotz(q4 - q3) Tdisp(l4, 0, 0)", "m4"},
+    {"mass5", 4, "Trotz(q5 - q4) Tdisp(l5, 0, 0)", "m5"},
 }};
 
 constexpr std::array<bumpwave::PointInfo, 0> points{{

@@ -30,12 +30,35 @@ constexpr std::array<bumpwave::CoordinateInfo, 2> coordinates{{
 }};
 
 constexpr std::array<bumpwave::BodyInfo, 2> bodies{{
-    {"wheel", -1, "Tdisp(0, 0, r0 + z_u)"},
-    {"sprung", -1, "Tdisp(0, 0, r0 + h_s + z_s)"},
+    {"wheel", -1, "Tdisp(0, 0, r0 + z_u)", "m_u"},
+    {"sprung", -1, "Tdisp(0, 0, r0 + h_s + z_s)", "m_s"},
 }};
 
 constexpr std::array<bumpwave::PointInfo, 1> points{{
     {"spring_seat", 1, "Tdisp(0, 0, -h_s)"},
+}};
+
+constexpr std::array<bumpwave::ValueInfo, 6> values{{
+    {"suspension", "stiffness", "k_s"},
+    {"suspension", "damping", "c_s"},
+    {"tyre", "radius", "r0"},
+    {"tyre", "stiffness", "k_t"},
+    {"tyre", "damping", "c_t"},
+    {"", "gravity", "g"},
+}};
+
+// name, law, from, to, axis (-1: along the line; 0-5: +x +y +z -x -y -z of from's body),
+// values: stiffness, damping, preload, length, gap, static preload, tables, description
+constexpr std::array<bumpwave::ForceElementInfo, 1> forces{{
+    {"suspension", bumpwave::ForceLaw::spring_damper, {true, 0}, {false, 0}, 5,
+     0, 1, -1, -1, -1, true, -1, 0, -1, 0, ""},
+}};
+
+// name, centre, values: radius, stiffness, damping, width, brush x, y, friction;
+// track, model, axle, description
+constexpr std::array<bumpwave::TyreInfo, 1> tyres{{
+    {"tyre", {false, 0}, 2, 3, 4, -1, -1, -1, -1,
+     bumpwave::RoadTrack::left, bumpwave::TyreModel::point_contact, -1, ""},
 }};
 
 // Kinematics of every body's G frame and every point, in ground axes, at (q_, qd_, qdd_, t).
@@ -215,11 +238,35 @@ void mass_properties([[maybe_unused]] bumpwave::VectorRef param_,
   sprung.inertia(2,1) = 0.0;
 }
 
+// The values of the force elements, tyres and gravity (the table `values`).
+void element_values([[maybe_unused]] bumpwave::VectorRef param_, Eigen::VectorXd& out_) {
+  out_.resize(6);
+  const double k_s = param_[3];  // [N/m] suspension stiffness
+  const double c_s = param_[4];  // [N s/m] suspension damping
+  const double k_t = param_[5];  // [N/m] tyre radial stiffness
+  const double c_t = param_[6];  // [N s/m] tyre damping
+  const double r0 = param_[7];  // [m] tyre unloaded radius
+  const double g = param_[9];  // [m/s^2] gravitational acceleration
+
+  // suspension
+  out_[0] = k_s;
+  out_[1] = c_s;
+
+  // tyre
+  out_[2] = r0;
+  out_[3] = k_t;
+  out_[4] = c_t;
+
+  // gravity
+  out_[5] = g;
+}
+
 }  // namespace
 
 const bumpwave::ModelDefinition& definition() {
   static const bumpwave::ModelDefinition model{"quarter_car", "Quarter car: sprung mass, suspension, unsprung mass, tyre", "quarter_car.mbs",
-      parameters, coordinates, bodies, points, evaluate, mass_properties};
+      parameters, coordinates, bodies, points, evaluate, mass_properties,
+      forces, tyres, {}, values, {}, element_values, 5, -1};
   return model;
 }
 

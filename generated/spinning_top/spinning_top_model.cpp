@@ -26,12 +26,16 @@ constexpr std::array<bumpwave::CoordinateInfo, 3> coordinates{{
 }};
 
 constexpr std::array<bumpwave::BodyInfo, 1> bodies{{
-    {"top", -1, "Trotz(psi) Trotx(theta) Trotz(phi) Tdisp(0, 0, l)"},
+    {"top", -1, "Trotz(psi) Trotx(theta) Trotz(phi) Tdisp(0, 0, l)", "m"},
 }};
 
 constexpr std::array<bumpwave::PointInfo, 2> points{{
     {"tip", 0, "Tdisp(0, 0, -l)"},
     {"crown", 0, "Tdisp(0.01, 0, 0.02)"},
+}};
+
+constexpr std::array<bumpwave::ValueInfo, 1> values{{
+    {"", "gravity", "g"},
 }};
 
 // Kinematics of every body's G frame and every point, in ground axes, at (q_, qd_, qdd_, t).
@@ -264,11 +268,21 @@ void mass_properties([[maybe_unused]] bumpwave::VectorRef param_,
   top.inertia(2,1) = 0.0;
 }
 
+// The values of the force elements, tyres and gravity (the table `values`).
+void element_values([[maybe_unused]] bumpwave::VectorRef param_, Eigen::VectorXd& out_) {
+  out_.resize(1);
+  const double g = param_[4];  // [m/s^2] gravitational acceleration
+
+  // gravity
+  out_[0] = g;
+}
+
 }  // namespace
 
 const bumpwave::ModelDefinition& definition() {
   static const bumpwave::ModelDefinition model{"spinning_top", "Heavy symmetric top on a fixed tip (z-x-z Euler angles)", "spinning_top.mbs",
-      parameters, coordinates, bodies, points, evaluate, mass_properties};
+      parameters, coordinates, bodies, points, evaluate, mass_properties,
+      {}, {}, {}, values, {}, element_values, 0, -1};
   return model;
 }
 

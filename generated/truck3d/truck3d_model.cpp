@@ -65,14 +65,14 @@ constexpr std::array<bumpwave::CoordinateInfo, 17> coordinates{{
 }};
 
 constexpr std::array<bumpwave::BodyInfo, 8> bodies{{
-    {"chassis", -1, "Tdisp(x + x_s, y, z_s0 + z) Trotz(psi) Troty(th) Trotx(ph)"},
-    {"cab", 0, "Tdisp(x_c - x_s, 0, z_c0 - z_s0 + z_c) Troty(th_c) Trotx(ph_c)"},
-    {"front_axle", 0, "Tdisp(-x_s, 0, z_a0 - z_s0 + z_f) Trotx(ph_f)"},
-    {"rear_axle", 0, "Tdisp(x_r - x_s, 0, z_a0 - z_s0 + z_r) Trotx(ph_r)"},
-    {"wheel_fl", 2, "Tdisp(0, track/2, 0) Troty(s_fl)"},
-    {"wheel_fr", 2, "Tdisp(0, -track/2, 0) Troty(s_fr)"},
-    {"wheel_rl", 3, "Tdisp(0, track/2, 0) Troty(s_rl)"},
-    {"wheel_rr", 3, "Tdisp(0, -track/2, 0) Troty(s_rr)"},
+    {"chassis", -1, "Tdisp(x + x_s, y, z_s0 + z) Trotz(psi) Troty(th) Trotx(ph)", "m_s"},
+    {"cab", 0, "Tdisp(x_c - x_s, 0, z_c0 - z_s0 + z_c) Troty(th_c) Trotx(ph_c)", "m_c"},
+    {"front_axle", 0, "Tdisp(-x_s, 0, z_a0 - z_s0 + z_f) Trotx(ph_f)", "m_fa"},
+    {"rear_axle", 0, "Tdisp(x_r - x_s, 0, z_a0 - z_s0 + z_r) Trotx(ph_r)", "m_ra"},
+    {"wheel_fl", 2, "Tdisp(0, track/2, 0) Troty(s_fl)", "m_w"},
+    {"wheel_fr", 2, "Tdisp(0, -track/2, 0) Troty(s_fr)", "m_w"},
+    {"wheel_rl", 3, "Tdisp(0, track/2, 0) Troty(s_rl)", "m_w"},
+    {"wheel_rr", 3, "Tdisp(0, -track/2, 0) Troty(s_rr)", "m_w"},
 }};
 
 constexpr std::array<bumpwave::PointInfo, 20> points{{
@@ -96,6 +96,10 @@ constexpr std::array<bumpwave::PointInfo, 20> points{{
     {"rear_right_spring", 3, "Tdisp(0, -b_s, 0)"},
     {"rear_left_hub", 3, "Tdisp(0, track/2, 0)"},
     {"rear_right_hub", 3, "Tdisp(0, -track/2, 0)"},
+}};
+
+constexpr std::array<bumpwave::ValueInfo, 1> values{{
+    {"", "gravity", "g"},
 }};
 
 // Kinematics of every body's G frame and every point, in ground axes, at (q_, qd_, qdd_, t).
@@ -3919,11 +3923,21 @@ void mass_properties([[maybe_unused]] bumpwave::VectorRef param_,
   wheel_rr.inertia(2,1) = 0.0;
 }
 
+// The values of the force elements, tyres and gravity (the table `values`).
+void element_values([[maybe_unused]] bumpwave::VectorRef param_, Eigen::VectorXd& out_) {
+  out_.resize(1);
+  const double g = param_[29];  // [m/s^2] gravitational acceleration
+
+  // gravity
+  out_[0] = g;
+}
+
 }  // namespace
 
 const bumpwave::ModelDefinition& definition() {
   static const bumpwave::ModelDefinition model{"truck3d", "Spatial two-axle truck: chassis, cab, two axles, four wheels", "truck3d.mbs",
-      parameters, coordinates, bodies, points, evaluate, mass_properties};
+      parameters, coordinates, bodies, points, evaluate, mass_properties,
+      {}, {}, {}, values, {}, element_values, 0, -1};
   return model;
 }
 

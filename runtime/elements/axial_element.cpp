@@ -24,6 +24,12 @@ std::unique_ptr<AxialElement> AxialElement::along_axis(std::string name, FrameRe
   return e;
 }
 
+double AxialElement::extension(const Kinematics& k) const {
+  const Eigen::Vector3d r = b_.in(k).p - a_.in(k).p;
+  if (body_axis_) return (k.bodies[a_.body].R * axis_).dot(r) - length0_;
+  return r.norm() - length0_;
+}
+
 ElementOutput AxialElement::apply(const Kinematics& k, double, BodyEfforts& efforts) const {
   const FrameKinematics &A = a_.in(k), &B = b_.in(k);
   const Eigen::Vector3d r = B.p - A.p, rd = B.v - A.v;

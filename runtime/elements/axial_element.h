@@ -23,6 +23,8 @@ class AxialElement final : public ForceElement {
                                                   std::unique_ptr<AxialLaw> law);
 
   const std::string& name() const override { return name_; }
+  // The extension e at the kinematics `k` (zero at the reference length).
+  double extension(const Kinematics& k) const;
   ElementOutput apply(const Kinematics& k, double t, BodyEfforts& efforts) const override;
 
  private:

@@ -36,6 +36,34 @@ class TabulatedSpring final : public AxialLaw {
   double c_, preload_;
 };
 
+// y(x) through the origin: a line of given slope, or piecewise linear through (x, y) points
+// (x increasing), extrapolated with the end segments' slopes.
+class ResponseCurve {
+ public:
+  static ResponseCurve linear(double slope) { return ResponseCurve({0.0, 1.0}, {0.0, slope}); }
+  // Throws std::invalid_argument naming `what` unless x increases and every value is finite.
+  static ResponseCurve table(std::vector<double> x, std::vector<double> y, const std::string& what);
+  double operator()(double x) const;
+
+ private:
+  ResponseCurve(std::vector<double> x, std::vector<double> y)
+      : x_(std::move(x)), y_(std::move(y)) {}
+  std::vector<double> x_, y_;
+};
+
+// N = preload + F(d) + D(ddot) in terms of the compression d = -e: a spring of force-deflection
+// curve F and a damper of force-velocity curve D in parallel (the model file's spring_damper).
+class SpringDamper final : public AxialLaw {
+ public:
+  SpringDamper(ResponseCurve spring, ResponseCurve damper, double preload)
+      : spring_(std::move(spring)), damper_(std::move(damper)), preload_(preload) {}
+  double force(double e, double ed) const override { return preload_ + spring_(-e) + damper_(-ed); }
+
+ private:
+  ResponseCurve spring_, damper_;
+  double preload_;
+};
+
 // A one-sided stop: no force until the compression exceeds the gap, then
 // N = k (compression - gap) + c compression rate, never pulling.
 class BumpStop final : public AxialLaw {

@@ -160,3 +160,102 @@ TEST_CASE("statements are checked") {
   check("coord r sliding\n", 4, 9, "unknown coordinate kind 'sliding'");
   check("body b ground\nend\n", 4, 8, "expected 'parent'");
 }
+
+namespace {
+
+// A body with two points, for force elements and tyres.
+const char* two_frames = R"(body b parent ground
+  transform Tdisp(0, 0, q)
+  mass a
+  inertia a, a, a
+  point top Tdisp(0, 0, a)
+  point hub Tdisp(0, 0, 0)
+end
+)";
+
+void check_elements(const std::string& elements, int line, int column, const std::string& message) {
+  check(std::string(two_frames) + elements, line, column, message);
+}
+
+}  // namespace
+
+TEST_CASE("force elements, tyres, axles, gravity, speed and requirements parse") {
+  const auto model = mbsgen::parse_model(std::string(header) + two_frames + R"(
+gravity 9.81*a
+speed a
+require a > 0 "positive"
+force s spring_damper top b along -z "a strut"
+  force_deflection (0, 0), (0.1, 2*a)
+  damping a
+  preload static
+end
+tyre w at hub
+  radius a
+  stiffness a
+  width a
+  brush a, a
+  friction a
+  track right
+end
+axle front w
+)",
+                                         "good.mbs");
+  REQUIRE(model.forces.size() == 1);
+  CHECK(model.forces[0].axis == "-z");
+  CHECK(model.forces[0].fields[0].values.size() == 4);  // two rows of (x, y)
+  CHECK(model.forces[0].fields[2].word == "static");
+  CHECK(model.tyres[0].fields.back().word == "right");
+  CHECK(model.axles[0].tyres == std::vector<std::string>{"w"});
+  CHECK(model.requirements[0].comparison == ">");
+  CHECK(model.speed == "a");
+}
+
+TEST_CASE("bad force elements, tyres and axles are located") {
+  // Lines: the header takes 3, the body 7, so elements start at line 11.
+  check_elements("force s spring top b\nend\n", 11, 9, "unknown force law 'spring'");
+  check_elements("force s spring_damper top nowhere\n  stiffness a\nend\n", 11, 27,
+                 "unknown frame 'nowhere'");
+  check_elements("force s spring_damper top top\n  stiffness a\nend\n", 11, 27,
+                 "two different frames");
+  check_elements("force s spring_damper top b along w\n  stiffness a\nend\n", 11, 35,
+                 "unknown axis 'w'");
+  check_elements("force s spring_damper top b\n  stiffnes a\nend\n", 12, 3,
+                 "unknown field 'stiffnes'");
+  check_elements("force s spring_damper top b\n  stiffness a\n  stiffness a\nend\n", 13, 3,
+                 "second 'stiffness' (first at line 12)");
+  check_elements("force s spring_damper top b\n  stiffness q\nend\n", 12, 13,
+                 "coordinate 'q' cannot appear in a stiffness");
+  check_elements("force s spring_damper top b\n  stiffness a, a\nend\n", 12, 3,
+                 "stiffness takes 1 value, got 2");
+  check_elements("force s spring_damper top b\n  force_deflection (0, 0)\nend\n", 12, 3,
+                 "two or more rows");
+  check_elements("force s spring_damper top b\n  force_deflection 0, 1\nend\n", 12, 20,
+                 "expected a table row (x, y)");
+  check_elements(
+      "force s spring_damper top b\n  stiffness a\n  force_deflection (0, 0), (1, "
+      "1)\nend\n",
+      13, 3, "either stiffness or force_deflection");
+  check_elements("force s spring_damper top b\n  preload a\nend\n", 11, 7, "has no stiffness");
+  check_elements("force s bump_stop top b\n  stiffness a\nend\n", 11, 7, "has no 'gap'");
+  check_elements("force s spring_damper top b\n  stiffness a\n", 11, 7, "force 's' has no 'end'");
+  check_elements("tyre w hub\n", 11, 8, "expected 'at'");
+  check_elements("tyre w at hub\n  radius a\n  stiffness a\n  track middle\nend\n", 14, 3,
+                 "track takes left or right");
+  check_elements("tyre w at hub\n  radius a\n  stiffness a\nend\n", 11, 6, "has no 'track'");
+  check_elements("tyre w at hub\n  radius a\n  stiffness a\n  track left\nend\n", 11, 6,
+                 "a Fromm tyre needs width, brush and friction");
+  check_elements(
+      "tyre w at hub\n  model point\n  radius a\n  stiffness a\n  track left\nend\n"
+      "axle front w u\n",
+      17, 14, "unknown tyre 'u'");
+  check_elements(
+      "tyre w at hub\n  model point\n  radius a\n  stiffness a\n  track left\nend\n"
+      "axle front w\naxle rear w\n",
+      18, 11, "tyre 'w' is already on axle 'front'");
+  check_elements("speed g\n", 11, 7, "speed names a parameter");
+  check_elements("gravity q\n", 11, 9, "coordinate 'q' cannot appear in the gravity");
+  check_elements("require a\n", 11, 9, "expected a comparison");
+  check_elements("require a > zz\n", 11, 13, "unknown symbol 'zz'");
+  check_elements("force top spring_damper top b\n  stiffness a\nend\n", 11, 7,
+                 "duplicate name 'top'");
+}

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The installed toolkit: `cmake --install` of this build, then a vehicle of one's own built in
-# a separate project with find_package(Bumpwave) and bumpwave_add_vehicle (a model file and a
-# forces file, nothing of this tree), run to its static equilibrium: the tyre carries the
+# a separate project with find_package(Bumpwave) and bumpwave_add_vehicle from a model file
+# alone (no C++, nothing of this tree), run to its static equilibrium: the tyre carries the
 # whole weight and the suspension the sprung weight, (m_s + m_u) g and m_s g.
 # Usage: install_test.sh SOURCE_DIR BUILD_DIR
 set -euo pipefail
@@ -20,14 +20,12 @@ mkdir -p "$work/project"
 sed -e 's/^model quarter_car .*/model my_corner "A corner of my vehicle"/' \
   -e 's/^param m_s = 400 /param m_s = 600 /' -e 's/^param m_u = 50 /param m_u = 80 /' \
   "$source/models/quarter_car.mbs" >"$work/project/my_corner.mbs"
-sed -e 's/quarter_car/my_corner/g' "$source/models/quarter_car_forces.cpp" \
-  >"$work/project/my_corner_forces.cpp"
 cat >"$work/project/CMakeLists.txt" <<'CMAKE'
 cmake_minimum_required(VERSION 3.25)
 project(my_vehicle LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 20)
 find_package(Bumpwave 0.6 REQUIRED)
-bumpwave_add_vehicle(NAME corner MODEL my_corner.mbs SOURCES my_corner_forces.cpp)
+bumpwave_add_vehicle(NAME corner MODEL my_corner.mbs)
 CMAKE
 cmake -S "$work/project" -B "$work/project/build" -G Ninja -DCMAKE_PREFIX_PATH="$work/prefix" \
   >"$work/configure.log" 2>&1 || fail "configure: $(tail -20 "$work/configure.log")"
