@@ -83,14 +83,23 @@ Eigen::VectorXd solve_static_preloads(const StaticPreloadProblem& problem) {
   };
   Eigen::VectorXd z = Eigen::VectorXd::Zero(equations.size());
   Eigen::VectorXd F = equations(z);
+  // Newton in scaled unknowns (preloads in units of the weight). Where the equations leave
+  // some unknowns free, the minimum-norm step takes none of them: a cyclic coordinate (a
+  // wheel's spin) stays put, and a wobbly table (a cab on four mounts) shares its load
+  // evenly, as a stress-free assembly of a symmetric vehicle would.
+  const int size = equations.size();
+  Eigen::VectorXd row_scale = Eigen::VectorXd::Ones(size), column_scale = row_scale;
+  row_scale.head(n).setConstant(1 / force_scale);
+  column_scale.tail(size - n).setConstant(force_scale);
+  Eigen::MatrixXd J;
   for (int iteration = 0; iteration < 30; ++iteration) {
     if (!F.allFinite()) throw std::runtime_error("static preloads: the residual is not finite");
     if (norm(F) <= 1e-11) return z.tail(z.size() - n);
-    const Eigen::MatrixXd J = equations.jacobian(z);
-    const auto lu = J.fullPivLu();
-    if (lu.rank() < J.rows())
-      throw std::runtime_error("static preloads: not determined: " + undetermined(problem, J));
-    const Eigen::VectorXd step = lu.solve(-F);
+    J = equations.jacobian(z);
+    const Eigen::MatrixXd scaled = row_scale.asDiagonal() * J * column_scale.asDiagonal();
+    const Eigen::VectorXd step =
+        column_scale.asDiagonal() *
+        scaled.completeOrthogonalDecomposition().solve(-(row_scale.asDiagonal() * F).eval());
     double lambda = 1;
     for (; lambda > 1e-4; lambda /= 2) {
       const Eigen::VectorXd trial = z + lambda * step, F_trial = equations(trial);
@@ -101,6 +110,8 @@ Eigen::VectorXd solve_static_preloads(const StaticPreloadProblem& problem) {
     }
     if (lambda <= 1e-4) break;
   }
+  if (J.size() > 0 && J.fullPivLu().rank() < J.rows())
+    throw std::runtime_error("static preloads: not determined: " + undetermined(problem, J));
   throw std::runtime_error(fmt::format(
       "static preloads: no equilibrium with the static elements at their lengths (residual "
       "{:.3g}); check the geometry and the tyres",

@@ -70,9 +70,11 @@ add_executable(runtime_tests
   runtime/conservation_test.cpp
   runtime/vehicle_test.cpp
   runtime/bad_input_test.cpp
-  runtime/axial_element_test.cpp)
+  runtime/axial_element_test.cpp
+  runtime/truck3d_test.cpp)
 target_link_libraries(runtime_tests PRIVATE bumpwave_test_main bumpwave_runtime
-  vehicle_quarter_car vehicle_fl6 model_pendulum model_spinning_top model_double_pendulum)
+  vehicle_quarter_car vehicle_fl6 model_truck3d model_pendulum model_spinning_top
+  model_double_pendulum)
 target_compile_definitions(runtime_tests PRIVATE FL6_SIM="$<TARGET_FILE:fl6-sim>")
 add_dependencies(runtime_tests fl6-sim)
 bumpwave_warnings(runtime_tests)

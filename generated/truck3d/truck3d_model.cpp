@@ -11,7 +11,7 @@ namespace {
 
 [[maybe_unused]] inline double square(double x) { return x * x; }
 
-constexpr std::array<bumpwave::ParameterInfo, 30> parameters{{
+constexpr std::array<bumpwave::ParameterInfo, 52> parameters{{
     {"x0", 0.0, "m", "front axle position at t = 0"},
     {"v0", 8.333333333333334, "m/s", "constant forward speed (30 km/h)"},
     {"x_s", -3.0, "m", "chassis centre of gravity, x"},
@@ -37,11 +37,33 @@ constexpr std::array<bumpwave::ParameterInfo, 30> parameters{{
     {"Izz_c", 1000.0, "kg m^2", "cab yaw inertia"},
     {"m_fa", 350.0, "kg", "front axle without wheels"},
     {"m_ra", 700.0, "kg", "rear axle without wheels"},
-    {"Ixx_a", 250.0, "kg m^2", "axle roll inertia"},
-    {"m_w", 100.0, "kg", "one wheel (rear: twin pair counted as one)"},
-    {"Iyy_w", 12.0, "kg m^2", "wheel spin inertia"},
-    {"Ixx_w", 7.0, "kg m^2", "wheel inertia about a diameter"},
+    {"Ixx_a", 250.0, "kg m^2", "axle roll and yaw inertia"},
+    {"I_a", 10.0, "kg m^2", "axle pitch inertia (small, as in fl6_planar; the axle is a beam along y)"},
+    {"m_w", 100.0, "kg", "one front wheel"},
+    {"Iyy_w", 12.0, "kg m^2", "front wheel spin inertia"},
+    {"Ixx_w", 7.0, "kg m^2", "front wheel inertia about a diameter"},
+    {"m_wr", 200.0, "kg", "one rear twin-wheel pair"},
+    {"Iyy_wr", 24.0, "kg m^2", "rear twin pair spin inertia"},
+    {"Ixx_wr", 14.0, "kg m^2", "rear twin pair inertia about a diameter"},
     {"g", 9.81, "m/s^2", "gravitational acceleration"},
+    {"k_sf", 4e+05, "N/m", "front suspension stiffness (both sides)"},
+    {"c_sf", 15000.0, "N s/m", "front suspension damping (both sides)"},
+    {"k_sr", 1e+06, "N/m", "rear suspension stiffness (both sides)"},
+    {"c_sr", 30000.0, "N s/m", "rear suspension damping (both sides)"},
+    {"k_mf", 60000.0, "N/m", "front cab mounts stiffness (both sides)"},
+    {"c_mf", 4000.0, "N s/m", "front cab mounts damping (both sides)"},
+    {"k_mr", 60000.0, "N/m", "rear cab mounts stiffness (both sides)"},
+    {"c_mr", 4000.0, "N s/m", "rear cab mounts damping (both sides)"},
+    {"k_tf", 1800000.0, "N/m", "front tyres (2), radial stiffness"},
+    {"c_tf", 2000.0, "N s/m", "front tyres (2), damping"},
+    {"k_tr", 3600000.0, "N/m", "rear tyres (4, twin), radial stiffness"},
+    {"c_tr", 4000.0, "N s/m", "rear tyres (4, twin), damping"},
+    {"r0", 0.48, "m", "tyre unloaded radius"},
+    {"w_tf", 0.3, "m", "front tyre contact width"},
+    {"w_tr", 0.6, "m", "rear twin tyres contact width (both tyres)"},
+    {"c_px", 6e+06, "N/m^2", "tyre longitudinal brush stiffness per unit contact area"},
+    {"c_py", 4e+06, "N/m^2", "tyre lateral brush stiffness per unit contact area"},
+    {"mu", 0.8, "-", "tyre/road friction coefficient"},
 }};
 
 constexpr std::array<bumpwave::CoordinateInfo, 17> coordinates{{
@@ -71,8 +93,8 @@ constexpr std::array<bumpwave::BodyInfo, 8> bodies{{
     {"rear_axle", 0, "Tdisp(x_r - x_s, 0, z_a0 - z_s0 + z_r) Trotx(ph_r)", "m_ra"},
     {"wheel_fl", 2, "Tdisp(0, track/2, 0) Troty(s_fl)", "m_w"},
     {"wheel_fr", 2, "Tdisp(0, -track/2, 0) Troty(s_fr)", "m_w"},
-    {"wheel_rl", 3, "Tdisp(0, track/2, 0) Troty(s_rl)", "m_w"},
-    {"wheel_rr", 3, "Tdisp(0, -track/2, 0) Troty(s_rr)", "m_w"},
+    {"wheel_rl", 3, "Tdisp(0, track/2, 0) Troty(s_rl)", "m_wr"},
+    {"wheel_rr", 3, "Tdisp(0, -track/2, 0) Troty(s_rr)", "m_wr"},
 }};
 
 constexpr std::array<bumpwave::PointInfo, 20> points{{
@@ -98,8 +120,102 @@ constexpr std::array<bumpwave::PointInfo, 20> points{{
     {"rear_right_hub", 3, "Tdisp(0, -track/2, 0)"},
 }};
 
-constexpr std::array<bumpwave::ValueInfo, 1> values{{
+constexpr std::array<bumpwave::ValueInfo, 49> values{{
+    {"front_left_suspension", "stiffness", "k_sf/2"},
+    {"front_left_suspension", "damping", "c_sf/2"},
+    {"front_right_suspension", "stiffness", "k_sf/2"},
+    {"front_right_suspension", "damping", "c_sf/2"},
+    {"rear_left_suspension", "stiffness", "k_sr/2"},
+    {"rear_left_suspension", "damping", "c_sr/2"},
+    {"rear_right_suspension", "stiffness", "k_sr/2"},
+    {"rear_right_suspension", "damping", "c_sr/2"},
+    {"front_left_mount", "stiffness", "k_mf/2"},
+    {"front_left_mount", "damping", "c_mf/2"},
+    {"front_right_mount", "stiffness", "k_mf/2"},
+    {"front_right_mount", "damping", "c_mf/2"},
+    {"rear_left_mount", "stiffness", "k_mr/2"},
+    {"rear_left_mount", "damping", "c_mr/2"},
+    {"rear_right_mount", "stiffness", "k_mr/2"},
+    {"rear_right_mount", "damping", "c_mr/2"},
+    {"front_left_tyre", "radius", "r0"},
+    {"front_left_tyre", "stiffness", "k_tf/2"},
+    {"front_left_tyre", "damping", "c_tf/2"},
+    {"front_left_tyre", "width", "w_tf"},
+    {"front_left_tyre", "brush", "c_px"},
+    {"front_left_tyre", "brush", "c_py"},
+    {"front_left_tyre", "friction", "mu"},
+    {"front_right_tyre", "radius", "r0"},
+    {"front_right_tyre", "stiffness", "k_tf/2"},
+    {"front_right_tyre", "damping", "c_tf/2"},
+    {"front_right_tyre", "width", "w_tf"},
+    {"front_right_tyre", "brush", "c_px"},
+    {"front_right_tyre", "brush", "c_py"},
+    {"front_right_tyre", "friction", "mu"},
+    {"rear_left_tyre", "radius", "r0"},
+    {"rear_left_tyre", "stiffness", "k_tr/2"},
+    {"rear_left_tyre", "damping", "c_tr/2"},
+    {"rear_left_tyre", "width", "w_tr"},
+    {"rear_left_tyre", "brush", "c_px"},
+    {"rear_left_tyre", "brush", "c_py"},
+    {"rear_left_tyre", "friction", "mu"},
+    {"rear_right_tyre", "radius", "r0"},
+    {"rear_right_tyre", "stiffness", "k_tr/2"},
+    {"rear_right_tyre", "damping", "c_tr/2"},
+    {"rear_right_tyre", "width", "w_tr"},
+    {"rear_right_tyre", "brush", "c_px"},
+    {"rear_right_tyre", "brush", "c_py"},
+    {"rear_right_tyre", "friction", "mu"},
     {"", "gravity", "g"},
+    {"", "require <", "x_r - (0)"},
+    {"", "require >", "b_s - (0)"},
+    {"", "require >", "b_m - (0)"},
+    {"", "require !=", "x_mf - (x_mr)"},
+}};
+
+// name, law, from, to, axis (-1: along the line; 0-5: +x +y +z -x -y -z of from's body),
+// values: stiffness, damping, preload, length, gap, static preload, tables, description
+constexpr std::array<bumpwave::ForceElementInfo, 8> forces{{
+    {"front_left_suspension", bumpwave::ForceLaw::spring_damper, {true, 0}, {true, 12}, 5,
+     0, 1, -1, -1, -1, true, -1, 0, -1, 0, ""},
+    {"front_right_suspension", bumpwave::ForceLaw::spring_damper, {true, 1}, {true, 13}, 5,
+     2, 3, -1, -1, -1, true, -1, 0, -1, 0, ""},
+    {"rear_left_suspension", bumpwave::ForceLaw::spring_damper, {true, 2}, {true, 16}, 5,
+     4, 5, -1, -1, -1, true, -1, 0, -1, 0, ""},
+    {"rear_right_suspension", bumpwave::ForceLaw::spring_damper, {true, 3}, {true, 17}, 5,
+     6, 7, -1, -1, -1, true, -1, 0, -1, 0, ""},
+    {"front_left_mount", bumpwave::ForceLaw::spring_damper, {true, 4}, {true, 8}, 2,
+     8, 9, -1, -1, -1, true, -1, 0, -1, 0, ""},
+    {"front_right_mount", bumpwave::ForceLaw::spring_damper, {true, 5}, {true, 9}, 2,
+     10, 11, -1, -1, -1, true, -1, 0, -1, 0, ""},
+    {"rear_left_mount", bumpwave::ForceLaw::spring_damper, {true, 6}, {true, 10}, 2,
+     12, 13, -1, -1, -1, true, -1, 0, -1, 0, ""},
+    {"rear_right_mount", bumpwave::ForceLaw::spring_damper, {true, 7}, {true, 11}, 2,
+     14, 15, -1, -1, -1, true, -1, 0, -1, 0, ""},
+}};
+
+// name, centre, values: radius, stiffness, damping, width, brush x, y, friction;
+// track, model, axle, description
+constexpr std::array<bumpwave::TyreInfo, 4> tyres{{
+    {"front_left_tyre", {true, 14}, 16, 17, 18, 19, 20, 21, 22,
+     bumpwave::RoadTrack::left, bumpwave::TyreModel::fromm, 0, ""},
+    {"front_right_tyre", {true, 15}, 23, 24, 25, 26, 27, 28, 29,
+     bumpwave::RoadTrack::right, bumpwave::TyreModel::fromm, 0, ""},
+    {"rear_left_tyre", {true, 18}, 30, 31, 32, 33, 34, 35, 36,
+     bumpwave::RoadTrack::left, bumpwave::TyreModel::fromm, 1, ""},
+    {"rear_right_tyre", {true, 19}, 37, 38, 39, 40, 41, 42, 43,
+     bumpwave::RoadTrack::right, bumpwave::TyreModel::fromm, 1, ""},
+}};
+
+constexpr std::array<bumpwave::RequirementInfo, 4> requirements{{
+    {"x_r < 0", "the rear axle behind the front one", 45},
+    {"b_s > 0", "left and right springs apart", 46},
+    {"b_m > 0", "left and right cab mounts apart", 47},
+    {"x_mf != x_mr", "front and rear cab mounts apart", 48},
+}};
+
+constexpr std::array<bumpwave::AxleInfo, 2> axles{{
+    {"front", "front axle (single tyres)"},
+    {"rear", "rear axle (twin tyres)"},
 }};
 
 // Kinematics of every body's G frame and every point, in ground axes, at (q_, qd_, qdd_, t).
@@ -3813,10 +3929,14 @@ void mass_properties([[maybe_unused]] bumpwave::VectorRef param_,
   const double Izz_c = param_[22];  // [kg m^2] cab yaw inertia
   const double m_fa = param_[23];  // [kg] front axle without wheels
   const double m_ra = param_[24];  // [kg] rear axle without wheels
-  const double Ixx_a = param_[25];  // [kg m^2] axle roll inertia
-  const double m_w = param_[26];  // [kg] one wheel (rear: twin pair counted as one)
-  const double Iyy_w = param_[27];  // [kg m^2] wheel spin inertia
-  const double Ixx_w = param_[28];  // [kg m^2] wheel inertia about a diameter
+  const double Ixx_a = param_[25];  // [kg m^2] axle roll and yaw inertia
+  const double I_a = param_[26];  // [kg m^2] axle pitch inertia (small, as in fl6_planar; the axle is a beam along y)
+  const double m_w = param_[27];  // [kg] one front wheel
+  const double Iyy_w = param_[28];  // [kg m^2] front wheel spin inertia
+  const double Ixx_w = param_[29];  // [kg m^2] front wheel inertia about a diameter
+  const double m_wr = param_[30];  // [kg] one rear twin-wheel pair
+  const double Iyy_wr = param_[31];  // [kg m^2] rear twin pair spin inertia
+  const double Ixx_wr = param_[32];  // [kg m^2] rear twin pair inertia about a diameter
 
   // body chassis
   bumpwave::MassProperties& chassis = out_[0];
@@ -3848,7 +3968,7 @@ void mass_properties([[maybe_unused]] bumpwave::VectorRef param_,
   bumpwave::MassProperties& front_axle = out_[2];
   front_axle.mass = m_fa;
   front_axle.inertia(0,0) = Ixx_a;
-  front_axle.inertia(1,1) = Ixx_a;
+  front_axle.inertia(1,1) = I_a;
   front_axle.inertia(2,2) = Ixx_a;
   front_axle.inertia(0,1) = 0.0;
   front_axle.inertia(1,0) = 0.0;
@@ -3861,7 +3981,7 @@ void mass_properties([[maybe_unused]] bumpwave::VectorRef param_,
   bumpwave::MassProperties& rear_axle = out_[3];
   rear_axle.mass = m_ra;
   rear_axle.inertia(0,0) = Ixx_a;
-  rear_axle.inertia(1,1) = Ixx_a;
+  rear_axle.inertia(1,1) = I_a;
   rear_axle.inertia(2,2) = Ixx_a;
   rear_axle.inertia(0,1) = 0.0;
   rear_axle.inertia(1,0) = 0.0;
@@ -3898,10 +4018,10 @@ void mass_properties([[maybe_unused]] bumpwave::VectorRef param_,
 
   // body wheel_rl
   bumpwave::MassProperties& wheel_rl = out_[6];
-  wheel_rl.mass = m_w;
-  wheel_rl.inertia(0,0) = Ixx_w;
-  wheel_rl.inertia(1,1) = Iyy_w;
-  wheel_rl.inertia(2,2) = Ixx_w;
+  wheel_rl.mass = m_wr;
+  wheel_rl.inertia(0,0) = Ixx_wr;
+  wheel_rl.inertia(1,1) = Iyy_wr;
+  wheel_rl.inertia(2,2) = Ixx_wr;
   wheel_rl.inertia(0,1) = 0.0;
   wheel_rl.inertia(1,0) = 0.0;
   wheel_rl.inertia(0,2) = 0.0;
@@ -3911,10 +4031,10 @@ void mass_properties([[maybe_unused]] bumpwave::VectorRef param_,
 
   // body wheel_rr
   bumpwave::MassProperties& wheel_rr = out_[7];
-  wheel_rr.mass = m_w;
-  wheel_rr.inertia(0,0) = Ixx_w;
-  wheel_rr.inertia(1,1) = Iyy_w;
-  wheel_rr.inertia(2,2) = Ixx_w;
+  wheel_rr.mass = m_wr;
+  wheel_rr.inertia(0,0) = Ixx_wr;
+  wheel_rr.inertia(1,1) = Iyy_wr;
+  wheel_rr.inertia(2,2) = Ixx_wr;
   wheel_rr.inertia(0,1) = 0.0;
   wheel_rr.inertia(1,0) = 0.0;
   wheel_rr.inertia(0,2) = 0.0;
@@ -3925,11 +4045,118 @@ void mass_properties([[maybe_unused]] bumpwave::VectorRef param_,
 
 // The values of the force elements, tyres and gravity (the table `values`).
 void element_values([[maybe_unused]] bumpwave::VectorRef param_, Eigen::VectorXd& out_) {
-  out_.resize(1);
-  const double g = param_[29];  // [m/s^2] gravitational acceleration
+  out_.resize(49);
+  const double x_r = param_[6];  // [m] rear axle, x
+  const double b_s = param_[9];  // [m] half distance between the left and right springs
+  const double x_mf = param_[10];  // [m] front cab mounts, x
+  const double x_mr = param_[11];  // [m] rear cab mounts, x
+  const double b_m = param_[13];  // [m] half distance between the left and right cab mounts
+  const double g = param_[33];  // [m/s^2] gravitational acceleration
+  const double k_sf = param_[34];  // [N/m] front suspension stiffness (both sides)
+  const double c_sf = param_[35];  // [N s/m] front suspension damping (both sides)
+  const double k_sr = param_[36];  // [N/m] rear suspension stiffness (both sides)
+  const double c_sr = param_[37];  // [N s/m] rear suspension damping (both sides)
+  const double k_mf = param_[38];  // [N/m] front cab mounts stiffness (both sides)
+  const double c_mf = param_[39];  // [N s/m] front cab mounts damping (both sides)
+  const double k_mr = param_[40];  // [N/m] rear cab mounts stiffness (both sides)
+  const double c_mr = param_[41];  // [N s/m] rear cab mounts damping (both sides)
+  const double k_tf = param_[42];  // [N/m] front tyres (2), radial stiffness
+  const double c_tf = param_[43];  // [N s/m] front tyres (2), damping
+  const double k_tr = param_[44];  // [N/m] rear tyres (4, twin), radial stiffness
+  const double c_tr = param_[45];  // [N s/m] rear tyres (4, twin), damping
+  const double r0 = param_[46];  // [m] tyre unloaded radius
+  const double w_tf = param_[47];  // [m] front tyre contact width
+  const double w_tr = param_[48];  // [m] rear twin tyres contact width (both tyres)
+  const double c_px = param_[49];  // [N/m^2] tyre longitudinal brush stiffness per unit contact area
+  const double c_py = param_[50];  // [N/m^2] tyre lateral brush stiffness per unit contact area
+  const double mu = param_[51];  // [-] tyre/road friction coefficient
+
+  // front_left_suspension
+  const double t_2f8da3 = 1.0/2.0*k_sf;
+  out_[0] = t_2f8da3;
+  const double t_cd48e9 = 1.0/2.0*c_sf;
+  out_[1] = t_cd48e9;
+
+  // front_right_suspension
+  out_[2] = t_2f8da3;
+  out_[3] = t_cd48e9;
+
+  // rear_left_suspension
+  const double t_2fe7a7 = 1.0/2.0*k_sr;
+  out_[4] = t_2fe7a7;
+  const double t_cd404d = 1.0/2.0*c_sr;
+  out_[5] = t_cd404d;
+
+  // rear_right_suspension
+  out_[6] = t_2fe7a7;
+  out_[7] = t_cd404d;
+
+  // front_left_mount
+  const double t_288875 = 1.0/2.0*k_mf;
+  out_[8] = t_288875;
+  const double t_ee35af = 1.0/2.0*c_mf;
+  out_[9] = t_ee35af;
+
+  // front_right_mount
+  out_[10] = t_288875;
+  out_[11] = t_ee35af;
+
+  // rear_left_mount
+  const double t_2880c9 = 1.0/2.0*k_mr;
+  out_[12] = t_2880c9;
+  const double t_ee0fa3 = 1.0/2.0*c_mr;
+  out_[13] = t_ee0fa3;
+
+  // rear_right_mount
+  out_[14] = t_2880c9;
+  out_[15] = t_ee0fa3;
+
+  // front_left_tyre
+  out_[16] = r0;
+  const double t_fb3918 = 1.0/2.0*k_tf;
+  out_[17] = t_fb3918;
+  const double t_5ed722 = 1.0/2.0*c_tf;
+  out_[18] = t_5ed722;
+  out_[19] = w_tf;
+  out_[20] = c_px;
+  out_[21] = c_py;
+  out_[22] = mu;
+
+  // front_right_tyre
+  out_[23] = r0;
+  out_[24] = t_fb3918;
+  out_[25] = t_5ed722;
+  out_[26] = w_tf;
+  out_[27] = c_px;
+  out_[28] = c_py;
+  out_[29] = mu;
+
+  // rear_left_tyre
+  out_[30] = r0;
+  const double t_fb0084 = 1.0/2.0*k_tr;
+  out_[31] = t_fb0084;
+  const double t_5e592e = 1.0/2.0*c_tr;
+  out_[32] = t_5e592e;
+  out_[33] = w_tr;
+  out_[34] = c_px;
+  out_[35] = c_py;
+  out_[36] = mu;
+
+  // rear_right_tyre
+  out_[37] = r0;
+  out_[38] = t_fb0084;
+  out_[39] = t_5e592e;
+  out_[40] = w_tr;
+  out_[41] = c_px;
+  out_[42] = c_py;
+  out_[43] = mu;
 
   // gravity
-  out_[0] = g;
+  out_[44] = g;
+  out_[45] = x_r;
+  out_[46] = b_s;
+  out_[47] = b_m;
+  out_[48] = x_mf - x_mr;
 }
 
 }  // namespace
@@ -3937,7 +4164,7 @@ void element_values([[maybe_unused]] bumpwave::VectorRef param_, Eigen::VectorXd
 const bumpwave::ModelDefinition& definition() {
   static const bumpwave::ModelDefinition model{"truck3d", "Spatial two-axle truck: chassis, cab, two axles, four wheels", "truck3d.mbs",
       parameters, coordinates, bodies, points, evaluate, mass_properties,
-      {}, {}, {}, values, {}, element_values, 0, -1};
+      forces, tyres, axles, values, requirements, element_values, 44, 1};
   return model;
 }
 

@@ -34,10 +34,32 @@ inline constexpr int Izz_c = 22;
 inline constexpr int m_fa = 23;
 inline constexpr int m_ra = 24;
 inline constexpr int Ixx_a = 25;
-inline constexpr int m_w = 26;
-inline constexpr int Iyy_w = 27;
-inline constexpr int Ixx_w = 28;
-inline constexpr int g = 29;
+inline constexpr int I_a = 26;
+inline constexpr int m_w = 27;
+inline constexpr int Iyy_w = 28;
+inline constexpr int Ixx_w = 29;
+inline constexpr int m_wr = 30;
+inline constexpr int Iyy_wr = 31;
+inline constexpr int Ixx_wr = 32;
+inline constexpr int g = 33;
+inline constexpr int k_sf = 34;
+inline constexpr int c_sf = 35;
+inline constexpr int k_sr = 36;
+inline constexpr int c_sr = 37;
+inline constexpr int k_mf = 38;
+inline constexpr int c_mf = 39;
+inline constexpr int k_mr = 40;
+inline constexpr int c_mr = 41;
+inline constexpr int k_tf = 42;
+inline constexpr int c_tf = 43;
+inline constexpr int k_tr = 44;
+inline constexpr int c_tr = 45;
+inline constexpr int r0 = 46;
+inline constexpr int w_tf = 47;
+inline constexpr int w_tr = 48;
+inline constexpr int c_px = 49;
+inline constexpr int c_py = 50;
+inline constexpr int mu = 51;
 }  // namespace parameter_index
 
 // Index of each coordinate in Kinematics::q, qd, qdd.

@@ -50,7 +50,11 @@ ElementOutput AxialElement::apply(const Kinematics& k, double, BodyEfforts& effo
   const double N = law_->force(extension, rate);
   efforts.add_force(k, b_, N * u);
   efforts.add_force(k, a_, -N * u);
-  return {N, N * u.dot(rd)};
+  // A guided strut's ends need not lie on one line along u: its guide, fixed in A's body,
+  // takes the couple of the two forces, so the element's work is N de and the pair's net
+  // moment zero (without it the element would create angular momentum).
+  if (body_axis_) efforts.moment[a_.body] -= r.cross(N * u);
+  return {N, N * rate};
 }
 
 }  // namespace bumpwave

@@ -1,8 +1,9 @@
 #pragma once
 // An element that acts along one line between two frames A and B, with a force law N(e, edot).
 // The line is either the line through A and B (a spring between two points), or a direction
-// fixed in A's body (a suspension strut guided by its linkage). N pushes B along +u and A
-// along -u, u the line's unit vector from A towards B.
+// fixed in A's body (a suspension strut guided by its linkage, which takes the couple when the
+// ends are offset across u). N pushes B along +u and A along -u, u the line's unit vector from
+// A towards B; its work is N de, so the element is conservative.
 #include <Eigen/Dense>
 #include <memory>
 

@@ -67,6 +67,9 @@ TEST_CASE("a strut along a body axis measures along that axis and turns with the
   const double rate = Eigen::Vector3d(0, 2.0, 0).cross(u).dot(r);  // only the axis turns
   CHECK(out.force == Approx(-1000 * extension - 100 * rate));
   CHECK((efforts.force[1] - out.force * u).norm() < 1e-9);
-  // The reaction on A acts at A's origin: no moment about A's centre.
-  CHECK(efforts.moment[0].norm() < 1e-9);
+  // The guide in A takes the couple of the offset forces: the pair's net moment about A's
+  // origin vanishes, and the element's power is N de/dt (it is conservative).
+  CHECK((efforts.moment[0] + r.cross(efforts.force[1])).norm() < 1e-9);
+  CHECK(efforts.moment[0].norm() > 1);
+  CHECK(out.power == Approx(out.force * rate));
 }

@@ -4,8 +4,10 @@
 #include <cmath>
 #include <numbers>
 
+#include "declared_vehicle.h"
 #include "equations_of_motion.h"
 #include "integrator.h"
+#include "truck3d_model.h"
 #include "vehicles.h"
 
 using namespace bumpwave;
@@ -89,18 +91,19 @@ TEST_CASE("heavy top: energy and vertical angular momentum about the tip are con
   CHECK(theta_max - theta_min > 1e-3);  // the top does nutate: the test is not trivially static
 }
 
-TEST_CASE("energy balance: the change of kinetic and gravity energy is the elements' work") {
-  const VehicleDescription quarter_car = vehicles::quarter_car();
-  const VehicleModel model = build_vehicle(quarter_car, quarter_car.model.default_parameters());
+namespace {
+
+// Largest |E - E0 - W| over a free motion from (q, 0), E kinetic plus gravity energy and W
+// the elements' work (their reported power integrated), and the largest |W|.
+std::pair<double, double> energy_imbalance(const VehicleModel& model, const Eigen::VectorXd& q,
+                                           double duration) {
   Workspace ws(model);
   IntegrationOptions options;
-  options.duration = 1.0;
+  options.duration = duration;
   options.output_rate = 10000;
   options.relative_tolerance = 1e-10, options.absolute_tolerance = 1e-12;
   double E0 = 0, work = 0, previous_power = 0, previous_t = 0, worst = 0, scale = 0;
-  Eigen::VectorXd q(2);
-  q << -0.01, 0.03;  // released from a displaced, unsettled state
-  integrate(model, ws, q, Eigen::VectorXd::Zero(2), options,
+  integrate(model, ws, q, Eigen::VectorXd::Zero(q.size()), options,
             [&](double t, auto&, auto&, auto&, const Workspace& w) {
               double power = 0;
               for (const auto& o : w.outputs) power += o.power;
@@ -111,7 +114,33 @@ TEST_CASE("energy balance: the change of kinetic and gravity energy is the eleme
               worst = std::max(worst, std::abs(E - E0 - work));
               scale = std::max(scale, std::abs(work));
             });
+  return {worst, scale};
+}
+
+}  // namespace
+
+TEST_CASE("energy balance: the change of kinetic and gravity energy is the elements' work") {
+  const VehicleDescription quarter_car = vehicles::quarter_car();
+  const VehicleModel model = build_vehicle(quarter_car, quarter_car.model.default_parameters());
+  Eigen::VectorXd q(2);
+  q << -0.01, 0.03;  // released from a displaced, unsettled state
+  const auto [worst, scale] = energy_imbalance(model, q, 1.0);
   INFO("largest element work " << scale << " J, largest imbalance " << worst << " J");
   CHECK(scale > 10);
+  CHECK(worst < 1e-4 * scale);
+}
+
+TEST_CASE("energy balance of truck3d rolling and pitching: guided struts with offset ends") {
+  // Standing (v0 = 0), point tyres: the cab's mounts end on a rolled and pitched cab, so
+  // their two forces are offset and the guide's couple must enter the work.
+  const ModelDefinition& def = generated::truck3d::definition();
+  VehicleSetup setup{testing::with(def, {{"v0", 0.0}}), nullptr, nullptr, TyreModel::point_contact};
+  const VehicleModel model = build_vehicle(declared_vehicle(def), setup);
+  namespace F = generated::truck3d::free_index;
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(model.free_count());
+  q[F::ph] = 0.02, q[F::ph_c] = 0.03, q[F::th_c] = -0.02, q[F::ph_f] = -0.01, q[F::z] = -0.02;
+  const auto [worst, scale] = energy_imbalance(model, q, 0.5);
+  INFO("largest element work " << scale << " J, largest imbalance " << worst << " J");
+  CHECK(scale > 100);
   CHECK(worst < 1e-4 * scale);
 }
