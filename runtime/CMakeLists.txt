@@ -22,6 +22,7 @@ add_library(bumpwave_runtime STATIC
   modes.cpp
   parameter_overrides.cpp
   road/iso8608_roughness.cpp
+  road/lateral_shape.cpp
   road/measured_profile.cpp
   road/profile_shapes.cpp
   road/road_spec.cpp

@@ -9,6 +9,7 @@
 #include "elements/axial_element.h"
 #include "elements/fromm_tyre.h"
 #include "elements/point_contact_tyre.h"
+#include "road/profile_shapes.h"
 #include "static_preloads.h"
 
 namespace bumpwave {
@@ -128,10 +129,24 @@ std::unique_ptr<AxialElement> force_element(const Context& c, const ForceElement
   return AxialElement::along_axis(name, a, b, u, length, std::move(law));
 }
 
+// The road under a tyre: its track's profile plus each lateral shape by its share under the
+// tyre's contact width, at the tyre's lateral position in the nominal geometry.
+std::shared_ptr<const RoadProfile> road_under(const Context& c, const TyreInfo& t,
+                                              const VehicleSetup& setup, double width) {
+  const auto& track = t.track == RoadTrack::left ? setup.left_track : setup.right_track;
+  if (setup.lateral_shapes.empty()) return track;
+  const double y = frame(c.def, t.centre).in(c.nominal).p.y();
+  auto sum = std::make_shared<ProfileSum>();
+  sum->add(track ? track : std::make_shared<FlatRoad>());
+  for (const LateralShape& s : setup.lateral_shapes)
+    if (const double share = s.coverage(y, width); share > 0)
+      sum->add(std::make_shared<ScaledProfile>(s.profile, share));
+  return sum;
+}
+
 std::unique_ptr<ForceElement> tyre_element(const Context& c, const TyreInfo& t,
                                            const VehicleSetup& setup, double speed) {
   const Eigen::VectorXd& v = c.values;
-  const auto& road = t.track == RoadTrack::left ? setup.left_track : setup.right_track;
   const double damping = t.damping < 0 ? 0.0 : v[t.damping];
   const FrameRef centre = frame(c.def, t.centre);
   const TyreModel model = setup.tyre.value_or(t.model);
@@ -140,6 +155,7 @@ std::unique_ptr<ForceElement> tyre_element(const Context& c, const TyreInfo& t,
         "tyre '{}' is declared for the point contact only (no width, brush, friction): use "
         "--tyre point",
         t.name));
+  const auto road = road_under(c, t, setup, model == TyreModel::fromm ? v[t.width] : 0.0);
   if (model == TyreModel::point_contact)
     return std::make_unique<PointContactTyre>(
         std::string(t.name), centre, PointContactTyreData{v[t.radius], v[t.stiffness], damping},
@@ -178,6 +194,7 @@ VehicleModel bare_model(const ModelDefinition& def, const VehicleSetup& setup) {
 Eigen::VectorXd static_preloads(const Context& c, const VehicleSetup& setup, int count) {
   VehicleSetup flat = setup;
   flat.left_track = flat.right_track = std::make_shared<FlatRoad>();
+  flat.lateral_shapes.clear();
   StaticPreloadProblem problem;
   problem.base = bare_model(c.def, flat);
   problem.base.elements = build_elements(c, flat, Eigen::VectorXd::Zero(count));

@@ -136,6 +136,7 @@ std::pair<double, double> contact_extent(const VehicleModel& model, Workspace& w
 
 struct Roads {
   RoadSpec left, right;
+  std::vector<LateralShape> lateral;  // from every option, each shape once
   bool any = false;
   double start() const { return std::min(left.start, right.start); }
   double end() const { return std::max(left.end, right.end); }
@@ -147,6 +148,16 @@ Roads parse_roads(const Options& o, double default_start) {
   r.left = parse_road(o.bump_left.empty() ? both : o.bump_left, default_start);
   r.right = parse_road(o.bump_right.empty() ? both : o.bump_right, default_start);
   r.any = !o.bump.empty() || !o.bump_left.empty() || !o.bump_right.empty();
+  // A lateral shape stands where its y puts it, whichever option names it.
+  auto collect = [&](const RoadSpec& spec) {
+    r.lateral.insert(r.lateral.end(), spec.lateral.begin(), spec.lateral.end());
+  };
+  if (!o.bump_left.empty()) collect(r.left);
+  if (!o.bump_right.empty()) collect(r.right);
+  if (!o.bump.empty())
+    collect(o.bump_left.empty()    ? r.left
+            : o.bump_right.empty() ? r.right
+                                   : parse_road(o.bump, default_start));
   return r;
 }
 
@@ -290,6 +301,7 @@ int run(const Options& o, const VehicleDescription& vehicle) {
   const double duration = place_road(o, roads, speed_of(setup, def), front, rear);
   if (roads.any) {
     setup.left_track = roads.left.profile, setup.right_track = roads.right.profile;
+    setup.lateral_shapes = roads.lateral;
     model = build_vehicle(vehicle, setup);
   }
   Workspace ws(model);

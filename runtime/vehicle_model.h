@@ -9,6 +9,7 @@
 
 #include "force_element.h"
 #include "model_interface.h"
+#include "road/lateral_shape.h"
 #include "road/road_profile.h"
 
 namespace bumpwave {
@@ -16,11 +17,12 @@ namespace bumpwave {
 using ForceElements = std::vector<std::unique_ptr<ForceElement>>;
 
 // Everything a run chooses beyond the model: parameter values, the road under each wheel
-// track, and the tyre model.
+// track and the shapes limited across it, and the tyre model.
 struct VehicleSetup {
   Eigen::VectorXd parameters;
   std::shared_ptr<const RoadProfile> left_track, right_track;  // flat when null
   std::optional<TyreModel> tyre;  // every tyre's model; unset: as each tyre declares
+  std::vector<LateralShape> lateral_shapes = {};  // limited across the road, under any tyre
 };
 
 // What a vehicle's sources give the runtime: its generated model and how to build its force

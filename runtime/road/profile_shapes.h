@@ -54,6 +54,19 @@ class StepOrCleat final : public RoadProfile {
   double start_, h_, l_;
 };
 
+// A profile scaled by a constant factor (a lateral shape's share under one tyre).
+class ScaledProfile final : public RoadProfile {
+ public:
+  ScaledProfile(std::shared_ptr<const RoadProfile> p, double factor)
+      : p_(std::move(p)), factor_(factor) {}
+  double height(double s) const override { return factor_ * p_->height(s); }
+  double slope(double s) const override { return factor_ * p_->slope(s); }
+
+ private:
+  std::shared_ptr<const RoadProfile> p_;
+  double factor_;
+};
+
 // The sum of several profiles.
 class ProfileSum final : public RoadProfile {
  public:

@@ -88,6 +88,26 @@ class Fields {
   std::map<std::string, std::string> values_;
 };
 
+// width=W[,y=Y][,side=S]: the shape becomes a lateral one, off the tracks' full-width part.
+void limit_across(const std::string& kind, const Fields& f, RoadSpec& r) {
+  if (!f.has("width")) {
+    if (f.has("y") || f.has("side"))
+      throw std::invalid_argument(
+          fmt::format("road '{}': y and side limit a shape across the road: give its width", kind));
+    return;
+  }
+  LateralShape s{r.profile, f.number("y", 0.0), f.length("width"), f.number("side", 0.0)};
+  if (!(s.side >= 0 && 2 * s.side <= s.width))
+    throw std::invalid_argument(
+        fmt::format("road '{}': side must lie within 0 to half the width ({} m), got {} m", kind,
+                    s.width / 2, s.side));
+  if (!(std::abs(s.centre) <= 10))
+    throw std::invalid_argument(
+        fmt::format("road '{}': y must lie within -10 to 10 m, got {} m", kind, s.centre));
+  r.lateral.push_back(s);
+  r.profile = std::make_shared<FlatRoad>();
+}
+
 RoadSpec part(const std::string& text, double default_start) {
   if (text.find_first_not_of(" \t") == std::string::npos)
     throw std::invalid_argument("road: empty profile (expected e.g. trapezoid:height=0.054,...)");
@@ -101,9 +121,15 @@ RoadSpec part(const std::string& text, double default_start) {
     r.profile = std::make_shared<FlatRoad>();
     return r;
   }
+  const std::set<std::string> across = {"width", "y", "side"};
+  auto with_across = [&](std::set<std::string> fields) {
+    fields.insert(across.begin(), across.end());
+    return fields;
+  };
   if (kind == "trapezoid") {
-    const Fields f(kind, rest,
-                   {"height", "length", "ramp", "ramp_up", "ramp_down", "plateau", "at"});
+    const Fields f(
+        kind, rest,
+        with_across({"height", "length", "ramp", "ramp_up", "ramp_down", "plateau", "at"}));
     const double h = f.height(), at = f.number("at", default_start);
     const double up = f.has("ramp_up") ? f.length("ramp_up") : f.length("ramp");
     const double down = f.has("ramp_down") ? f.length("ramp_down") : f.length("ramp");
@@ -113,8 +139,9 @@ RoadSpec part(const std::string& text, double default_start) {
           fmt::format("road 'trapezoid': the ramps ({} m) are longer than the bump", up + down));
     r.profile = std::make_shared<TrapezoidBump>(at, h, up, plateau, down);
     r.start = at, r.end = at + up + plateau + down;
+    limit_across(kind, f, r);
   } else if (kind == "halfsine" || kind == "arc" || kind == "cleat") {
-    const Fields f(kind, rest, {"height", "length", "at"});
+    const Fields f(kind, rest, with_across({"height", "length", "at"}));
     const double h = f.height(), l = f.length("length"), at = f.number("at", default_start);
     if (kind == "arc" && !(std::abs(h) <= 0.5 * l))
       throw std::invalid_argument(fmt::format(
@@ -123,11 +150,13 @@ RoadSpec part(const std::string& text, double default_start) {
     if (kind == "arc") r.profile = std::make_shared<CircularHump>(at, h, l);
     if (kind == "cleat") r.profile = std::make_shared<StepOrCleat>(at, h, l);
     r.start = at, r.end = at + l;
+    limit_across(kind, f, r);
   } else if (kind == "step") {
-    const Fields f(kind, rest, {"height", "at"});
+    const Fields f(kind, rest, with_across({"height", "at"}));
     const double at = f.number("at", default_start);
     r.profile = std::make_shared<StepOrCleat>(at, f.height(), 0.0);
     r.start = at, r.end = at;
+    limit_across(kind, f, r);
   } else if (kind == "profile") {
     const Fields f(kind, rest, {"file", "at"});
     auto p = std::make_shared<MeasuredProfile>(
@@ -164,6 +193,7 @@ RoadSpec parse_road(const std::string& text, double default_start) {
   for (const std::string& p : parts) {
     RoadSpec r = part(p, default_start);
     sum->add(r.profile);
+    total.lateral.insert(total.lateral.end(), r.lateral.begin(), r.lateral.end());
     if (r.start == r.end) continue;
     total.start = first ? r.start : std::min(total.start, r.start);
     total.end = first ? r.end : std::max(total.end, r.end);

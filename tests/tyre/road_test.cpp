@@ -102,3 +102,31 @@ TEST_CASE("measured profiles: linear between points; bad files are reported by l
   CHECK_THAT(error_of("profile:file=" + (dir / "nan.csv").string()), Catch::Contains("nan.csv:2:"));
   fs::remove_all(dir);
 }
+
+TEST_CASE("shapes limited across the road: a cushion's share under a tyre by its width") {
+  const RoadSpec r =
+      parse_road("trapezoid:height=0.065,length=3,ramp=0.6,width=1.7,side=0.2,y=0.5,at=4", 0);
+  REQUIRE(r.lateral.size() == 1);
+  CHECK(r.profile->height(5) == 0);  // nothing left on the tracks' full width
+  CHECK(r.start == 4);
+  CHECK(r.end == Approx(7));
+  const LateralShape& s = r.lateral[0];
+  CHECK(s.profile->height(5) == Approx(0.065));
+  // Top from y = -0.15 to 1.15, side ramps to -0.35 and 1.35.
+  CHECK(s.coverage(0.5, 0.3) == Approx(1.0));
+  CHECK(s.coverage(2.0, 0.3) == 0.0);
+  CHECK(s.coverage(1.25, 0.0) == Approx(0.5));  // a point half way down the side ramp
+  // A 0.6 m wide tyre centred on the outer edge of the top: half on the top, then the ramp
+  // (mean share 0.5 over 0.2 m) and 0.1 m beyond: (0.3 + 0.2 * 0.5) / 0.6.
+  CHECK(s.coverage(1.15, 0.6) == Approx((0.3 + 0.1) / 0.6).epsilon(1e-5));
+  // Mirror symmetry about the shape's middle.
+  CHECK(s.coverage(0.5 - 0.9, 0.4) == Approx(s.coverage(0.5 + 0.9, 0.4)).epsilon(1e-12));
+  CHECK_THROWS_WITH(parse_road("trapezoid:height=0.06,length=3,ramp=0.6,y=1", 0),
+                    Catch::Contains("give its width"));
+  CHECK_THROWS_WITH(parse_road("halfsine:height=0.06,length=3,width=1,side=0.6", 0),
+                    Catch::Contains("side must lie within 0 to half the width"));
+  // A pothole under one wheel: a negative cleat 0.5 m wide.
+  const RoadSpec pothole = parse_road("cleat:height=-0.04,length=0.6,width=0.5,y=-1,at=6", 0);
+  CHECK(pothole.lateral[0].coverage(-1, 0.3) == Approx(1.0));
+  CHECK(pothole.lateral[0].coverage(1, 0.3) == 0.0);
+}
