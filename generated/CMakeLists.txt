@@ -2,7 +2,8 @@
 # build rewrites a folder whenever its model file or mbsgen changes (review it as a diff);
 # without it, the build fails when a folder is not what its model generates.
 set(BUMPWAVE_MODELS
-  pendulum double_pendulum spinning_top quarter_car fl6_planar truck3d
+  pendulum double_pendulum spinning_top quarter_car fl6_planar truck3d tandem_truck
+  city_bus passenger_car
   pendulum_cart5 pendulum_cart10 pendulum_cart20
   CACHE INTERNAL "Models with generated code")
 

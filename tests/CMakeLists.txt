@@ -71,9 +71,11 @@ add_executable(runtime_tests
   runtime/vehicle_test.cpp
   runtime/bad_input_test.cpp
   runtime/axial_element_test.cpp
-  runtime/truck3d_test.cpp)
+  runtime/truck3d_test.cpp
+  runtime/fleet_test.cpp)
 target_link_libraries(runtime_tests PRIVATE bumpwave_test_main bumpwave_runtime
-  vehicle_quarter_car vehicle_fl6 model_truck3d model_pendulum model_spinning_top
+  vehicle_quarter_car vehicle_fl6 model_truck3d model_tandem_truck model_city_bus
+  model_passenger_car model_pendulum model_spinning_top
   model_double_pendulum)
 target_compile_definitions(runtime_tests PRIVATE FL6_SIM="$<TARGET_FILE:fl6-sim>")
 add_dependencies(runtime_tests fl6-sim)
