@@ -172,6 +172,17 @@ std::string tyre_model_text(const ModelDefinition& def, const std::string& chose
   return text.empty() ? "none" : text;
 }
 
+// "front = front_left_tyre front_right_tyre; rear = ...": the model's axles and their tyres.
+std::string axles_text(const ModelDefinition& def) {
+  std::string text;
+  for (std::size_t a = 0; a < def.axles.size(); ++a) {
+    text += fmt::format("{}{} =", a == 0 ? "" : "; ", def.axles[a].name);
+    for (const auto& t : def.tyres)
+      if (t.axle == static_cast<int>(a)) text += fmt::format(" {}", t.name);
+  }
+  return text;
+}
+
 LoadFileHeader header_of(const VehicleModel& model, const Options& o, const Roads& roads,
                          double speed) {
   LoadFileHeader h;
@@ -190,6 +201,7 @@ LoadFileHeader header_of(const VehicleModel& model, const Options& o, const Road
   h.lines.push_back(fmt::format("road, left track: {}", roads.left.text));
   h.lines.push_back(fmt::format("road, right track: {}", roads.right.text));
   h.lines.push_back(fmt::format("tyre model: {}", tyre_model_text(def, o.tyre)));
+  if (!def.axles.empty()) h.lines.push_back("axles: " + axles_text(def));
   h.lines.push_back(fmt::format("output rate: {:.6g} Hz", o.rate));
   return h;
 }

@@ -83,6 +83,23 @@ grep -q "2 m of c_s 140 m/s" "$work/mine-study/halfsine_h0.06_v35/report.md" ||
   fail "the study's report does not name the scenario's site"
 paste -d, "$work/mine-study/halfsine_h0.03_v35/soil/ppv.csv" "$work/mine-study/halfsine_h0.06_v35/soil/ppv.csv" |
   awk -F, 'NR > 1 && !($16 > $8) {exit 1}' || fail "the study's heights did not reach the road"
+# Other vehicles, from their model files alone: the three-axle truck's six tyres grouped by
+# its declared axles; the bus over a cushion under its left wheels, whose loads are not
+# mirror-symmetric, so soilfe meshes the whole hemisphere.
+cat >"$work/tandem.json" <<'JSON'
+{"vehicle": "tandem_truck", "speed_kmh": 30,
+ "soil": {"fmax": 10, "radius": 12, "duration": 0.6, "centre": 0.5},
+ "receivers": {"line": {"x": 3.85, "distances": [3, 6]}}}
+JSON
+"$here/tools/predict" "$work/tandem.json" --out "$work/tandem" --build-dir "$build" >/dev/null
+[ "$(head -1 "$work/tandem/axle_loads.csv")" = "t,front_kN,rear1_kN,rear2_kN" ] ||
+  fail "the tandem's axles: $(head -1 "$work/tandem/axle_loads.csv")"
+grep -q "Three-axle 26 t rigid truck" "$work/tandem/report.md" || fail "the report does not name the tandem"
+"$here/tools/predict" --vehicle city_bus --speed 20 --out "$work/bus" "${tiny[@]}"   --bump "trapezoid:height=0.065,length=3.0,ramp=0.52,width=1.9,side=0.26,y=1,at=3" >/dev/null
+grep -q "symmetry not used" "$work/bus/soil/soilfe.log" || fail "soilfe used symmetry under a one-sided cushion"
+awk -F, 'NR > 1 && !($8 > 0) {exit 1}' "$work/bus/soil/ppv.csv" || fail "the bus's PPV"
+if "$here/tools/predict" --vehicle bicycle --out "$work/none" 2>"$work/none.err"; then fail "an unknown vehicle ran"; fi
+grep -q "must be one of: quarter_car, fl6, truck3d" "$work/none.err" || fail "unknown vehicle: $(cat "$work/none.err")"
 echo '{"speed_kmh": 35, "sight": {}}' >"$work/bad.json"
 if "$here/tools/predict" "$work/bad.json" --out "$work/bad" 2>"$work/bad.err"; then fail "a bad scenario ran"; fi
 grep -q "unknown field 'sight'" "$work/bad.err" || fail "bad scenario: $(cat "$work/bad.err")"

@@ -1,5 +1,6 @@
 // Reads a load file (docs/load-format.md) and writes, for plotting, the axle loads (the sum
-// over each axle's wheel tracks, by the wheel name's first word) against time, and the
+// over each axle's tyres, as the header's "axles:" line groups them, else by the wheel
+// name's first word) against time, and the
 // amplitude spectrum of their dynamic part (load minus its value at t = 0), as in the
 // reference study's Figs. 4-5. Usage: axle_loads LOADS.csv HISTORY.csv SPECTRUM.csv
 #include <fmt/format.h>
@@ -27,7 +28,18 @@ int main(int argc, char** argv) {
   std::vector<double> times;
   std::map<std::string, std::vector<double>> axles;  // axle -> load per sample
   std::string line;
+  std::map<std::string, std::string> axle_of;  // tyre -> axle, from the header
   while (std::getline(in, line)) {
+    if (line.starts_with("# axles: ")) {
+      std::stringstream groups(line.substr(9));
+      std::string group;
+      while (std::getline(groups, group, ';')) {
+        std::stringstream words(group);
+        std::string axle, equals, tyre;
+        words >> axle >> equals;
+        while (words >> tyre) axle_of[tyre] = axle;
+      }
+    }
     if (line.empty() || line[0] == '#' || line.starts_with("t,")) continue;
     std::stringstream row(line);
     std::string t, wheel, x, y, fz;
@@ -35,7 +47,8 @@ int main(int argc, char** argv) {
         std::getline(row, y, ','), std::getline(row, fz, ',');
     const double time = std::stod(t);
     if (times.empty() || time > times.back()) times.push_back(time);
-    auto& a = axles[wheel.substr(0, wheel.find('_'))];
+    const auto named = axle_of.find(wheel);
+    auto& a = axles[named != axle_of.end() ? named->second : wheel.substr(0, wheel.find('_'))];
     a.resize(times.size(), 0.0);
     a.back() += std::stod(fz);
   }

@@ -322,18 +322,31 @@ void write_human_response(std::ostream& out, const std::string& soil) {
 }
 
 void write_assumptions(std::ostream& out, const std::string& loads) {
-  std::string changed = "-";
-  for (const std::string& line : comment_lines(loads))
+  std::string changed = "-", model = "fl6_planar", description;
+  for (const std::string& line : comment_lines(loads)) {
     if (line.starts_with("parameters changed from defaults: "))
       changed = line.substr(std::string("parameters changed from defaults: ").size());
+    if (line.starts_with("model: ")) {
+      const std::string rest = line.substr(7);
+      model = rest.substr(0, rest.find(' '));
+      const auto open = rest.find('(');
+      if (open != std::string::npos) description = rest.substr(open + 1, rest.size() - open - 2);
+    }
+  }
+  const bool planar = model == "fl6_planar" || description.find("planar") != std::string::npos;
+  const std::string data =
+      model == "fl6_planar"
+          ? "a representative FL6-class truck (`shared/reference`)"
+          : fmt::format("a representative vehicle, {} (`models/{}.mbs`, docs/vehicles.md)",
+                        description.empty() ? model : description, model);
   out << "## Assumptions and limits\n\n"
-         "- **Vehicle data**: a representative FL6-class truck (`shared/reference`), not a "
-         "measured vehicle; parameters changed from those: "
-      << changed
-      << ".\n"
-         "- **Vehicle model**: planar (bounce and pitch of chassis and cab, axle bounce), the "
-         "same profile under both tracks; no roll.\n"
-         "- **Loads straight on the soil**: the tyre pressures act on the ground's surface; "
+      << "- **Vehicle data**: " << data
+      << ", not a measured vehicle; parameters changed from those: " << changed << ".\n"
+      << (planar ? "- **Vehicle model**: planar (bounce and pitch of the bodies, axle bounce), "
+                   "the same profile under both tracks; no roll.\n"
+                 : "- **Vehicle model**: spatial (bounce, pitch and roll), each tyre on the "
+                   "road under its own track and lateral position.\n")
+      << "- **Loads straight on the soil**: the tyre pressures act on the ground's surface; "
          "the pavement's layers and stiffness are not modelled.\n"
          "- **Linear, damped ground** (constant Q over 1 Hz-f_max), layered as given; "
          "free field, no buildings.\n"

@@ -35,10 +35,8 @@ read_scenario() {
   error=$(jq empty "$scenario" 2>&1) || scenario_fail "not valid JSON: ${error#jq: error (at *): }"
   [ "$(jq -r type "$scenario")" = object ] || scenario_fail "must be a JSON object"
   scenario_fields . vehicle speed_kmh road site receivers soil description study
-  local vehicle
-  vehicle=$(jq -r '.vehicle // "fl6"' "$scenario")
-  [ "$vehicle" = fl6 ] || scenario_fail "vehicle: '$vehicle' is not built here (vehicles: fl6)"
   local v
+  v=$(jq -r '.vehicle // empty' "$scenario"); [ -z "$v" ] || vehicle=$v  # predict checks it
   v=$(scenario_number .speed_kmh); [ -z "$v" ] || speed=$v
   scenario_fields .road bump shape height receivers_x
   v=$(jq -r '.road.bump // empty' "$scenario"); [ -z "$v" ] || bump=$v
