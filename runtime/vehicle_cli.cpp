@@ -114,10 +114,16 @@ void print_statics(const VehicleModel& model, const Workspace& ws, const Statics
 
 void print_modes(const VehicleModel& model, const std::vector<Mode>& modes) {
   fmt::print("{:>4} {:>10} {:>10} {:>8}  shape\n", "mode", "f [Hz]", "fd [Hz]", "zeta");
-  for (std::size_t i = 0; i < modes.size(); ++i)
-    fmt::print("{:>4} {:>10.3f} {:>10.3f} {:>8.3f}  {}\n", i + 1, modes[i].frequency_hz,
-               modes[i].damped_frequency_hz, modes[i].damping_ratio,
-               describe_shape(*model.definition, modes[i].shape));
+  for (std::size_t i = 0; i < modes.size(); ++i) {
+    const std::string shape = describe_shape(*model.definition, modes[i].shape);
+    // A coordinate nothing holds (a wheel's free spin) has no frequency and no damping ratio.
+    if (modes[i].frequency_hz < 1e-6)
+      fmt::print("{:>4} {:>10} {:>10} {:>8}  {} (free: no stiffness)\n", i + 1, "0", "-", "-",
+                 shape);
+    else
+      fmt::print("{:>4} {:>10.3f} {:>10.3f} {:>8.3f}  {}\n", i + 1, modes[i].frequency_hz,
+                 modes[i].damped_frequency_hz, modes[i].damping_ratio, shape);
+  }
 }
 
 // Where the tyres touch the road at the start: the front and rear edges of all contacts.

@@ -17,7 +17,7 @@ constexpr std::array<bumpwave::ParameterInfo, 34> parameters{{
     {"x_s", -3.7, "m", "body centre of gravity (loaded), x"},
     {"z_s0", 1.1, "m", "body centre of gravity (loaded), height"},
     {"x_r", -5.845, "m", "rear axle, x (the wheelbase is -x_r)"},
-    {"z_a0", 0.5, "m", "axle centre nominal height (unloaded tyre radius)"},
+    {"z_a0", 0.48, "m", "axle centre nominal height (unloaded tyre radius)"},
     {"track_f", 2.1, "m", "front wheel centres, left to right"},
     {"track_r", 1.85, "m", "rear twin-pair centres, left to right"},
     {"b_sf", 0.75, "m", "front air springs, half distance left to right"},
@@ -40,7 +40,7 @@ constexpr std::array<bumpwave::ParameterInfo, 34> parameters{{
     {"c_tf", 1500.0, "N s/m", "front tyre damping"},
     {"k_tr", 2e+06, "N/m", "rear twin pair, radial stiffness"},
     {"c_tr", 3000.0, "N s/m", "rear twin pair damping"},
-    {"r0", 0.5, "m", "tyre unloaded radius"},
+    {"r0", 0.48, "m", "tyre unloaded radius (275/70 R22.5)"},
     {"w_tf", 0.28, "m", "front tyre contact width"},
     {"w_tr", 0.6, "m", "rear twin pair contact width (both tyres and the gap)"},
     {"c_px", 6e+06, "N/m^2", "tyre longitudinal brush stiffness per unit contact area"},
@@ -1612,7 +1612,7 @@ void element_values([[maybe_unused]] bumpwave::VectorRef param_, Eigen::VectorXd
   const double c_tf = param_[25];  // [N s/m] front tyre damping
   const double k_tr = param_[26];  // [N/m] rear twin pair, radial stiffness
   const double c_tr = param_[27];  // [N s/m] rear twin pair damping
-  const double r0 = param_[28];  // [m] tyre unloaded radius
+  const double r0 = param_[28];  // [m] tyre unloaded radius (275/70 R22.5)
   const double w_tf = param_[29];  // [m] front tyre contact width
   const double w_tr = param_[30];  // [m] rear twin pair contact width (both tyres and the gap)
   const double c_px = param_[31];  // [N/m^2] tyre longitudinal brush stiffness per unit contact area

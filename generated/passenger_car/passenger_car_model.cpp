@@ -17,7 +17,7 @@ constexpr std::array<bumpwave::ParameterInfo, 26> parameters{{
     {"x_s", -1.15, "m", "body centre of gravity, x"},
     {"z_s0", 0.55, "m", "body centre of gravity, height"},
     {"x_r", -2.65, "m", "rear axle, x (the wheelbase is -x_r)"},
-    {"z_a0", 0.31, "m", "wheel centre nominal height (unloaded tyre radius)"},
+    {"z_a0", 0.316, "m", "wheel centre nominal height (unloaded tyre radius)"},
     {"track_f", 1.55, "m", "front wheel centres, left to right"},
     {"track_r", 1.53, "m", "rear wheel centres, left to right"},
     {"m_s", 1290.0, "kg", "body with two occupants"},
@@ -33,7 +33,7 @@ constexpr std::array<bumpwave::ParameterInfo, 26> parameters{{
     {"c_sr", 2200.0, "N s/m", "rear damping at the wheel, per wheel"},
     {"k_t", 220000.0, "N/m", "tyre (205/55 R16) radial stiffness"},
     {"c_t", 100.0, "N s/m", "tyre damping"},
-    {"r0", 0.31, "m", "tyre unloaded radius"},
+    {"r0", 0.316, "m", "tyre unloaded radius (205/55 R16)"},
     {"w_t", 0.18, "m", "tyre contact width"},
     {"c_px", 6e+06, "N/m^2", "tyre longitudinal brush stiffness per unit contact area"},
     {"c_py", 4e+06, "N/m^2", "tyre lateral brush stiffness per unit contact area"},
@@ -1056,7 +1056,7 @@ void element_values([[maybe_unused]] bumpwave::VectorRef param_, Eigen::VectorXd
   const double c_sr = param_[18];  // [N s/m] rear damping at the wheel, per wheel
   const double k_t = param_[19];  // [N/m] tyre (205/55 R16) radial stiffness
   const double c_t = param_[20];  // [N s/m] tyre damping
-  const double r0 = param_[21];  // [m] tyre unloaded radius
+  const double r0 = param_[21];  // [m] tyre unloaded radius (205/55 R16)
   const double w_t = param_[22];  // [m] tyre contact width
   const double c_px = param_[23];  // [N/m^2] tyre longitudinal brush stiffness per unit contact area
   const double c_py = param_[24];  // [N/m^2] tyre lateral brush stiffness per unit contact area
