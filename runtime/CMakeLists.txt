@@ -26,6 +26,7 @@ add_library(bumpwave_runtime STATIC
   road/measured_profile.cpp
   road/profile_shapes.cpp
   road/road_spec.cpp
+  run_policy.cpp
   static_preloads.cpp
   statics.cpp
   time_history_file.cpp

@@ -14,7 +14,7 @@
 #include "integrator.h"
 #include "modes.h"
 #include "parameter_overrides.h"
-#include "road/road_spec.h"
+#include "run_policy.h"
 #include "statics.h"
 #include "time_history_file.h"
 
@@ -126,47 +126,6 @@ void print_modes(const VehicleModel& model, const std::vector<Mode>& modes) {
   }
 }
 
-// Where the tyres touch the road at the start: the front and rear edges of all contacts.
-std::pair<double, double> contact_extent(const VehicleModel& model, Workspace& ws,
-                                         const Eigen::VectorXd& q) {
-  Eigen::VectorXd f(model.free_count()), zero = Eigen::VectorXd::Zero(model.free_count());
-  residual(model, ws, 0.0, q, zero, zero, f);
-  double front = -1e300, rear = 1e300;
-  for (const auto& [name, tyre] : ContactLoadFile::tyres(model)) {
-    const ContactPatch p = tyre->contact(ws.kinematics, 0.0);
-    front = std::max(front, p.centre.x() + p.half_length);
-    rear = std::min(rear, p.centre.x() - p.half_length);
-  }
-  return {front, rear};
-}
-
-struct Roads {
-  RoadSpec left, right;
-  std::vector<LateralShape> lateral;  // from every option, each shape once
-  bool any = false;
-  double start() const { return std::min(left.start, right.start); }
-  double end() const { return std::max(left.end, right.end); }
-};
-
-Roads parse_roads(const Options& o, double default_start) {
-  Roads r;
-  const std::string both = o.bump.empty() ? "flat" : o.bump;
-  r.left = parse_road(o.bump_left.empty() ? both : o.bump_left, default_start);
-  r.right = parse_road(o.bump_right.empty() ? both : o.bump_right, default_start);
-  r.any = !o.bump.empty() || !o.bump_left.empty() || !o.bump_right.empty();
-  // A lateral shape stands where its y puts it, whichever option names it.
-  auto collect = [&](const RoadSpec& spec) {
-    r.lateral.insert(r.lateral.end(), spec.lateral.begin(), spec.lateral.end());
-  };
-  if (!o.bump_left.empty()) collect(r.left);
-  if (!o.bump_right.empty()) collect(r.right);
-  if (!o.bump.empty())
-    collect(o.bump_left.empty()    ? r.left
-            : o.bump_right.empty() ? r.right
-                                   : parse_road(o.bump, default_start));
-  return r;
-}
-
 // fromm or point: the one chosen, or the one every tyre declares ("mixed" otherwise).
 std::string tyre_model_text(const ModelDefinition& def, const std::string& chosen) {
   if (!chosen.empty()) return chosen;
@@ -189,7 +148,7 @@ std::string axles_text(const ModelDefinition& def) {
   return text;
 }
 
-LoadFileHeader header_of(const VehicleModel& model, const Options& o, const Roads& roads,
+LoadFileHeader header_of(const VehicleModel& model, const Options& o, const PlacedRoads& roads,
                          double speed) {
   LoadFileHeader h;
   const ModelDefinition& def = *model.definition;
@@ -234,33 +193,6 @@ VehicleSetup setup_from(const Options& o, const ModelDefinition& def) {
   return setup;
 }
 
-double speed_of(const VehicleSetup& setup, const ModelDefinition& def) {
-  return def.speed_parameter < 0 ? 0.0 : setup.parameters[def.speed_parameter];
-}
-
-// Places the road under the settled vehicle's tyres (whose contacts span [rear, front] at
-// t = 0) and returns the duration: the one asked for, or until the rear tyres have left the
-// profile plus 2 s for the body modes to decay.
-double place_road(const Options& o, const Roads& roads, double speed, double front, double rear) {
-  if (!roads.any) return o.duration;
-  if (!(speed > 0))
-    throw std::invalid_argument("--bump: needs a vehicle that moves forward (a positive speed v0)");
-  if (roads.start() < front + 0.5)
-    throw std::invalid_argument(fmt::format(
-        "--bump: the road profile starts at s = {:.3g} m, under or just ahead of the front tyre "
-        "(its "
-        "contact reaches x = {:.3g} m at t = 0); place it at {:.3g} m or further with at=",
-        roads.start(), front, front + 0.5));
-  const double duration = o.duration_given ? o.duration : (roads.end() - rear + 0.5) / speed + 2.0;
-  if (front + speed * duration < roads.start())
-    throw std::invalid_argument(
-        fmt::format("--bump: the profile at s = {:.3g} m lies beyond the simulated road (the front "
-                    "tyre reaches "
-                    "x = {:.3g} m in {:.3g} s)",
-                    roads.start(), front + speed * duration, duration));
-  return duration;
-}
-
 void simulate(const Options& o, const VehicleModel& model, Workspace& ws, const Eigen::VectorXd& q,
               const Eigen::VectorXd& v, double duration, const LoadFileHeader& header) {
   IntegrationOptions options;
@@ -303,34 +235,26 @@ int run(const Options& o, const VehicleDescription& vehicle) {
                                 ": empty value (a road is e.g. trapezoid:height=0.054,...)");
   check_outputs(o);
   const ModelDefinition& def = vehicle.model;
-  VehicleSetup setup = setup_from(o, def);
-  // Settle on a flat road first, to see where the tyres stand and place the road ahead.
-  VehicleModel model = build_vehicle(vehicle, setup);
-  if (o.list_parameters) return list_parameters(model), 0;
-  const int n = model.free_count();
-  Eigen::VectorXd q = Eigen::VectorXd::Zero(n), v = Eigen::VectorXd::Zero(n);
-  apply_initial(def, o.initial, q, v);
-  const bool settle = !o.no_settle || o.statics || o.modes;
-  Workspace flat(model);
-  if (settle) q = solve_statics(model, flat, 0.0, q).q;
-  const auto [front, rear] =
-      ContactLoadFile::tyres(model).empty() ? std::pair(0.0, 0.0) : contact_extent(model, flat, q);
-  const Roads roads = parse_roads(o, front + 3.0);
-  const double duration = place_road(o, roads, speed_of(setup, def), front, rear);
-  if (roads.any) {
-    setup.left_track = roads.left.profile, setup.right_track = roads.right.profile;
-    setup.lateral_shapes = roads.lateral;
-    model = build_vehicle(vehicle, setup);
+  RunRequest request;
+  request.setup = setup_from(o, def);
+  if (o.list_parameters) return list_parameters(build_vehicle(vehicle, request.setup)), 0;
+  request.roads = {o.bump, o.bump_left, o.bump_right};
+  if (o.duration_given) request.duration = o.duration;
+  request.settle = !o.no_settle || o.statics || o.modes;
+  const int n = def.free_count();
+  request.q = Eigen::VectorXd::Zero(n), request.v = Eigen::VectorXd::Zero(n);
+  apply_initial(def, o.initial, request.q, request.v);
+  RunPlan plan = plan_run(vehicle, std::move(request));
+  Workspace ws(plan.model);
+  if (o.statics) {
+    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(n);
+    Eigen::VectorXd f(n);
+    residual(plan.model, ws, 0.0, plan.q, zero, zero, f);  // element forces at the start
+    return print_statics(plan.model, ws, *plan.statics), 0;
   }
-  Workspace ws(model);
-  if (settle) {
-    const StaticsResult s = solve_statics(model, ws, 0.0, q);
-    q = s.q;
-    if (o.statics) return print_statics(model, ws, s), 0;
-  }
-  check_mass_matrix(model, ws, 0.0, q);
-  if (o.modes) return print_modes(model, modes(linearise(model, ws, 0.0, q))), 0;
-  simulate(o, model, ws, q, v, duration, header_of(model, o, roads, speed_of(setup, def)));
+  if (o.modes) return print_modes(plan.model, modes(linearise(plan.model, ws, 0.0, plan.q))), 0;
+  simulate(o, plan.model, ws, plan.q, plan.v, plan.duration,
+           header_of(plan.model, o, plan.roads, plan.speed));
   return 0;
 }
 

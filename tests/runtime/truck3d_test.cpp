@@ -11,7 +11,7 @@
 #include "fl6_planar_model.h"
 #include "integrator.h"
 #include "modes.h"
-#include "road/road_spec.h"
+#include "run_policy.h"
 #include "statics.h"
 #include "truck3d_model.h"
 
@@ -21,15 +21,17 @@ namespace {
 
 // Per-axle tyre load histories [N] over the reference plateau at 30 km/h, Fromm tyres.
 std::map<std::string, std::vector<double>> axle_loads(const ModelDefinition& def) {
-  VehicleSetup setup{def.default_parameters(), nullptr, nullptr, std::nullopt};
-  const RoadSpec road = parse_road("trapezoid:height=0.054,length=1.7,ramp=0.4,at=3", 0);
-  setup.left_track = setup.right_track = road.profile;
-  const VehicleModel model = build_vehicle(declared_vehicle(def), setup);
+  RunRequest request;
+  request.setup.parameters = def.default_parameters();
+  request.roads.both = "trapezoid:height=0.054,length=1.7,ramp=0.4,at=3";
+  request.duration = 2.0;
+  const RunPlan plan = plan_run(declared_vehicle(def), request);
+  const VehicleModel& model = plan.model;
   Workspace ws(model);
+  const Eigen::VectorXd& q = plan.q;
   const int n = model.free_count();
-  const Eigen::VectorXd q = solve_statics(model, ws, 0.0, Eigen::VectorXd::Zero(n)).q;
   IntegrationOptions options;
-  options.duration = 2.0, options.output_rate = 500, options.relative_tolerance = 1e-7;
+  options.duration = plan.duration, options.output_rate = 500, options.relative_tolerance = 1e-7;
   std::map<std::string, std::vector<double>> loads;
   integrate(model, ws, q, Eigen::VectorXd::Zero(n), options,
             [&](double, auto&, auto&, auto&, const Workspace& w) {
