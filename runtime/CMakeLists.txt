@@ -6,6 +6,12 @@ target_include_directories(bumpwave_model_interface INTERFACE
 set_target_properties(bumpwave_model_interface PROPERTIES EXPORT_NAME model_interface)
 target_link_libraries(bumpwave_model_interface INTERFACE Eigen3::Eigen)
 
+# The load file's format, shared by its writer here and its reader in soil/.
+add_library(bumpwave_load_format INTERFACE)
+target_include_directories(bumpwave_load_format INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/bumpwave>)
+set_target_properties(bumpwave_load_format PROPERTIES EXPORT_NAME load_format)
+
 find_package(SUNDIALS 6 REQUIRED)
 
 add_library(bumpwave_runtime STATIC
@@ -35,7 +41,7 @@ target_include_directories(bumpwave_runtime PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/bumpwave>)
 set_target_properties(bumpwave_runtime PROPERTIES EXPORT_NAME runtime)
 target_link_libraries(bumpwave_runtime
-  PUBLIC bumpwave_model_interface fmt::fmt
+  PUBLIC bumpwave_model_interface bumpwave_load_format fmt::fmt
   PRIVATE SUNDIALS::ida_shared SUNDIALS::nvecserial_shared
           SUNDIALS::sunmatrixdense_shared SUNDIALS::sunlinsoldense_shared)
 bumpwave_warnings(bumpwave_runtime)
@@ -69,7 +75,8 @@ function(bumpwave_add_vehicle)
 endfunction()
 
 # The installed toolkit (find_package(Bumpwave) then bumpwave_add_vehicle: BumpwaveConfig.cmake.in).
-install(TARGETS bumpwave_runtime bumpwave_vehicle_cli bumpwave_model_interface EXPORT BumpwaveTargets
+install(TARGETS bumpwave_runtime bumpwave_vehicle_cli bumpwave_model_interface bumpwave_load_format
+  EXPORT BumpwaveTargets
   ARCHIVE DESTINATION lib)
 install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/ DESTINATION include/bumpwave
   FILES_MATCHING PATTERN "*.h")

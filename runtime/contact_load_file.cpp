@@ -4,6 +4,8 @@
 
 #include <stdexcept>
 
+#include "load_format.h"
+
 namespace bumpwave {
 
 std::vector<std::pair<std::string, const TyreContact*>> ContactLoadFile::tyres(
@@ -32,12 +34,13 @@ ContactLoadFile::ContactLoadFile(const std::string& path, const std::string& pre
                                  const VehicleModel& model, const LoadFileHeader& header)
     : tyres_(tyres(model)), loads_(path_for(tyres_, path)) {
   std::ofstream& out = loads_.stream();
-  out << "# bumpwave load file, format 1 (docs/load-format.md)\n";
+  out << "# " << load_format::tag << load_format::version << " (docs/load-format.md)\n";
   out << "# written by Bumpwave " BUMPWAVE_VERSION "\n";
   for (const auto& line : header.lines) out << "# " << line << "\n";
-  out << "# units: t [s], x y [m] contact centre in ground axes, fz fx fy [N] forces on the road"
-         " in ground axes (fz > 0 presses down), a b [m] contact half-length and half-width\n";
-  out << "t,wheel,x,y,fz,fx,fy,a,b\n";
+  out << "# units: " << load_format::units << "\n";
+  for (std::size_t i = 0; i < load_format::columns.size(); ++i)
+    out << (i ? "," : "") << load_format::columns[i];
+  out << "\n";
   if (!pressures_path.empty()) {
     pressures_ = std::make_unique<AtomicOutputFile>(pressures_path);
     pressures_->stream()

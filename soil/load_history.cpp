@@ -7,10 +7,12 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "load_format.h"
+
 namespace soil {
 namespace {
 
-const char* const columns[] = {"t", "wheel", "x", "y", "fz", "fx", "fy", "a", "b"};
+const auto& columns = bumpwave::load_format::columns;  // shared with the writer
 
 std::vector<std::string> split(const std::string& line) {
   std::vector<std::string> fields;
@@ -81,12 +83,12 @@ namespace {
 
 // "# bumpwave load file, format N": this soilfe reads format 1 (files without the line too).
 void check_format_version(const std::string& line, const std::string& path, int number) {
-  const std::string tag = "bumpwave load file, format ";
+  const std::string tag(bumpwave::load_format::tag);
   const auto at = line.find(tag);
   if (at == std::string::npos) return;
   const std::string version =
       line.substr(at + tag.size(), line.find_first_of(" (", at + tag.size()) - (at + tag.size()));
-  if (version != "1")
+  if (version != std::to_string(bumpwave::load_format::version))
     throw std::invalid_argument(
         fmt::format("{}:{}: load file format '{}' is unknown (this soilfe reads format 1)", path,
                     number, version));

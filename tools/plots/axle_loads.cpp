@@ -5,14 +5,14 @@
 // reference study's Figs. 4-5. Usage: axle_loads LOADS.csv HISTORY.csv SPECTRUM.csv
 #include <fmt/format.h>
 
-#include <cmath>
 #include <fstream>
 #include <iostream>
 #include <map>
-#include <numbers>
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include "spectra.h"
 
 int main(int argc, char** argv) {
   if (argc == 2 && std::string(argv[1]) == "--version")
@@ -62,22 +62,23 @@ int main(int argc, char** argv) {
     for (const auto& [name, loads] : axles) history << fmt::format(",{:.4f}", loads[i] / 1e3);
     history << "\n";
   }
-  // Amplitude spectrum |F(f)| dt of the dynamic load, by direct Fourier sums up to 100 Hz.
+  // Amplitude spectrum |F(f)| dt of the dynamic load up to 100 Hz, by the soil step's own
+  // routine (direct Fourier sums at a fixed sample step).
   const double dt = times[1] - times[0], duration = dt * static_cast<double>(times.size());
+  std::vector<double> frequencies;
+  for (double f = 0; f <= 100.0; f += 0.5 / duration) frequencies.push_back(f);
+  std::map<std::string, std::vector<double>> spectra;
+  for (const auto& [name, loads] : axles) {
+    std::vector<double> dynamic(loads.size());
+    for (std::size_t i = 0; i < loads.size(); ++i) dynamic[i] = loads[i] - loads[0];
+    spectra[name] = soil::amplitude_spectrum(dynamic, dt, frequencies);
+  }
   spectrum << "f_Hz";
   for (const auto& [name, loads] : axles) spectrum << "," << name << "_N_s";
   spectrum << "\n";
-  for (double f = 0; f <= 100.0; f += 0.5 / duration) {
-    spectrum << fmt::format("{:.4f}", f);
-    for (const auto& [name, loads] : axles) {
-      double re = 0, im = 0;
-      for (std::size_t i = 0; i < times.size(); ++i) {
-        const double phase = 2 * std::numbers::pi * f * times[i];
-        re += (loads[i] - loads[0]) * std::cos(phase),
-            im -= (loads[i] - loads[0]) * std::sin(phase);
-      }
-      spectrum << fmt::format(",{:.6g}", std::hypot(re, im) * dt);
-    }
+  for (std::size_t k = 0; k < frequencies.size(); ++k) {
+    spectrum << fmt::format("{:.4f}", frequencies[k]);
+    for (const auto& [name, values] : spectra) spectrum << fmt::format(",{:.6g}", values[k]);
     spectrum << "\n";
   }
   return 0;
