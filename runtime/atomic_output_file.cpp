@@ -62,6 +62,22 @@ void remove_stale_temporaries(const std::string& target) {
 
 }  // namespace
 
+void commit_together(const std::vector<AtomicOutputFile*>& files) {
+  for (AtomicOutputFile* f : files) f->finish();
+  sigset_t held, previous;
+  sigemptyset(&held);
+  sigaddset(&held, SIGINT);
+  sigaddset(&held, SIGTERM);
+  ::sigprocmask(SIG_BLOCK, &held, &previous);
+  try {
+    for (AtomicOutputFile* f : files) f->publish();
+  } catch (...) {
+    ::sigprocmask(SIG_SETMASK, &previous, nullptr);
+    throw;
+  }
+  ::sigprocmask(SIG_SETMASK, &previous, nullptr);
+}
+
 AtomicOutputFile::AtomicOutputFile(std::string path)
     : path_(std::move(path)), temporary_(path_ + ".tmp" + std::to_string(::getpid())) {
   remove_stale_temporaries(path_);
@@ -78,10 +94,18 @@ AtomicOutputFile::~AtomicOutputFile() {
 }
 
 void AtomicOutputFile::commit() {
+  finish();
+  publish();
+}
+
+void AtomicOutputFile::finish() {
   stream_.close();
   if (!stream_)
     throw std::runtime_error(path_ + ": cannot write: " + std::strerror(errno) +
                              " (a full disk or a lost folder)");
+}
+
+void AtomicOutputFile::publish() {
   if (std::rename(temporary_.c_str(), path_.c_str()) != 0)
     throw std::runtime_error(
         path_ + ": cannot rename the finished file into place: " + std::strerror(errno));

@@ -4,6 +4,7 @@
 // behind; the temporaries of a run killed outright are removed by the next one.
 #include <fstream>
 #include <string>
+#include <vector>
 
 namespace bumpwave {
 
@@ -16,6 +17,9 @@ class AtomicOutputFile {
 
   std::ofstream& stream() { return stream_; }
   void commit();  // throws std::runtime_error naming the file if it could not be written
+  // commit() in two steps, for commit_together: close and check, then rename into place.
+  void finish();
+  void publish();
 
  private:
   std::string path_, temporary_;
@@ -23,5 +27,10 @@ class AtomicOutputFile {
   bool committed_ = false;
   int slot_ = -1;  // in the signal handler's list
 };
+
+// A run's outputs as one unit: every file finished (written and closed) before any is
+// renamed, so a full disk or a write error leaves all the earlier files as they were; the
+// renames run with SIGINT and SIGTERM held back, so a signal cannot split the set.
+void commit_together(const std::vector<AtomicOutputFile*>& files);
 
 }  // namespace bumpwave

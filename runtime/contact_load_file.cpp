@@ -65,8 +65,13 @@ void ContactLoadFile::write(double t, const Workspace& ws) {
 }
 
 void ContactLoadFile::commit() {
-  loads_.commit();
-  if (pressures_) pressures_->commit();
+  commit_together(files());
+}
+
+std::vector<AtomicOutputFile*> ContactLoadFile::files() {
+  std::vector<AtomicOutputFile*> f{&loads_};
+  if (pressures_) f.push_back(pressures_.get());
+  return f;
 }
 
 }  // namespace bumpwave

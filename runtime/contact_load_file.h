@@ -23,6 +23,7 @@ class ContactLoadFile {
                   const VehicleModel& model, const LoadFileHeader& header);
   void write(double t, const Workspace& ws);
   void commit();
+  std::vector<AtomicOutputFile*> files();  // the load file and its companion, for commit_together
 
   static std::vector<std::pair<std::string, const TyreContact*>> tyres(const VehicleModel& model);
 

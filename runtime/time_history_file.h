@@ -13,6 +13,7 @@ class TimeHistoryFile {
   TimeHistoryFile(const std::string& path, const VehicleModel& model);
   void write(double t, const Workspace& ws);
   void commit() { file_.commit(); }
+  AtomicOutputFile& file() { return file_; }
 
  private:
   AtomicOutputFile file_;

@@ -218,8 +218,12 @@ void simulate(const Options& o, const VehicleModel& model, Workspace& ws, const 
         if (history) history->write(t, w);
         if (loads) loads->write(t, w);
       });
-  if (history) history->commit();
-  if (loads) loads->commit();
+  // All outputs as one unit: none replaced unless every one is complete.
+  std::vector<AtomicOutputFile*> outputs;
+  if (history) outputs.push_back(&history->file());
+  if (loads)
+    for (AtomicOutputFile* f : loads->files()) outputs.push_back(f);
+  commit_together(outputs);
   if (!o.quiet)
     std::cerr << fmt::format(
         "{}: {:.3f} s simulated in {:.3f} s: {} steps, {} residual evaluations, {} Jacobians, "

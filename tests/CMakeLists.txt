@@ -72,7 +72,8 @@ add_executable(runtime_tests
   runtime/bad_input_test.cpp
   runtime/axial_element_test.cpp
   runtime/truck3d_test.cpp
-  runtime/fleet_test.cpp)
+  runtime/fleet_test.cpp
+  runtime/atomic_output_test.cpp)
 target_link_libraries(runtime_tests PRIVATE bumpwave_test_main bumpwave_runtime
   vehicle_quarter_car vehicle_fl6 model_truck3d model_tandem_truck model_city_bus
   model_passenger_car model_pendulum model_spinning_top
