@@ -12,10 +12,17 @@ target_include_directories(bumpwave_load_format INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/bumpwave>)
 set_target_properties(bumpwave_load_format PROPERTIES EXPORT_NAME load_format)
 
+# Output files that appear whole or not at all, for every program (the vehicle solvers,
+# soilfe): one writer.
+add_library(bumpwave_atomic_output STATIC atomic_output_file.cpp)
+target_include_directories(bumpwave_atomic_output PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/bumpwave>)
+set_target_properties(bumpwave_atomic_output PROPERTIES EXPORT_NAME atomic_output)
+bumpwave_warnings(bumpwave_atomic_output)
+
 find_package(SUNDIALS 6 REQUIRED)
 
 add_library(bumpwave_runtime STATIC
-  atomic_output_file.cpp
   elements/axial_element.cpp
   elements/axial_law.cpp
   elements/fromm_tyre.cpp
@@ -41,7 +48,7 @@ target_include_directories(bumpwave_runtime PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/bumpwave>)
 set_target_properties(bumpwave_runtime PROPERTIES EXPORT_NAME runtime)
 target_link_libraries(bumpwave_runtime
-  PUBLIC bumpwave_model_interface bumpwave_load_format fmt::fmt
+  PUBLIC bumpwave_model_interface bumpwave_load_format bumpwave_atomic_output fmt::fmt
   PRIVATE SUNDIALS::ida_shared SUNDIALS::nvecserial_shared
           SUNDIALS::sunmatrixdense_shared SUNDIALS::sunlinsoldense_shared)
 bumpwave_warnings(bumpwave_runtime)
@@ -76,6 +83,7 @@ endfunction()
 
 # The installed toolkit (find_package(Bumpwave) then bumpwave_add_vehicle: BumpwaveConfig.cmake.in).
 install(TARGETS bumpwave_runtime bumpwave_vehicle_cli bumpwave_model_interface bumpwave_load_format
+  bumpwave_atomic_output
   EXPORT BumpwaveTargets
   ARCHIVE DESTINATION lib)
 install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/ DESTINATION include/bumpwave

@@ -14,22 +14,34 @@ namespace bumpwave {
 namespace {
 
 // The temporaries being written, for the signal handler: fixed storage, as a handler may not
-// allocate. SIGINT and SIGTERM remove them, then end the process as the signal would.
+// allocate. SIGINT and SIGTERM remove them, then end the process as the signal would, or, when
+// the program has a handler of its own (soilfe unwinds to clean its staging folder), leave the
+// rest to it.
 constexpr int max_open = 16;
 char open_temporaries[max_open][4096];
 volatile std::sig_atomic_t in_use[max_open];
+struct sigaction previous_int, previous_term;
 
 extern "C" void remove_temporaries_and_exit(int signal) {
   for (int i = 0; i < max_open; ++i)
     if (in_use[i]) ::unlink(open_temporaries[i]);
+  const struct sigaction& previous = signal == SIGINT ? previous_int : previous_term;
+  if (!(previous.sa_flags & SA_SIGINFO) && previous.sa_handler != SIG_DFL &&
+      previous.sa_handler != SIG_IGN) {
+    previous.sa_handler(signal);
+    return;
+  }
   std::signal(signal, SIG_DFL);
   std::raise(signal);
 }
 
 int register_temporary(const std::string& path) {
   static const bool installed = [] {
-    std::signal(SIGINT, remove_temporaries_and_exit);
-    std::signal(SIGTERM, remove_temporaries_and_exit);
+    struct sigaction action {};
+    action.sa_handler = remove_temporaries_and_exit;
+    sigemptyset(&action.sa_mask);
+    ::sigaction(SIGINT, &action, &previous_int);
+    ::sigaction(SIGTERM, &action, &previous_term);
     return true;
   }();
   (void)installed;

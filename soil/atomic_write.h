@@ -1,6 +1,7 @@
 #pragma once
-// soilfe's output files appear complete or not at all: written to a temporary beside the
-// target and renamed; on failure the temporary is removed and the error names the file.
+// soilfe's output files appear complete or not at all, by the writer every program uses
+// (runtime/atomic_output_file.h): a temporary beside the target, renamed when complete; on
+// failure the temporary is removed and the error names the file and the system's reason.
 #include <filesystem>
 #include <string>
 
