@@ -79,12 +79,20 @@ Eigen::Vector3d axis_vector(int axis) {
   return u;
 }
 
-// A tabulated curve from `rows` (x, y) pairs starting at values[first].
-ResponseCurve curve(const Eigen::VectorXd& values, int first, int rows, const std::string& what) {
+// A tabulated curve from `rows` (x, y) pairs starting at values[first]. Its force must rise
+// with each row (`strictly`: a spring's stiffness is positive) or not fall (a damper's).
+ResponseCurve curve(const Eigen::VectorXd& values, int first, int rows, const std::string& what,
+                    bool strictly) {
   std::vector<double> x, y;
   for (int r = 0; r < rows; ++r) {
     x.push_back(values[first + 2 * r]);
     y.push_back(values[first + 2 * r + 1]);
+    if (r > 0 && !(strictly ? y[r] > y[r - 1] : y[r] >= y[r - 1]))
+      throw std::invalid_argument(fmt::format(
+          "{}: the force must {} from row to row ({}), rows {} and {} give {:g} N then {:g} N",
+          what, strictly ? "rise" : "not fall",
+          strictly ? "a spring's stiffness is positive" : "a damper takes energy", r, r + 1,
+          y[r - 1], y[r]));
   }
   return ResponseCurve::table(std::move(x), std::move(y), what);
 }
@@ -102,10 +110,10 @@ std::unique_ptr<AxialLaw> law_of(const Context& c, const ForceElementInfo& f, do
     return std::make_unique<BumpStop>(v[f.gap], v[f.stiffness], value(f.damping));
   const std::string name(f.name);
   ResponseCurve spring = f.deflection_table >= 0 ? curve(v, f.deflection_table, f.deflection_rows,
-                                                         "'" + name + "': force_deflection")
+                                                         name + ": force_deflection", true)
                                                  : ResponseCurve::linear(value(f.stiffness));
   ResponseCurve damper = f.velocity_table >= 0 ? curve(v, f.velocity_table, f.velocity_rows,
-                                                       "'" + name + "': force_velocity")
+                                                       name + ": force_velocity", false)
                                                : ResponseCurve::linear(value(f.damping));
   return std::make_unique<SpringDamper>(std::move(spring), std::move(damper), preload);
 }

@@ -143,3 +143,23 @@ TEST_CASE("a bus straddles a speed cushion that a car rides over; a full-width h
   CHECK(offset.rise.at("front_left_tyre") > 1.5 * offset.rise.at("front_right_tyre"));
   CHECK(offset.rise.at("rear_left_tyre") > 1.3 * offset.rise.at("rear_right_tyre"));
 }
+
+TEST_CASE("tabulated springs and dampers refuse curves that no spring or damper has") {
+  const ModelDefinition& bus = generated::city_bus::definition();
+  auto error = [&](const char* name, double value) {
+    Eigen::VectorXd p = bus.default_parameters();
+    p[bus.find_parameter(name)] = value;
+    try {
+      build_vehicle(declared_vehicle(bus), p);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  CHECK_THAT(error("k_af", -1), Catch::Contains("front_left_air_spring: force_deflection: the "
+                                                "force must rise from row to row"));
+  CHECK_THAT(error("k_af", 0), Catch::Contains("must rise"));
+  CHECK_THAT(error("c_ar", -5), Catch::Contains("rear_left_air_spring: force_velocity: the force "
+                                                "must not fall"));
+  CHECK(error("c_ar", 0) == "accepted");  // no damping is a damper's limit, not an error
+}
