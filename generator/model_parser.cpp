@@ -283,9 +283,22 @@ class ModelReader {
     }
   }
 
+  // A top-level statement inside a block means the block's `end` is missing.
+  void refuse_unclosed_block(const std::string& keyword, const SourceLocation& where) const {
+    static const std::set<std::string> top_level = {
+        "model", "param", "coord", "body", "force", "tyre", "axle", "gravity", "speed", "require"};
+    if (block_ == Block::none || !top_level.count(keyword)) return;
+    if (block_ == Block::tyre && keyword == "model") return;  // a tyre's field too
+    const std::string open = block_ == Block::body    ? "body '" + model_.bodies.back().name
+                             : block_ == Block::force ? "force '" + model_.forces.back().name
+                                                      : "tyre '" + model_.tyres.back().name;
+    throw ModelError(where, "'" + keyword + "' inside " + open + "': its 'end' is missing");
+  }
+
   void statement(LineCursor& line) {
     const SourceLocation where = line.here();
     const std::string keyword = line.identifier("a statement");
+    refuse_unclosed_block(keyword, where);
     if (block_ == Block::body) return body_statement(keyword, where, line);
     if (block_ == Block::force)
       return element_statement(model_.forces.back().fields, keyword, where, line);

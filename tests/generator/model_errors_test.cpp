@@ -258,4 +258,6 @@ TEST_CASE("bad force elements, tyres and axles are located") {
   check_elements("require a > zz\n", 11, 13, "unknown symbol 'zz'");
   check_elements("force top spring_damper top b\n  stiffness a\nend\n", 11, 7,
                  "duplicate name 'top'");
+  check_elements("force s spring_damper top b\n  stiffness a\ntyre w at hub\n", 13, 1,
+                 "'tyre' inside force 's': its 'end' is missing");
 }
