@@ -11,7 +11,7 @@ namespace {
 
 [[maybe_unused]] inline double square(double x) { return x * x; }
 
-constexpr std::array<bumpwave::ParameterInfo, 34> parameters{{
+constexpr std::array<bumpwave::ParameterInfo, 37> parameters{{
     {"x0", 0.0, "m", "front axle position at t = 0"},
     {"v0", 5.555555555555555, "m/s", "constant forward speed (20 km/h)"},
     {"x_s", -3.7, "m", "body centre of gravity (loaded), x"},
@@ -36,6 +36,9 @@ constexpr std::array<bumpwave::ParameterInfo, 34> parameters{{
     {"c_af", 10000.0, "N s/m", "front damper coefficient, per side"},
     {"k_ar", 244000.0, "N/m", "rear air spring stiffness, per side"},
     {"c_ar", 17000.0, "N s/m", "rear damper coefficient, per side"},
+    {"gap_bs", 0.07, "m", "bump-stop clearance in compression, from the ride height"},
+    {"k_bs", 2e+06, "N/m", "bump-stop (rubber buffer) stiffness, per side"},
+    {"c_bs", 2000.0, "N s/m", "bump-stop damping, per side"},
     {"k_tf", 1e+06, "N/m", "front tyre (275/70 R22.5), radial stiffness"},
     {"c_tf", 1500.0, "N s/m", "front tyre damping"},
     {"k_tr", 2e+06, "N/m", "rear twin pair, radial stiffness"},
@@ -80,7 +83,7 @@ constexpr std::array<bumpwave::PointInfo, 12> points{{
     {"rear_right_hub", 2, "Tdisp(0, -track_r/2, 0)"},
 }};
 
-constexpr std::array<bumpwave::ValueInfo, 96> values{{
+constexpr std::array<bumpwave::ValueInfo, 108> values{{
     {"front_left_air_spring", "force_deflection", "-0.10"},
     {"front_left_air_spring", "force_deflection", "-0.082*k_af"},
     {"front_left_air_spring", "force_deflection", "-0.05"},
@@ -145,6 +148,18 @@ constexpr std::array<bumpwave::ValueInfo, 96> values{{
     {"rear_right_air_spring", "force_velocity", "0"},
     {"rear_right_air_spring", "force_velocity", "1"},
     {"rear_right_air_spring", "force_velocity", "0.6*c_ar"},
+    {"front_left_bump_stop", "gap", "gap_bs"},
+    {"front_left_bump_stop", "stiffness", "k_bs"},
+    {"front_left_bump_stop", "damping", "c_bs"},
+    {"front_right_bump_stop", "gap", "gap_bs"},
+    {"front_right_bump_stop", "stiffness", "k_bs"},
+    {"front_right_bump_stop", "damping", "c_bs"},
+    {"rear_left_bump_stop", "gap", "gap_bs"},
+    {"rear_left_bump_stop", "stiffness", "k_bs"},
+    {"rear_left_bump_stop", "damping", "c_bs"},
+    {"rear_right_bump_stop", "gap", "gap_bs"},
+    {"rear_right_bump_stop", "stiffness", "k_bs"},
+    {"rear_right_bump_stop", "damping", "c_bs"},
     {"front_left_tyre", "radius", "r0"},
     {"front_left_tyre", "stiffness", "k_tf"},
     {"front_left_tyre", "damping", "c_tf"},
@@ -181,7 +196,7 @@ constexpr std::array<bumpwave::ValueInfo, 96> values{{
 
 // name, law, from, to, axis (-1: along the line; 0-5: +x +y +z -x -y -z of from's body),
 // values: stiffness, damping, preload, length, gap, static preload, tables, description
-constexpr std::array<bumpwave::ForceElementInfo, 4> forces{{
+constexpr std::array<bumpwave::ForceElementInfo, 8> forces{{
     {"front_left_air_spring", bumpwave::ForceLaw::spring_damper, {true, 0}, {true, 4}, 5,
      -1, -1, -1, -1, -1, true, 0, 5, 10, 3, ""},
     {"front_right_air_spring", bumpwave::ForceLaw::spring_damper, {true, 1}, {true, 5}, 5,
@@ -190,25 +205,33 @@ constexpr std::array<bumpwave::ForceElementInfo, 4> forces{{
      -1, -1, -1, -1, -1, true, 32, 5, 42, 3, ""},
     {"rear_right_air_spring", bumpwave::ForceLaw::spring_damper, {true, 3}, {true, 9}, 5,
      -1, -1, -1, -1, -1, true, 48, 5, 58, 3, ""},
+    {"front_left_bump_stop", bumpwave::ForceLaw::bump_stop, {true, 0}, {true, 4}, 5,
+     65, 66, -1, -1, 64, false, -1, 0, -1, 0, ""},
+    {"front_right_bump_stop", bumpwave::ForceLaw::bump_stop, {true, 1}, {true, 5}, 5,
+     68, 69, -1, -1, 67, false, -1, 0, -1, 0, ""},
+    {"rear_left_bump_stop", bumpwave::ForceLaw::bump_stop, {true, 2}, {true, 8}, 5,
+     71, 72, -1, -1, 70, false, -1, 0, -1, 0, ""},
+    {"rear_right_bump_stop", bumpwave::ForceLaw::bump_stop, {true, 3}, {true, 9}, 5,
+     74, 75, -1, -1, 73, false, -1, 0, -1, 0, ""},
 }};
 
 // name, centre, values: radius, stiffness, damping, width, brush x, y, friction;
 // track, model, axle, description
 constexpr std::array<bumpwave::TyreInfo, 4> tyres{{
-    {"front_left_tyre", {true, 6}, 64, 65, 66, 67, 68, 69, 70,
+    {"front_left_tyre", {true, 6}, 76, 77, 78, 79, 80, 81, 82,
      bumpwave::RoadTrack::left, bumpwave::TyreModel::fromm, 0, ""},
-    {"front_right_tyre", {true, 7}, 71, 72, 73, 74, 75, 76, 77,
+    {"front_right_tyre", {true, 7}, 83, 84, 85, 86, 87, 88, 89,
      bumpwave::RoadTrack::right, bumpwave::TyreModel::fromm, 0, ""},
-    {"rear_left_tyre", {true, 10}, 78, 79, 80, 81, 82, 83, 84,
+    {"rear_left_tyre", {true, 10}, 90, 91, 92, 93, 94, 95, 96,
      bumpwave::RoadTrack::left, bumpwave::TyreModel::fromm, 1, ""},
-    {"rear_right_tyre", {true, 11}, 85, 86, 87, 88, 89, 90, 91,
+    {"rear_right_tyre", {true, 11}, 97, 98, 99, 100, 101, 102, 103,
      bumpwave::RoadTrack::right, bumpwave::TyreModel::fromm, 1, ""},
 }};
 
 constexpr std::array<bumpwave::RequirementInfo, 3> requirements{{
-    {"x_r < 0", "the rear axle behind the front one", 93},
-    {"b_sf > 0", "left and right springs apart", 94},
-    {"b_sr > 0", "left and right springs apart", 95},
+    {"x_r < 0", "the rear axle behind the front one", 105},
+    {"b_sf > 0", "left and right springs apart", 106},
+    {"b_sr > 0", "left and right springs apart", 107},
 }};
 
 constexpr std::array<bumpwave::AxleInfo, 2> axles{{
@@ -1599,7 +1622,7 @@ void mass_properties([[maybe_unused]] bumpwave::VectorRef param_,
 
 // The values of the force elements, tyres and gravity (the table `values`).
 void element_values([[maybe_unused]] bumpwave::VectorRef param_, Eigen::VectorXd& out_) {
-  out_.resize(96);
+  out_.resize(108);
   const double x_r = param_[4];  // [m] rear axle, x (the wheelbase is -x_r)
   const double b_sf = param_[8];  // [m] front air springs, half distance left to right
   const double b_sr = param_[9];  // [m] rear air springs, half distance left to right
@@ -1608,16 +1631,19 @@ void element_values([[maybe_unused]] bumpwave::VectorRef param_, Eigen::VectorXd
   const double c_af = param_[21];  // [N s/m] front damper coefficient, per side
   const double k_ar = param_[22];  // [N/m] rear air spring stiffness, per side
   const double c_ar = param_[23];  // [N s/m] rear damper coefficient, per side
-  const double k_tf = param_[24];  // [N/m] front tyre (275/70 R22.5), radial stiffness
-  const double c_tf = param_[25];  // [N s/m] front tyre damping
-  const double k_tr = param_[26];  // [N/m] rear twin pair, radial stiffness
-  const double c_tr = param_[27];  // [N s/m] rear twin pair damping
-  const double r0 = param_[28];  // [m] tyre unloaded radius (275/70 R22.5)
-  const double w_tf = param_[29];  // [m] front tyre contact width
-  const double w_tr = param_[30];  // [m] rear twin pair contact width (both tyres and the gap)
-  const double c_px = param_[31];  // [N/m^2] tyre longitudinal brush stiffness per unit contact area
-  const double c_py = param_[32];  // [N/m^2] tyre lateral brush stiffness per unit contact area
-  const double mu = param_[33];  // [-] tyre/road friction coefficient
+  const double gap_bs = param_[24];  // [m] bump-stop clearance in compression, from the ride height
+  const double k_bs = param_[25];  // [N/m] bump-stop (rubber buffer) stiffness, per side
+  const double c_bs = param_[26];  // [N s/m] bump-stop damping, per side
+  const double k_tf = param_[27];  // [N/m] front tyre (275/70 R22.5), radial stiffness
+  const double c_tf = param_[28];  // [N s/m] front tyre damping
+  const double k_tr = param_[29];  // [N/m] rear twin pair, radial stiffness
+  const double c_tr = param_[30];  // [N s/m] rear twin pair damping
+  const double r0 = param_[31];  // [m] tyre unloaded radius (275/70 R22.5)
+  const double w_tf = param_[32];  // [m] front tyre contact width
+  const double w_tr = param_[33];  // [m] rear twin pair contact width (both tyres and the gap)
+  const double c_px = param_[34];  // [N/m^2] tyre longitudinal brush stiffness per unit contact area
+  const double c_py = param_[35];  // [N/m^2] tyre lateral brush stiffness per unit contact area
+  const double mu = param_[36];  // [-] tyre/road friction coefficient
 
   // front_left_air_spring
   out_[0] = -0.1;
@@ -1703,47 +1729,67 @@ void element_values([[maybe_unused]] bumpwave::VectorRef param_, Eigen::VectorXd
   out_[62] = 1.0;
   out_[63] = t_417ffb;
 
+  // front_left_bump_stop
+  out_[64] = gap_bs;
+  out_[65] = k_bs;
+  out_[66] = c_bs;
+
+  // front_right_bump_stop
+  out_[67] = gap_bs;
+  out_[68] = k_bs;
+  out_[69] = c_bs;
+
+  // rear_left_bump_stop
+  out_[70] = gap_bs;
+  out_[71] = k_bs;
+  out_[72] = c_bs;
+
+  // rear_right_bump_stop
+  out_[73] = gap_bs;
+  out_[74] = k_bs;
+  out_[75] = c_bs;
+
   // front_left_tyre
-  out_[64] = r0;
-  out_[65] = k_tf;
-  out_[66] = c_tf;
-  out_[67] = w_tf;
-  out_[68] = c_px;
-  out_[69] = c_py;
-  out_[70] = mu;
+  out_[76] = r0;
+  out_[77] = k_tf;
+  out_[78] = c_tf;
+  out_[79] = w_tf;
+  out_[80] = c_px;
+  out_[81] = c_py;
+  out_[82] = mu;
 
   // front_right_tyre
-  out_[71] = r0;
-  out_[72] = k_tf;
-  out_[73] = c_tf;
-  out_[74] = w_tf;
-  out_[75] = c_px;
-  out_[76] = c_py;
-  out_[77] = mu;
+  out_[83] = r0;
+  out_[84] = k_tf;
+  out_[85] = c_tf;
+  out_[86] = w_tf;
+  out_[87] = c_px;
+  out_[88] = c_py;
+  out_[89] = mu;
 
   // rear_left_tyre
-  out_[78] = r0;
-  out_[79] = k_tr;
-  out_[80] = c_tr;
-  out_[81] = w_tr;
-  out_[82] = c_px;
-  out_[83] = c_py;
-  out_[84] = mu;
+  out_[90] = r0;
+  out_[91] = k_tr;
+  out_[92] = c_tr;
+  out_[93] = w_tr;
+  out_[94] = c_px;
+  out_[95] = c_py;
+  out_[96] = mu;
 
   // rear_right_tyre
-  out_[85] = r0;
-  out_[86] = k_tr;
-  out_[87] = c_tr;
-  out_[88] = w_tr;
-  out_[89] = c_px;
-  out_[90] = c_py;
-  out_[91] = mu;
+  out_[97] = r0;
+  out_[98] = k_tr;
+  out_[99] = c_tr;
+  out_[100] = w_tr;
+  out_[101] = c_px;
+  out_[102] = c_py;
+  out_[103] = mu;
 
   // gravity
-  out_[92] = g;
-  out_[93] = x_r;
-  out_[94] = b_sf;
-  out_[95] = b_sr;
+  out_[104] = g;
+  out_[105] = x_r;
+  out_[106] = b_sf;
+  out_[107] = b_sr;
 }
 
 }  // namespace
@@ -1751,7 +1797,7 @@ void element_values([[maybe_unused]] bumpwave::VectorRef param_, Eigen::VectorXd
 const bumpwave::ModelDefinition& definition() {
   static const bumpwave::ModelDefinition model{"city_bus", "Two-axle 12 m city bus, air suspension, spatial", "city_bus.mbs",
       parameters, coordinates, bodies, points, evaluate, mass_properties,
-      forces, tyres, axles, values, requirements, element_values, 92, 1};
+      forces, tyres, axles, values, requirements, element_values, 104, 1};
   return model;
 }
 

@@ -32,16 +32,19 @@ inline constexpr int k_af = 20;
 inline constexpr int c_af = 21;
 inline constexpr int k_ar = 22;
 inline constexpr int c_ar = 23;
-inline constexpr int k_tf = 24;
-inline constexpr int c_tf = 25;
-inline constexpr int k_tr = 26;
-inline constexpr int c_tr = 27;
-inline constexpr int r0 = 28;
-inline constexpr int w_tf = 29;
-inline constexpr int w_tr = 30;
-inline constexpr int c_px = 31;
-inline constexpr int c_py = 32;
-inline constexpr int mu = 33;
+inline constexpr int gap_bs = 24;
+inline constexpr int k_bs = 25;
+inline constexpr int c_bs = 26;
+inline constexpr int k_tf = 27;
+inline constexpr int c_tf = 28;
+inline constexpr int k_tr = 29;
+inline constexpr int c_tr = 30;
+inline constexpr int r0 = 31;
+inline constexpr int w_tf = 32;
+inline constexpr int w_tr = 33;
+inline constexpr int c_px = 34;
+inline constexpr int c_py = 35;
+inline constexpr int mu = 36;
 }  // namespace parameter_index
 
 // Index of each coordinate in Kinematics::q, qd, qdd.

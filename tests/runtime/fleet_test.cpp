@@ -163,3 +163,35 @@ TEST_CASE("tabulated springs and dampers refuse curves that no spring or damper 
                                                 "must not fall"));
   CHECK(error("c_ar", 0) == "accepted");  // no damping is a damper's limit, not an error
 }
+
+namespace {
+
+// The largest force of the bus's front-left bump stop over `road` at `speed_kmh`.
+double front_stop_peak(const std::string& road, double speed_kmh) {
+  const ModelDefinition& bus = generated::city_bus::definition();
+  RunRequest request;
+  request.setup.parameters = bus.default_parameters();
+  request.setup.parameters[bus.speed_parameter] = speed_kmh / 3.6;
+  request.roads.both = road;
+  const RunPlan plan = plan_run(declared_vehicle(bus), request);
+  Workspace ws(plan.model);
+  std::size_t stop = 0;
+  while (plan.model.elements[stop]->name() != "front_left_bump_stop") ++stop;
+  IntegrationOptions options;
+  options.duration = plan.duration;
+  double peak = 0;
+  integrate(plan.model, ws, plan.q, plan.v, options,
+            [&](double, auto&, auto&, auto&, const Workspace& w) {
+              peak = std::max(peak, w.outputs[stop].force);
+            });
+  return peak;
+}
+
+}  // namespace
+
+TEST_CASE(
+    "the bus's bump stops: clear at rest and over the cushion study's hump, hit by a harsh one") {
+  CHECK(front_stop_peak("trapezoid:height=0.065,length=3.0,ramp=0.52,at=3", 20) == 0.0);
+  // 120 mm at 30 km/h: the air spring's 70 mm are used up and the buffer takes over.
+  CHECK(front_stop_peak("trapezoid:height=0.12,length=3.0,ramp=0.52,at=3", 30) > 10e3);
+}
