@@ -165,6 +165,9 @@ LoadFileHeader header_of(const VehicleModel& model, const Options& o, const Plac
   h.lines.push_back(fmt::format("speed: {:.6g} m/s ({:.6g} km/h)", speed, speed * 3.6));
   h.lines.push_back(fmt::format("road, left track: {}", roads.left.text));
   h.lines.push_back(fmt::format("road, right track: {}", roads.right.text));
+  if (roads.start() < roads.end())
+    h.lines.push_back(
+        fmt::format("road placed: s = {:.4f} to {:.4f} m", roads.start(), roads.end()));
   h.lines.push_back(fmt::format("tyre model: {}", tyre_model_text(def, o.tyre)));
   if (!def.axles.empty()) h.lines.push_back("axles: " + axles_text(def));
   h.lines.push_back(fmt::format("output rate: {:.6g} Hz", o.rate));

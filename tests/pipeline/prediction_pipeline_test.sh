@@ -97,6 +97,7 @@ JSON
 grep -q "Three-axle 26 t rigid truck" "$work/tandem/report.md" || fail "the report does not name the tandem"
 "$here/tools/predict" --vehicle city_bus --speed 20 --out "$work/bus" "${tiny[@]}"   --bump "trapezoid:height=0.065,length=3.0,ramp=0.52,width=1.9,side=0.26,y=1,at=3" >/dev/null
 grep -q "symmetry not used" "$work/bus/soil/soilfe.log" || fail "soilfe used symmetry under a one-sided cushion"
+grep -q '"line": {"x": 4.5,' "$work/bus/soil/run.json" || fail "the receivers' line is not at the 3 m cushion's middle"
 awk -F, 'NR > 1 && !($8 > 0) {exit 1}' "$work/bus/soil/ppv.csv" || fail "the bus's PPV"
 if "$here/tools/predict" --vehicle bicycle --out "$work/none" 2>"$work/none.err"; then fail "an unknown vehicle ran"; fi
 grep -q "must be one of: quarter_car, fl6, truck3d" "$work/none.err" || fail "unknown vehicle: $(cat "$work/none.err")"
