@@ -91,6 +91,7 @@ void print_spectral_estimate(const PreparedRun& p) {
 void print_report(const PreparedRun& p) {
   const RunDescription& run = p.run;
   const Resolution& r = p.resolution;
+  fmt::print("soilfe (Bumpwave " BUMPWAVE_VERSION "), run file {}\n", run.file);
   for (std::size_t i = 0; i < p.loads.size(); ++i)
     fmt::print("loads{}: {} tyres, {} samples from {:.3f} s to {:.3f} s (file checksum {})\n",
                run.load_cases[i].name.empty() ? "" : " " + run.load_cases[i].name,
