@@ -83,7 +83,7 @@ constexpr std::array<bumpwave::PointInfo, 12> points{{
     {"rear_right_hub", 2, "Tdisp(0, -track_r/2, 0)"},
 }};
 
-constexpr std::array<bumpwave::ValueInfo, 108> values{{
+constexpr std::array<bumpwave::ValueInfo, 110> values{{
     {"front_left_air_spring", "force_deflection", "-0.10"},
     {"front_left_air_spring", "force_deflection", "-0.082*k_af"},
     {"front_left_air_spring", "force_deflection", "-0.05"},
@@ -192,6 +192,8 @@ constexpr std::array<bumpwave::ValueInfo, 108> values{{
     {"", "require <", "x_r - (0)"},
     {"", "require >", "b_sf - (0)"},
     {"", "require >", "b_sr - (0)"},
+    {"", "require >", "track_f - (0)"},
+    {"", "require >", "track_r - (0)"},
 }};
 
 // name, law, from, to, axis (-1: along the line; 0-5: +x +y +z -x -y -z of from's body),
@@ -228,10 +230,12 @@ constexpr std::array<bumpwave::TyreInfo, 4> tyres{{
      bumpwave::RoadTrack::right, bumpwave::TyreModel::fromm, 1, ""},
 }};
 
-constexpr std::array<bumpwave::RequirementInfo, 3> requirements{{
+constexpr std::array<bumpwave::RequirementInfo, 5> requirements{{
     {"x_r < 0", "the rear axle behind the front one", 105},
     {"b_sf > 0", "left and right springs apart", 106},
     {"b_sr > 0", "left and right springs apart", 107},
+    {"track_f > 0", "two front wheel tracks, apart", 108},
+    {"track_r > 0", "two rear wheel tracks, apart", 109},
 }};
 
 constexpr std::array<bumpwave::AxleInfo, 2> axles{{
@@ -1622,8 +1626,10 @@ void mass_properties([[maybe_unused]] bumpwave::VectorRef param_,
 
 // The values of the force elements, tyres and gravity (the table `values`).
 void element_values([[maybe_unused]] bumpwave::VectorRef param_, Eigen::VectorXd& out_) {
-  out_.resize(108);
+  out_.resize(110);
   const double x_r = param_[4];  // [m] rear axle, x (the wheelbase is -x_r)
+  const double track_f = param_[6];  // [m] front wheel centres, left to right
+  const double track_r = param_[7];  // [m] rear twin-pair centres, left to right
   const double b_sf = param_[8];  // [m] front air springs, half distance left to right
   const double b_sr = param_[9];  // [m] rear air springs, half distance left to right
   const double g = param_[19];  // [m/s^2] gravitational acceleration
@@ -1790,6 +1796,8 @@ void element_values([[maybe_unused]] bumpwave::VectorRef param_, Eigen::VectorXd
   out_[105] = x_r;
   out_[106] = b_sf;
   out_[107] = b_sr;
+  out_[108] = track_f;
+  out_[109] = track_r;
 }
 
 }  // namespace

@@ -66,7 +66,7 @@ constexpr std::array<bumpwave::PointInfo, 4> points{{
     {"rear_right_seat", 0, "Tdisp(x_r - x_s, -track_r/2, z_a0 - z_s0)"},
 }};
 
-constexpr std::array<bumpwave::ValueInfo, 38> values{{
+constexpr std::array<bumpwave::ValueInfo, 40> values{{
     {"front_left_suspension", "stiffness", "k_sf"},
     {"front_left_suspension", "damping", "c_sf"},
     {"front_right_suspension", "stiffness", "k_sf"},
@@ -105,6 +105,8 @@ constexpr std::array<bumpwave::ValueInfo, 38> values{{
     {"rear_right_tyre", "friction", "mu"},
     {"", "gravity", "g"},
     {"", "require <", "x_r - (0)"},
+    {"", "require >", "track_f - (0)"},
+    {"", "require >", "track_r - (0)"},
 }};
 
 // name, law, from, to, axis (-1: along the line; 0-5: +x +y +z -x -y -z of from's body),
@@ -133,8 +135,10 @@ constexpr std::array<bumpwave::TyreInfo, 4> tyres{{
      bumpwave::RoadTrack::right, bumpwave::TyreModel::fromm, 1, ""},
 }};
 
-constexpr std::array<bumpwave::RequirementInfo, 1> requirements{{
+constexpr std::array<bumpwave::RequirementInfo, 3> requirements{{
     {"x_r < 0", "the rear axle behind the front one", 37},
+    {"track_f > 0", "two front wheel tracks, apart", 38},
+    {"track_r > 0", "two rear wheel tracks, apart", 39},
 }};
 
 constexpr std::array<bumpwave::AxleInfo, 2> axles{{
@@ -1047,8 +1051,10 @@ void mass_properties([[maybe_unused]] bumpwave::VectorRef param_,
 
 // The values of the force elements, tyres and gravity (the table `values`).
 void element_values([[maybe_unused]] bumpwave::VectorRef param_, Eigen::VectorXd& out_) {
-  out_.resize(38);
+  out_.resize(40);
   const double x_r = param_[4];  // [m] rear axle, x (the wheelbase is -x_r)
+  const double track_f = param_[6];  // [m] front wheel centres, left to right
+  const double track_r = param_[7];  // [m] rear wheel centres, left to right
   const double g = param_[14];  // [m/s^2] gravitational acceleration
   const double k_sf = param_[15];  // [N/m] front suspension stiffness at the wheel, per wheel
   const double c_sf = param_[16];  // [N s/m] front damping at the wheel, per wheel
@@ -1117,6 +1123,8 @@ void element_values([[maybe_unused]] bumpwave::VectorRef param_, Eigen::VectorXd
   // gravity
   out_[36] = g;
   out_[37] = x_r;
+  out_[38] = track_f;
+  out_[39] = track_r;
 }
 
 }  // namespace

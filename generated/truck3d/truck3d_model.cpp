@@ -120,7 +120,7 @@ constexpr std::array<bumpwave::PointInfo, 20> points{{
     {"rear_right_hub", 3, "Tdisp(0, -track/2, 0)"},
 }};
 
-constexpr std::array<bumpwave::ValueInfo, 49> values{{
+constexpr std::array<bumpwave::ValueInfo, 50> values{{
     {"front_left_suspension", "stiffness", "k_sf/2"},
     {"front_left_suspension", "damping", "c_sf/2"},
     {"front_right_suspension", "stiffness", "k_sf/2"},
@@ -168,6 +168,7 @@ constexpr std::array<bumpwave::ValueInfo, 49> values{{
     {"", "gravity", "g"},
     {"", "require <", "x_r - (0)"},
     {"", "require >", "b_s - (0)"},
+    {"", "require >", "track - (0)"},
     {"", "require >", "b_m - (0)"},
     {"", "require !=", "x_mf - (x_mr)"},
 }};
@@ -206,11 +207,12 @@ constexpr std::array<bumpwave::TyreInfo, 4> tyres{{
      bumpwave::RoadTrack::right, bumpwave::TyreModel::fromm, 1, ""},
 }};
 
-constexpr std::array<bumpwave::RequirementInfo, 4> requirements{{
+constexpr std::array<bumpwave::RequirementInfo, 5> requirements{{
     {"x_r < 0", "the rear axle behind the front one", 45},
     {"b_s > 0", "left and right springs apart", 46},
-    {"b_m > 0", "left and right cab mounts apart", 47},
-    {"x_mf != x_mr", "front and rear cab mounts apart", 48},
+    {"track > 0", "two wheel tracks, apart", 47},
+    {"b_m > 0", "left and right cab mounts apart", 48},
+    {"x_mf != x_mr", "front and rear cab mounts apart", 49},
 }};
 
 constexpr std::array<bumpwave::AxleInfo, 2> axles{{
@@ -4045,8 +4047,9 @@ void mass_properties([[maybe_unused]] bumpwave::VectorRef param_,
 
 // The values of the force elements, tyres and gravity (the table `values`).
 void element_values([[maybe_unused]] bumpwave::VectorRef param_, Eigen::VectorXd& out_) {
-  out_.resize(49);
+  out_.resize(50);
   const double x_r = param_[6];  // [m] rear axle, x
+  const double track = param_[8];  // [m] distance between the wheel centres of one axle
   const double b_s = param_[9];  // [m] half distance between the left and right springs
   const double x_mf = param_[10];  // [m] front cab mounts, x
   const double x_mr = param_[11];  // [m] rear cab mounts, x
@@ -4155,8 +4158,9 @@ void element_values([[maybe_unused]] bumpwave::VectorRef param_, Eigen::VectorXd
   out_[44] = g;
   out_[45] = x_r;
   out_[46] = b_s;
-  out_[47] = b_m;
-  out_[48] = x_mf - x_mr;
+  out_[47] = track;
+  out_[48] = b_m;
+  out_[49] = x_mf - x_mr;
 }
 
 }  // namespace
