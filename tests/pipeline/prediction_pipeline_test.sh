@@ -101,6 +101,10 @@ grep -q '"line": {"x": 4.5,' "$work/bus/soil/run.json" || fail "the receivers' l
 awk -F, 'NR > 1 && !($8 > 0) {exit 1}' "$work/bus/soil/ppv.csv" || fail "the bus's PPV"
 if "$here/tools/predict" --vehicle bicycle --out "$work/none" 2>"$work/none.err"; then fail "an unknown vehicle ran"; fi
 grep -q "must be one of: quarter_car, fl6, truck3d" "$work/none.err" || fail "unknown vehicle: $(cat "$work/none.err")"
+# Every shipped scenario reads and passes predict's checks.
+for shipped in "$here"/tools/scenarios/*.json; do
+  "$here/tools/predict" "$shipped" --stage check || fail "$(basename "$shipped") does not pass the checks"
+done
 echo '{"speed_kmh": 35, "sight": {}}' >"$work/bad.json"
 if "$here/tools/predict" "$work/bad.json" --out "$work/bad" 2>"$work/bad.err"; then fail "a bad scenario ran"; fi
 grep -q "unknown field 'sight'" "$work/bad.err" || fail "bad scenario: $(cat "$work/bad.err")"
