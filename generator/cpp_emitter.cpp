@@ -134,18 +134,43 @@ int axis_code(const std::string& axis) {
   return axis.front() == '-' ? base + 3 : base;
 }
 
+// "stiffness k_sf, damping c_sf, preload static": an element's fields as written, for the
+// comment above its row.
+std::string fields_text(const std::vector<Field>& fields) {
+  std::string text;
+  for (const Field& f : fields) {
+    std::string value = f.word;
+    for (std::size_t i = 0; i < f.values.size(); ++i) {
+      const bool table = f.name == "force_deflection" || f.name == "force_velocity";
+      if (table && i % 2 == 0)
+        value += (i ? ", (" : "(");
+      else if (i > 0)
+        value += ", ";
+      value += f.values[i].text;
+      if (table && i % 2 == 1) value += ")";
+    }
+    text += (text.empty() ? "" : "; ") + f.name + " " + value;
+  }
+  return text;
+}
+
 std::string force_row(const Model& model, const ValueLayout& v, const ForceDeclaration& f) {
   auto at = [&](const char* name) { return v.first(f.name, name); };
   auto rows = [&](const char* name) { return v.count(f.name, name) / 2; };
   const Field* preload = field(f.fields, "preload");
-  return fmt::format(
-      "    {{{}, bumpwave::ForceLaw::{}, {}, {}, {},\n     {}, {}, {}, {}, {}, {}, {}, {}, {}, {}, "
-      "{}}},\n",
-      quoted(f.name), f.law, frame_index(model, f.from), frame_index(model, f.to),
-      axis_code(f.axis), at("stiffness"), at("damping"), at("preload"), at("length"), at("gap"),
-      preload && preload->word == "static" ? "true" : "false", at("force_deflection"),
-      rows("force_deflection"), at("force_velocity"), rows("force_velocity"),
-      quoted(f.description));
+  const std::string comment =
+      fmt::format("    // {}: {} {} -> {}{}; {}\n", f.name, f.law, f.from, f.to,
+                  f.axis.empty() ? "" : " along " + f.axis, fields_text(f.fields));
+  return comment + fmt::format(
+                       "    {{{}, bumpwave::ForceLaw::{}, {}, {}, {},\n     {}, {}, {}, {}, {}, "
+                       "{}, {}, {}, {}, {}, "
+                       "{}}},\n",
+                       quoted(f.name), f.law, frame_index(model, f.from), frame_index(model, f.to),
+                       axis_code(f.axis), at("stiffness"), at("damping"), at("preload"),
+                       at("length"), at("gap"),
+                       preload && preload->word == "static" ? "true" : "false",
+                       at("force_deflection"), rows("force_deflection"), at("force_velocity"),
+                       rows("force_velocity"), quoted(f.description));
 }
 
 std::string tyre_row(const Model& model, const ValueLayout& v, const TyreDeclaration& t) {
@@ -157,12 +182,16 @@ std::string tyre_row(const Model& model, const ValueLayout& v, const TyreDeclara
       if (tyre == t.name) axle = static_cast<int>(i);
   const Field* track = field(t.fields, "track");
   const Field* kind = field(t.fields, "model");
-  return fmt::format(
-      "    {{{}, {}, {}, {}, {}, {}, {}, {}, {},\n     bumpwave::RoadTrack::{}, "
-      "bumpwave::TyreModel::{}, {}, {}}},\n",
-      quoted(t.name), frame_index(model, t.at), at("radius"), at("stiffness"), at("damping"),
-      at("width"), brush, brush < 0 ? -1 : brush + 1, at("friction"), track ? track->word : "left",
-      kind && kind->word == "point" ? "point_contact" : "fromm", axle, quoted(t.description));
+  const std::string comment =
+      fmt::format("    // {} at {}; {}\n", t.name, t.at, fields_text(t.fields));
+  return comment + fmt::format(
+                       "    {{{}, {}, {}, {}, {}, {}, {}, {}, {},\n     bumpwave::RoadTrack::{}, "
+                       "bumpwave::TyreModel::{}, {}, {}}},\n",
+                       quoted(t.name), frame_index(model, t.at), at("radius"), at("stiffness"),
+                       at("damping"), at("width"), brush, brush < 0 ? -1 : brush + 1,
+                       at("friction"), track ? track->word : "left",
+                       kind && kind->word == "point" ? "point_contact" : "fromm", axle,
+                       quoted(t.description));
 }
 
 // A table of rows, or nothing when the model declares none (the definition then passes {}).

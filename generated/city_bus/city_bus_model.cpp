@@ -199,20 +199,28 @@ constexpr std::array<bumpwave::ValueInfo, 110> values{{
 // name, law, from, to, axis (-1: along the line; 0-5: +x +y +z -x -y -z of from's body),
 // values: stiffness, damping, preload, length, gap, static preload, tables, description
 constexpr std::array<bumpwave::ForceElementInfo, 8> forces{{
+    // front_left_air_spring: spring_damper front_left_seat -> front_left_spring along -z; force_deflection (-0.10, -0.082*k_af), (-0.05, -0.044*k_af), (0, 0), (0.05, 0.056*k_af), (0.10, 0.125*k_af); force_velocity (-1, -1.4*c_af), (0, 0), (1, 0.6*c_af); preload static
     {"front_left_air_spring", bumpwave::ForceLaw::spring_damper, {true, 0}, {true, 4}, 5,
      -1, -1, -1, -1, -1, true, 0, 5, 10, 3, ""},
+    // front_right_air_spring: spring_damper front_right_seat -> front_right_spring along -z; force_deflection (-0.10, -0.082*k_af), (-0.05, -0.044*k_af), (0, 0), (0.05, 0.056*k_af), (0.10, 0.125*k_af); force_velocity (-1, -1.4*c_af), (0, 0), (1, 0.6*c_af); preload static
     {"front_right_air_spring", bumpwave::ForceLaw::spring_damper, {true, 1}, {true, 5}, 5,
      -1, -1, -1, -1, -1, true, 16, 5, 26, 3, ""},
+    // rear_left_air_spring: spring_damper rear_left_seat -> rear_left_spring along -z; force_deflection (-0.10, -0.082*k_ar), (-0.05, -0.044*k_ar), (0, 0), (0.05, 0.056*k_ar), (0.10, 0.125*k_ar); force_velocity (-1, -1.4*c_ar), (0, 0), (1, 0.6*c_ar); preload static
     {"rear_left_air_spring", bumpwave::ForceLaw::spring_damper, {true, 2}, {true, 8}, 5,
      -1, -1, -1, -1, -1, true, 32, 5, 42, 3, ""},
+    // rear_right_air_spring: spring_damper rear_right_seat -> rear_right_spring along -z; force_deflection (-0.10, -0.082*k_ar), (-0.05, -0.044*k_ar), (0, 0), (0.05, 0.056*k_ar), (0.10, 0.125*k_ar); force_velocity (-1, -1.4*c_ar), (0, 0), (1, 0.6*c_ar); preload static
     {"rear_right_air_spring", bumpwave::ForceLaw::spring_damper, {true, 3}, {true, 9}, 5,
      -1, -1, -1, -1, -1, true, 48, 5, 58, 3, ""},
+    // front_left_bump_stop: bump_stop front_left_seat -> front_left_spring along -z; gap gap_bs; stiffness k_bs; damping c_bs
     {"front_left_bump_stop", bumpwave::ForceLaw::bump_stop, {true, 0}, {true, 4}, 5,
      65, 66, -1, -1, 64, false, -1, 0, -1, 0, ""},
+    // front_right_bump_stop: bump_stop front_right_seat -> front_right_spring along -z; gap gap_bs; stiffness k_bs; damping c_bs
     {"front_right_bump_stop", bumpwave::ForceLaw::bump_stop, {true, 1}, {true, 5}, 5,
      68, 69, -1, -1, 67, false, -1, 0, -1, 0, ""},
+    // rear_left_bump_stop: bump_stop rear_left_seat -> rear_left_spring along -z; gap gap_bs; stiffness k_bs; damping c_bs
     {"rear_left_bump_stop", bumpwave::ForceLaw::bump_stop, {true, 2}, {true, 8}, 5,
      71, 72, -1, -1, 70, false, -1, 0, -1, 0, ""},
+    // rear_right_bump_stop: bump_stop rear_right_seat -> rear_right_spring along -z; gap gap_bs; stiffness k_bs; damping c_bs
     {"rear_right_bump_stop", bumpwave::ForceLaw::bump_stop, {true, 3}, {true, 9}, 5,
      74, 75, -1, -1, 73, false, -1, 0, -1, 0, ""},
 }};
@@ -220,12 +228,16 @@ constexpr std::array<bumpwave::ForceElementInfo, 8> forces{{
 // name, centre, values: radius, stiffness, damping, width, brush x, y, friction;
 // track, model, axle, description
 constexpr std::array<bumpwave::TyreInfo, 4> tyres{{
+    // front_left_tyre at front_left_hub; radius r0; stiffness k_tf; damping c_tf; width w_tf; brush c_px, c_py; friction mu; track left
     {"front_left_tyre", {true, 6}, 76, 77, 78, 79, 80, 81, 82,
      bumpwave::RoadTrack::left, bumpwave::TyreModel::fromm, 0, ""},
+    // front_right_tyre at front_right_hub; radius r0; stiffness k_tf; damping c_tf; width w_tf; brush c_px, c_py; friction mu; track right
     {"front_right_tyre", {true, 7}, 83, 84, 85, 86, 87, 88, 89,
      bumpwave::RoadTrack::right, bumpwave::TyreModel::fromm, 0, ""},
+    // rear_left_tyre at rear_left_hub; radius r0; stiffness k_tr; damping c_tr; width w_tr; brush c_px, c_py; friction mu; track left
     {"rear_left_tyre", {true, 10}, 90, 91, 92, 93, 94, 95, 96,
      bumpwave::RoadTrack::left, bumpwave::TyreModel::fromm, 1, ""},
+    // rear_right_tyre at rear_right_hub; radius r0; stiffness k_tr; damping c_tr; width w_tr; brush c_px, c_py; friction mu; track right
     {"rear_right_tyre", {true, 11}, 97, 98, 99, 100, 101, 102, 103,
      bumpwave::RoadTrack::right, bumpwave::TyreModel::fromm, 1, ""},
 }};

@@ -132,12 +132,16 @@ constexpr std::array<bumpwave::ValueInfo, 40> values{{
 // name, law, from, to, axis (-1: along the line; 0-5: +x +y +z -x -y -z of from's body),
 // values: stiffness, damping, preload, length, gap, static preload, tables, description
 constexpr std::array<bumpwave::ForceElementInfo, 4> forces{{
+    // front_suspension: spring_damper front_spring_seat -> front_axle along -z; stiffness k_sf; damping c_sf; preload static
     {"front_suspension", bumpwave::ForceLaw::spring_damper, {true, 0}, {false, 2}, 5,
      0, 1, -1, -1, -1, true, -1, 0, -1, 0, "front leaf springs and dampers"},
+    // rear_suspension: spring_damper rear_spring_seat -> rear_axle along -z; stiffness k_sr; damping c_sr; preload static
     {"rear_suspension", bumpwave::ForceLaw::spring_damper, {true, 1}, {false, 3}, 5,
      2, 3, -1, -1, -1, true, -1, 0, -1, 0, "rear leaf springs and dampers"},
+    // front_cab_mount: spring_damper front_mount_lower -> front_mount_upper along z; stiffness k_mf; damping c_mf; preload static
     {"front_cab_mount", bumpwave::ForceLaw::spring_damper, {true, 2}, {true, 4}, 2,
      4, 5, -1, -1, -1, true, -1, 0, -1, 0, ""},
+    // rear_cab_mount: spring_damper rear_mount_lower -> rear_mount_upper along z; stiffness k_mr; damping c_mr; preload static
     {"rear_cab_mount", bumpwave::ForceLaw::spring_damper, {true, 3}, {true, 5}, 2,
      6, 7, -1, -1, -1, true, -1, 0, -1, 0, ""},
 }};
@@ -145,12 +149,16 @@ constexpr std::array<bumpwave::ForceElementInfo, 4> forces{{
 // name, centre, values: radius, stiffness, damping, width, brush x, y, friction;
 // track, model, axle, description
 constexpr std::array<bumpwave::TyreInfo, 4> tyres{{
+    // front_left_tyre at front_left_wheel; radius r0; stiffness k_tf/2; damping c_tf/2; width w_tf; brush c_px, c_py; friction mu; track left
     {"front_left_tyre", {true, 6}, 8, 9, 10, 11, 12, 13, 14,
      bumpwave::RoadTrack::left, bumpwave::TyreModel::fromm, 0, ""},
+    // front_right_tyre at front_right_wheel; radius r0; stiffness k_tf/2; damping c_tf/2; width w_tf; brush c_px, c_py; friction mu; track right
     {"front_right_tyre", {true, 7}, 15, 16, 17, 18, 19, 20, 21,
      bumpwave::RoadTrack::right, bumpwave::TyreModel::fromm, 0, ""},
+    // rear_left_tyre at rear_left_wheel; radius r0; stiffness k_tr/2; damping c_tr/2; width w_tr; brush c_px, c_py; friction mu; track left
     {"rear_left_tyre", {true, 8}, 22, 23, 24, 25, 26, 27, 28,
      bumpwave::RoadTrack::left, bumpwave::TyreModel::fromm, 1, ""},
+    // rear_right_tyre at rear_right_wheel; radius r0; stiffness k_tr/2; damping c_tr/2; width w_tr; brush c_px, c_py; friction mu; track right
     {"rear_right_tyre", {true, 9}, 29, 30, 31, 32, 33, 34, 35,
      bumpwave::RoadTrack::right, bumpwave::TyreModel::fromm, 1, ""},
 }};

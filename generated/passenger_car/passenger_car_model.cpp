@@ -112,12 +112,16 @@ constexpr std::array<bumpwave::ValueInfo, 40> values{{
 // name, law, from, to, axis (-1: along the line; 0-5: +x +y +z -x -y -z of from's body),
 // values: stiffness, damping, preload, length, gap, static preload, tables, description
 constexpr std::array<bumpwave::ForceElementInfo, 4> forces{{
+    // front_left_suspension: spring_damper front_left_seat -> front_left_wheel along -z; stiffness k_sf; damping c_sf; preload static
     {"front_left_suspension", bumpwave::ForceLaw::spring_damper, {true, 0}, {false, 1}, 5,
      0, 1, -1, -1, -1, true, -1, 0, -1, 0, ""},
+    // front_right_suspension: spring_damper front_right_seat -> front_right_wheel along -z; stiffness k_sf; damping c_sf; preload static
     {"front_right_suspension", bumpwave::ForceLaw::spring_damper, {true, 1}, {false, 2}, 5,
      2, 3, -1, -1, -1, true, -1, 0, -1, 0, ""},
+    // rear_left_suspension: spring_damper rear_left_seat -> rear_left_wheel along -z; stiffness k_sr; damping c_sr; preload static
     {"rear_left_suspension", bumpwave::ForceLaw::spring_damper, {true, 2}, {false, 3}, 5,
      4, 5, -1, -1, -1, true, -1, 0, -1, 0, ""},
+    // rear_right_suspension: spring_damper rear_right_seat -> rear_right_wheel along -z; stiffness k_sr; damping c_sr; preload static
     {"rear_right_suspension", bumpwave::ForceLaw::spring_damper, {true, 3}, {false, 4}, 5,
      6, 7, -1, -1, -1, true, -1, 0, -1, 0, ""},
 }};
@@ -125,12 +129,16 @@ constexpr std::array<bumpwave::ForceElementInfo, 4> forces{{
 // name, centre, values: radius, stiffness, damping, width, brush x, y, friction;
 // track, model, axle, description
 constexpr std::array<bumpwave::TyreInfo, 4> tyres{{
+    // front_left_tyre at front_left_wheel; radius r0; stiffness k_t; damping c_t; width w_t; brush c_px, c_py; friction mu; track left
     {"front_left_tyre", {false, 1}, 8, 9, 10, 11, 12, 13, 14,
      bumpwave::RoadTrack::left, bumpwave::TyreModel::fromm, 0, ""},
+    // front_right_tyre at front_right_wheel; radius r0; stiffness k_t; damping c_t; width w_t; brush c_px, c_py; friction mu; track right
     {"front_right_tyre", {false, 2}, 15, 16, 17, 18, 19, 20, 21,
      bumpwave::RoadTrack::right, bumpwave::TyreModel::fromm, 0, ""},
+    // rear_left_tyre at rear_left_wheel; radius r0; stiffness k_t; damping c_t; width w_t; brush c_px, c_py; friction mu; track left
     {"rear_left_tyre", {false, 3}, 22, 23, 24, 25, 26, 27, 28,
      bumpwave::RoadTrack::left, bumpwave::TyreModel::fromm, 1, ""},
+    // rear_right_tyre at rear_right_wheel; radius r0; stiffness k_t; damping c_t; width w_t; brush c_px, c_py; friction mu; track right
     {"rear_right_tyre", {false, 4}, 29, 30, 31, 32, 33, 34, 35,
      bumpwave::RoadTrack::right, bumpwave::TyreModel::fromm, 1, ""},
 }};

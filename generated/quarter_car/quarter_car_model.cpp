@@ -50,6 +50,7 @@ constexpr std::array<bumpwave::ValueInfo, 6> values{{
 // name, law, from, to, axis (-1: along the line; 0-5: +x +y +z -x -y -z of from's body),
 // values: stiffness, damping, preload, length, gap, static preload, tables, description
 constexpr std::array<bumpwave::ForceElementInfo, 1> forces{{
+    // suspension: spring_damper spring_seat -> wheel along -z; stiffness k_s; damping c_s; preload static
     {"suspension", bumpwave::ForceLaw::spring_damper, {true, 0}, {false, 0}, 5,
      0, 1, -1, -1, -1, true, -1, 0, -1, 0, ""},
 }};
@@ -57,6 +58,7 @@ constexpr std::array<bumpwave::ForceElementInfo, 1> forces{{
 // name, centre, values: radius, stiffness, damping, width, brush x, y, friction;
 // track, model, axle, description
 constexpr std::array<bumpwave::TyreInfo, 1> tyres{{
+    // tyre at wheel; model point; radius r0; stiffness k_t; damping c_t; track left
     {"tyre", {false, 0}, 2, 3, 4, -1, -1, -1, -1,
      bumpwave::RoadTrack::left, bumpwave::TyreModel::point_contact, -1, ""},
 }};

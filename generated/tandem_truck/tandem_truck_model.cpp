@@ -156,14 +156,19 @@ constexpr std::array<bumpwave::ValueInfo, 57> values{{
 // name, law, from, to, axis (-1: along the line; 0-5: +x +y +z -x -y -z of from's body),
 // values: stiffness, damping, preload, length, gap, static preload, tables, description
 constexpr std::array<bumpwave::ForceElementInfo, 5> forces{{
+    // front_suspension: spring_damper front_seat -> front_axle along -z; stiffness k_sf; damping c_sf; preload static
     {"front_suspension", bumpwave::ForceLaw::spring_damper, {true, 0}, {false, 2}, 5,
      0, 1, -1, -1, -1, true, -1, 0, -1, 0, ""},
+    // rear1_suspension: spring_damper rear1_seat -> rear_axle_1 along -z; stiffness k_sr; damping c_sr; preload static
     {"rear1_suspension", bumpwave::ForceLaw::spring_damper, {true, 1}, {false, 3}, 5,
      2, 3, -1, -1, -1, true, -1, 0, -1, 0, ""},
+    // rear2_suspension: spring_damper rear2_seat -> rear_axle_2 along -z; stiffness k_sr; damping c_sr; preload static
     {"rear2_suspension", bumpwave::ForceLaw::spring_damper, {true, 2}, {false, 4}, 5,
      4, 5, -1, -1, -1, true, -1, 0, -1, 0, ""},
+    // front_cab_mount: spring_damper front_mount_lower -> front_mount_upper along z; stiffness k_mf; damping c_mf; preload static
     {"front_cab_mount", bumpwave::ForceLaw::spring_damper, {true, 3}, {true, 5}, 2,
      6, 7, -1, -1, -1, true, -1, 0, -1, 0, ""},
+    // rear_cab_mount: spring_damper rear_mount_lower -> rear_mount_upper along z; stiffness k_mr; damping c_mr; preload static
     {"rear_cab_mount", bumpwave::ForceLaw::spring_damper, {true, 4}, {true, 6}, 2,
      8, 9, -1, -1, -1, true, -1, 0, -1, 0, ""},
 }};
@@ -171,16 +176,22 @@ constexpr std::array<bumpwave::ForceElementInfo, 5> forces{{
 // name, centre, values: radius, stiffness, damping, width, brush x, y, friction;
 // track, model, axle, description
 constexpr std::array<bumpwave::TyreInfo, 6> tyres{{
+    // front_left_tyre at front_left_wheel; radius r0; stiffness k_tf/2; damping c_tf/2; width w_tf; brush c_px, c_py; friction mu; track left
     {"front_left_tyre", {true, 7}, 10, 11, 12, 13, 14, 15, 16,
      bumpwave::RoadTrack::left, bumpwave::TyreModel::fromm, 0, ""},
+    // front_right_tyre at front_right_wheel; radius r0; stiffness k_tf/2; damping c_tf/2; width w_tf; brush c_px, c_py; friction mu; track right
     {"front_right_tyre", {true, 8}, 17, 18, 19, 20, 21, 22, 23,
      bumpwave::RoadTrack::right, bumpwave::TyreModel::fromm, 0, ""},
+    // rear1_left_tyre at rear1_left_wheel; radius r0; stiffness k_tr/2; damping c_tr/2; width w_tr; brush c_px, c_py; friction mu; track left
     {"rear1_left_tyre", {true, 9}, 24, 25, 26, 27, 28, 29, 30,
      bumpwave::RoadTrack::left, bumpwave::TyreModel::fromm, 1, ""},
+    // rear1_right_tyre at rear1_right_wheel; radius r0; stiffness k_tr/2; damping c_tr/2; width w_tr; brush c_px, c_py; friction mu; track right
     {"rear1_right_tyre", {true, 10}, 31, 32, 33, 34, 35, 36, 37,
      bumpwave::RoadTrack::right, bumpwave::TyreModel::fromm, 1, ""},
+    // rear2_left_tyre at rear2_left_wheel; radius r0; stiffness k_tr/2; damping c_tr/2; width w_tr; brush c_px, c_py; friction mu; track left
     {"rear2_left_tyre", {true, 11}, 38, 39, 40, 41, 42, 43, 44,
      bumpwave::RoadTrack::left, bumpwave::TyreModel::fromm, 2, ""},
+    // rear2_right_tyre at rear2_right_wheel; radius r0; stiffness k_tr/2; damping c_tr/2; width w_tr; brush c_px, c_py; friction mu; track right
     {"rear2_right_tyre", {true, 12}, 45, 46, 47, 48, 49, 50, 51,
      bumpwave::RoadTrack::right, bumpwave::TyreModel::fromm, 2, ""},
 }};

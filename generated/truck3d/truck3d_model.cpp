@@ -176,20 +176,28 @@ constexpr std::array<bumpwave::ValueInfo, 50> values{{
 // name, law, from, to, axis (-1: along the line; 0-5: +x +y +z -x -y -z of from's body),
 // values: stiffness, damping, preload, length, gap, static preload, tables, description
 constexpr std::array<bumpwave::ForceElementInfo, 8> forces{{
+    // front_left_suspension: spring_damper front_left_seat -> front_left_spring along -z; stiffness k_sf/2; damping c_sf/2; preload static
     {"front_left_suspension", bumpwave::ForceLaw::spring_damper, {true, 0}, {true, 12}, 5,
      0, 1, -1, -1, -1, true, -1, 0, -1, 0, ""},
+    // front_right_suspension: spring_damper front_right_seat -> front_right_spring along -z; stiffness k_sf/2; damping c_sf/2; preload static
     {"front_right_suspension", bumpwave::ForceLaw::spring_damper, {true, 1}, {true, 13}, 5,
      2, 3, -1, -1, -1, true, -1, 0, -1, 0, ""},
+    // rear_left_suspension: spring_damper rear_left_seat -> rear_left_spring along -z; stiffness k_sr/2; damping c_sr/2; preload static
     {"rear_left_suspension", bumpwave::ForceLaw::spring_damper, {true, 2}, {true, 16}, 5,
      4, 5, -1, -1, -1, true, -1, 0, -1, 0, ""},
+    // rear_right_suspension: spring_damper rear_right_seat -> rear_right_spring along -z; stiffness k_sr/2; damping c_sr/2; preload static
     {"rear_right_suspension", bumpwave::ForceLaw::spring_damper, {true, 3}, {true, 17}, 5,
      6, 7, -1, -1, -1, true, -1, 0, -1, 0, ""},
+    // front_left_mount: spring_damper mount_fl_lower -> mount_fl_upper along z; stiffness k_mf/2; damping c_mf/2; preload static
     {"front_left_mount", bumpwave::ForceLaw::spring_damper, {true, 4}, {true, 8}, 2,
      8, 9, -1, -1, -1, true, -1, 0, -1, 0, ""},
+    // front_right_mount: spring_damper mount_fr_lower -> mount_fr_upper along z; stiffness k_mf/2; damping c_mf/2; preload static
     {"front_right_mount", bumpwave::ForceLaw::spring_damper, {true, 5}, {true, 9}, 2,
      10, 11, -1, -1, -1, true, -1, 0, -1, 0, ""},
+    // rear_left_mount: spring_damper mount_rl_lower -> mount_rl_upper along z; stiffness k_mr/2; damping c_mr/2; preload static
     {"rear_left_mount", bumpwave::ForceLaw::spring_damper, {true, 6}, {true, 10}, 2,
      12, 13, -1, -1, -1, true, -1, 0, -1, 0, ""},
+    // rear_right_mount: spring_damper mount_rr_lower -> mount_rr_upper along z; stiffness k_mr/2; damping c_mr/2; preload static
     {"rear_right_mount", bumpwave::ForceLaw::spring_damper, {true, 7}, {true, 11}, 2,
      14, 15, -1, -1, -1, true, -1, 0, -1, 0, ""},
 }};
@@ -197,12 +205,16 @@ constexpr std::array<bumpwave::ForceElementInfo, 8> forces{{
 // name, centre, values: radius, stiffness, damping, width, brush x, y, friction;
 // track, model, axle, description
 constexpr std::array<bumpwave::TyreInfo, 4> tyres{{
+    // front_left_tyre at front_left_hub; radius r0; stiffness k_tf/2; damping c_tf/2; width w_tf; brush c_px, c_py; friction mu; track left
     {"front_left_tyre", {true, 14}, 16, 17, 18, 19, 20, 21, 22,
      bumpwave::RoadTrack::left, bumpwave::TyreModel::fromm, 0, ""},
+    // front_right_tyre at front_right_hub; radius r0; stiffness k_tf/2; damping c_tf/2; width w_tf; brush c_px, c_py; friction mu; track right
     {"front_right_tyre", {true, 15}, 23, 24, 25, 26, 27, 28, 29,
      bumpwave::RoadTrack::right, bumpwave::TyreModel::fromm, 0, ""},
+    // rear_left_tyre at rear_left_hub; radius r0; stiffness k_tr/2; damping c_tr/2; width w_tr; brush c_px, c_py; friction mu; track left
     {"rear_left_tyre", {true, 18}, 30, 31, 32, 33, 34, 35, 36,
      bumpwave::RoadTrack::left, bumpwave::TyreModel::fromm, 1, ""},
+    // rear_right_tyre at rear_right_hub; radius r0; stiffness k_tr/2; damping c_tr/2; width w_tr; brush c_px, c_py; friction mu; track right
     {"rear_right_tyre", {true, 19}, 37, 38, 39, 40, 41, 42, 43,
      bumpwave::RoadTrack::right, bumpwave::TyreModel::fromm, 1, ""},
 }};
