@@ -126,9 +126,9 @@ std::unique_ptr<AxialElement> force_element(const Context& c, const ForceElement
   if (f.axis < 0) {
     const double length = f.length >= 0 ? c.values[f.length] : r.norm();
     if (!(length > 0))
-      throw std::invalid_argument("'" + name +
-                                  "': its two frames coincide at the nominal "
-                                  "geometry; give it an axis (along z) or a length");
+      throw std::invalid_argument(name +
+                                  ": its two frames coincide at the nominal geometry; give it "
+                                  "an axis (along z) or a length");
     return AxialElement::between_points(name, a, b, length, std::move(law));
   }
   const Eigen::Vector3d u = axis_vector(f.axis);
@@ -189,34 +189,18 @@ ForceElements build_elements(const Context& c, const VehicleSetup& setup,
   return elements;
 }
 
-VehicleModel bare_model(const ModelDefinition& def, const VehicleSetup& setup) {
-  VehicleModel m;
-  m.definition = &def;
-  m.parameters = setup.parameters;
-  def.mass_properties(m.parameters, m.mass);
-  m.gravity = {0, 0, -declared_gravity(def, setup.parameters)};
-  return m;
-}
-
 // The static elements' preloads, from equilibrium on a flat road.
 Eigen::VectorXd static_preloads(const Context& c, const VehicleSetup& setup, int count) {
   VehicleSetup flat = setup;
   flat.left_track = flat.right_track = std::make_shared<FlatRoad>();
   flat.lateral_shapes.clear();
   StaticPreloadProblem problem;
-  problem.base = bare_model(c.def, flat);
+  problem.base = build_vehicle(VehicleDescription{c.def, nullptr}, flat);  // masses, gravity
   problem.base.elements = build_elements(c, flat, Eigen::VectorXd::Zero(count));
   for (std::size_t i = 0; i < c.def.forces.size(); ++i) {
-    const ForceElementInfo& f = c.def.forces[i];
-    if (!f.static_preload) continue;
+    if (!c.def.forces[i].static_preload) continue;
     problem.elements.push_back(static_cast<const AxialElement*>(problem.base.elements[i].get()));
-    VehicleModel unit = bare_model(c.def, flat);
-    for (auto& m : unit.mass) m = MassProperties{};
-    unit.gravity.setZero();
-    unit.elements.push_back(force_element(
-        c, f,
-        std::make_unique<SpringDamper>(ResponseCurve::linear(0), ResponseCurve::linear(0), 1.0)));
-    problem.unit.push_back(std::move(unit));
+    problem.unit.push_back(force_element(c, c.def.forces[i], linear_spring_damper(0, 0, 1.0)));
   }
   return solve_static_preloads(problem);
 }

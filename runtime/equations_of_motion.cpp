@@ -26,6 +26,14 @@ void residual(const VehicleModel& model, Workspace& ws, double t, VectorRef q, V
   }
 }
 
+Eigen::VectorXd generalised_forces(const Kinematics& k, const BodyEfforts& efforts) {
+  Eigen::VectorXd f = Eigen::VectorXd::Zero(k.bodies.empty() ? 0 : k.bodies[0].d.cols());
+  for (std::size_t i = 0; i < k.bodies.size(); ++i)
+    f.noalias() += k.bodies[i].d.transpose() * efforts.force[i] +
+                   k.bodies[i].th.transpose() * efforts.moment[i];
+  return f;
+}
+
 Eigen::MatrixXd mass_matrix(const VehicleModel& model, const Workspace& ws) {
   const int n = model.free_count();
   Eigen::MatrixXd M = Eigen::MatrixXd::Zero(n, n);

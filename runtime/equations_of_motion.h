@@ -12,6 +12,10 @@ namespace bumpwave {
 void residual(const VehicleModel& model, Workspace& ws, double t, VectorRef q, VectorRef qd,
               VectorRef qdd, Eigen::Ref<Eigen::VectorXd> f);
 
+// The generalised forces of `efforts` alone (no inertia) at the kinematics `k`:
+// f_j = sum_i d^{i,j} . R_i + th^{i,j} . M_Gi.
+Eigen::VectorXd generalised_forces(const Kinematics& k, const BodyEfforts& efforts);
+
 // The mass matrix M = -df/dqdd = sum_i m_i d_i^T d_i + th_i^T Phi_i th_i, from the
 // kinematics left in `ws` by the last evaluation.
 Eigen::MatrixXd mass_matrix(const VehicleModel& model, const Workspace& ws);

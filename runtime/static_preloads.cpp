@@ -12,23 +12,25 @@ namespace {
 class PreloadEquations {
  public:
   explicit PreloadEquations(const StaticPreloadProblem& p)
-      : p_(p), n_(p.base.free_count()), m_(static_cast<int>(p.elements.size())), base_(p.base) {
-    for (const auto& u : p.unit) unit_.emplace_back(u);
-  }
+      : p_(p), n_(p.base.free_count()), m_(static_cast<int>(p.elements.size())), base_(p.base) {}
   int size() const { return n_ + m_; }
 
   // Equilibrium residual (n) then the static elements' extensions (m), at z = (q, P); the
-  // generalised forces of unit preloads at q in `unit_forces` (n x m).
+  // generalised forces of unit preloads at q in `unit_forces` (n x m). The residual is linear
+  // in P: the zero-preload residual plus P_i times element i's unit-preload forces.
   Eigen::VectorXd operator()(const Eigen::VectorXd& z, Eigen::MatrixXd* unit_forces = nullptr) {
     const Eigen::VectorXd q = z.head(n_), zero = Eigen::VectorXd::Zero(n_);
     Eigen::VectorXd F(n_ + m_), f(n_);
     residual(p_.base, base_, 0.0, q, zero, zero, f);
     F.head(n_) = f;
-    for (int i = 0; i < m_; ++i) F[n_ + i] = p_.elements[i]->extension(base_.kinematics);
+    const Kinematics& k = base_.kinematics;
     for (int i = 0; i < m_; ++i) {
-      residual(p_.unit[i], unit_[i], 0.0, q, zero, zero, f);
-      F.head(n_) += z[n_ + i] * f;
-      if (unit_forces) unit_forces->col(i) = f;
+      F[n_ + i] = p_.elements[i]->extension(k);
+      BodyEfforts efforts(k.bodies.size());
+      p_.unit[i]->apply(k, 0.0, efforts);
+      const Eigen::VectorXd unit = generalised_forces(k, efforts);
+      F.head(n_) += z[n_ + i] * unit;
+      if (unit_forces) unit_forces->col(i) = unit;
     }
     return F;
   }
@@ -50,7 +52,6 @@ class PreloadEquations {
   const StaticPreloadProblem& p_;
   int n_, m_;
   Workspace base_;
-  std::vector<Workspace> unit_;
 };
 
 // The coordinate or element whose unknown the singular system leaves free.

@@ -17,8 +17,7 @@ namespace bumpwave {
 struct StaticPreloadProblem {
   VehicleModel base;                          // the static elements at zero preload
   std::vector<const AxialElement*> elements;  // the static elements, in base.elements
-  std::vector<VehicleModel> unit;             // each static element alone at unit preload,
-                                              // on massless bodies without gravity
+  ForceElements unit;                         // each of them again, at unit preload only
 };
 
 // Throws std::runtime_error naming the element or coordinate left undetermined.

@@ -6,29 +6,6 @@
 
 namespace bumpwave {
 
-TabulatedSpring::TabulatedSpring(std::vector<double> extension, std::vector<double> force,
-                                 double damping, double preload)
-    : e_(std::move(extension)), f_(std::move(force)), c_(damping), preload_(preload) {
-  if (e_.size() != f_.size() || e_.size() < 2)
-    throw std::invalid_argument("tabulated spring: needs at least two (extension, force) points");
-  for (std::size_t i = 0; i < e_.size(); ++i) {
-    if (!std::isfinite(e_[i]) || !std::isfinite(f_[i]))
-      throw std::invalid_argument("tabulated spring: point " + std::to_string(i) +
-                                  " is not finite");
-    if (i > 0 && !(e_[i] > e_[i - 1]))
-      throw std::invalid_argument("tabulated spring: extensions must increase (point " +
-                                  std::to_string(i) + ")");
-  }
-}
-
-double TabulatedSpring::force(double e, double ed) const {
-  // The segment that contains e, or the end segment beyond the table.
-  const auto upper = std::upper_bound(e_.begin() + 1, e_.end() - 1, e);
-  const std::size_t i = static_cast<std::size_t>(upper - e_.begin());
-  const double slope = (f_[i] - f_[i - 1]) / (e_[i] - e_[i - 1]);
-  return preload_ - (f_[i - 1] + slope * (e - e_[i - 1])) - c_ * ed;
-}
-
 ResponseCurve ResponseCurve::table(std::vector<double> x, std::vector<double> y,
                                    const std::string& what) {
   if (x.size() != y.size() || x.size() < 2)

@@ -25,15 +25,17 @@ Kinematics two_frames(double pitch, const Eigen::Vector3d& pa, const Eigen::Vect
 }  // namespace
 
 TEST_CASE("laws: linear, tabulated with end slopes, one-sided bump stop") {
-  const LinearSpringDamper linear(1000, 50, 200);
-  CHECK(linear.force(0.01, 0.2) == Approx(200 - 10 - 10));
-  const TabulatedSpring table({-0.1, 0.0, 0.1}, {-500, 0, 2000}, 10, 0);
+  CHECK(linear_spring_damper(1000, 50, 200)->force(0.01, 0.2) == Approx(200 - 10 - 10));
+  // Force-deflection over the compression d = -e: soft (5 kN/m) in compression, stiff
+  // (20 kN/m) in extension; a damper of 10 N s/m.
+  const SpringDamper table(ResponseCurve::table({-0.1, 0.0, 0.1}, {-2000, 0, 500}, "spring"),
+                           ResponseCurve::linear(10), 0);
   CHECK(table.force(0.05, 0) == Approx(-1000));  // halfway up the stiff segment
   CHECK(table.force(-0.05, 0) == Approx(250));   // halfway down the soft one
   CHECK(table.force(0.2, 0) == Approx(-4000));   // extrapolated with the end slope
   CHECK(table.force(0, 1) == Approx(-10));
-  CHECK_THROWS_WITH(TabulatedSpring({0, 0}, {1, 2}, 0),
-                    Catch::Contains("extensions must increase"));
+  CHECK_THROWS_WITH(ResponseCurve::table({0, 0}, {1, 2}, "spring"),
+                    Catch::Contains("spring: the first values must increase"));
   const BumpStop stop(0.02, 1e5, 100);
   CHECK(stop.force(-0.01, 0) == 0);             // compressed less than the gap
   CHECK(stop.force(-0.03, 0) == Approx(1000));  // 10 mm into the stop
@@ -43,7 +45,7 @@ TEST_CASE("laws: linear, tabulated with end slopes, one-sided bump stop") {
 TEST_CASE("a spring between two points pushes them apart along their line, with its power") {
   const Kinematics k = two_frames(0, {0, 0, 0}, {3, 0, 4}, {0, 0, 0}, {0.3, 0, 0.4}, 0);
   const auto e = AxialElement::between_points("s", FrameRef::of_body(0), FrameRef::of_body(1), 4.0,
-                                              std::make_unique<LinearSpringDamper>(100, 10, 0));
+                                              linear_spring_damper(100, 10, 0));
   BodyEfforts efforts(2);
   const ElementOutput out = e->apply(k, 0, efforts);
   // Length 5, extension 1, rate 0.5: N = -100 - 5 (pulling together).
@@ -56,9 +58,9 @@ TEST_CASE("a spring between two points pushes them apart along their line, with 
 TEST_CASE("a strut along a body axis measures along that axis and turns with the body") {
   const double pitch = 0.1;
   const Kinematics k = two_frames(pitch, {0, 0, 0}, {0.2, 0, -0.5}, {0, 0, 0}, {0, 0, 0}, 2.0);
-  const auto e = AxialElement::along_axis("strut", FrameRef::of_body(0), FrameRef::of_body(1),
-                                          Eigen::Vector3d(0, 0, -1), 0.4,
-                                          std::make_unique<LinearSpringDamper>(1000, 100, 0));
+  const auto e =
+      AxialElement::along_axis("strut", FrameRef::of_body(0), FrameRef::of_body(1),
+                               Eigen::Vector3d(0, 0, -1), 0.4, linear_spring_damper(1000, 100, 0));
   BodyEfforts efforts(2);
   const ElementOutput out = e->apply(k, 0, efforts);
   const Eigen::Vector3d u = k.bodies[0].R * Eigen::Vector3d(0, 0, -1);
