@@ -5,11 +5,10 @@
 
 #include "city_bus_model.h"
 #include "declared_vehicle.h"
-#include "integrator.h"
 #include "passenger_car_model.h"
-#include "run_policy.h"
 #include "statics.h"
 #include "tandem_truck_model.h"
+#include "vehicles.h"
 
 using namespace bumpwave;
 
@@ -34,26 +33,16 @@ struct TyreLoads {
 };
 
 TyreLoads over(const ModelDefinition& def, const std::string& road_text) {
-  RunRequest request;
-  request.setup.parameters = def.default_parameters();
-  request.setup.parameters[def.speed_parameter] = 20 / 3.6;
-  request.roads.both = road_text;
-  const RunPlan plan = plan_run(declared_vehicle(def), request);  // the solvers' run policy
-  const VehicleModel& model = plan.model;
-  Workspace ws(model);
-  IntegrationOptions options;
-  options.duration = plan.duration, options.output_rate = 500;
   TyreLoads loads;
-  const std::size_t first_tyre = def.forces.size();
-  integrate(model, ws, plan.q, plan.v, options,
-            [&](double t, auto&, auto&, auto&, const Workspace& w) {
-              for (std::size_t i = 0; i < def.tyres.size(); ++i) {
-                const std::string name(def.tyres[i].name);
-                const double f = w.outputs[first_tyre + i].force;
-                if (t == 0) loads.at_rest[name] = f;
-                loads.rise[name] = std::max(loads.rise[name], f - loads.at_rest[name]);
-              }
-            });
+  testing::run_over(def, road_text, {.speed_kmh = 20},  // the solvers' run policy
+                    [&](double t, auto&, auto&, auto&, const Workspace& w) {
+                      for (std::size_t i = 0; i < def.tyres.size(); ++i) {
+                        const std::string name(def.tyres[i].name);
+                        const double f = w.outputs[testing::tyre_output(def, i)].force;
+                        if (t == 0) loads.at_rest[name] = f;
+                        loads.rise[name] = std::max(loads.rise[name], f - loads.at_rest[name]);
+                      }
+                    });
   return loads;
 }
 
@@ -169,21 +158,13 @@ namespace {
 // The largest force of the bus's front-left bump stop over `road` at `speed_kmh`.
 double front_stop_peak(const std::string& road, double speed_kmh) {
   const ModelDefinition& bus = generated::city_bus::definition();
-  RunRequest request;
-  request.setup.parameters = bus.default_parameters();
-  request.setup.parameters[bus.speed_parameter] = speed_kmh / 3.6;
-  request.roads.both = road;
-  const RunPlan plan = plan_run(declared_vehicle(bus), request);
-  Workspace ws(plan.model);
   std::size_t stop = 0;
-  while (plan.model.elements[stop]->name() != "front_left_bump_stop") ++stop;
-  IntegrationOptions options;
-  options.duration = plan.duration;
+  while (bus.forces[stop].name != "front_left_bump_stop") ++stop;
   double peak = 0;
-  integrate(plan.model, ws, plan.q, plan.v, options,
-            [&](double, auto&, auto&, auto&, const Workspace& w) {
-              peak = std::max(peak, w.outputs[stop].force);
-            });
+  testing::run_over(bus, road, {.speed_kmh = speed_kmh, .output_rate = 1000},
+                    [&](double, auto&, auto&, auto&, const Workspace& w) {
+                      peak = std::max(peak, w.outputs[stop].force);
+                    });
   return peak;
 }
 

@@ -9,11 +9,10 @@
 
 #include "declared_vehicle.h"
 #include "fl6_planar_model.h"
-#include "integrator.h"
 #include "modes.h"
-#include "run_policy.h"
 #include "statics.h"
 #include "truck3d_model.h"
+#include "vehicles.h"
 
 using namespace bumpwave;
 
@@ -21,28 +20,16 @@ namespace {
 
 // Per-axle tyre load histories [N] over the reference plateau at 30 km/h, Fromm tyres.
 std::map<std::string, std::vector<double>> axle_loads(const ModelDefinition& def) {
-  RunRequest request;
-  request.setup.parameters = def.default_parameters();
-  request.roads.both = "trapezoid:height=0.054,length=1.7,ramp=0.4,at=3";
-  request.duration = 2.0;
-  const RunPlan plan = plan_run(declared_vehicle(def), request);
-  const VehicleModel& model = plan.model;
-  Workspace ws(model);
-  const Eigen::VectorXd& q = plan.q;
-  const int n = model.free_count();
-  IntegrationOptions options;
-  options.duration = plan.duration, options.output_rate = 500, options.relative_tolerance = 1e-7;
   std::map<std::string, std::vector<double>> loads;
-  integrate(model, ws, q, Eigen::VectorXd::Zero(n), options,
-            [&](double, auto&, auto&, auto&, const Workspace& w) {
-              double front = 0, rear = 0;
-              for (std::size_t e = 0; e < model.elements.size(); ++e) {
-                const std::string& name = model.elements[e]->name();
-                if (name.ends_with("_tyre"))
-                  (name.starts_with("front") ? front : rear) += w.outputs[e].force;
-              }
-              loads["front"].push_back(front), loads["rear"].push_back(rear);
-            });
+  testing::run_over(def, "trapezoid:height=0.054,length=1.7,ramp=0.4,at=3",
+                    {.duration = 2.0, .relative_tolerance = 1e-7},
+                    [&](double, auto&, auto&, auto&, const Workspace& w) {
+                      std::map<std::string, double> sum;
+                      for (std::size_t i = 0; i < def.tyres.size(); ++i)
+                        sum[std::string(def.axles[def.tyres[i].axle].name)] +=
+                            w.outputs[testing::tyre_output(def, i)].force;
+                      for (const auto& [axle, load] : sum) loads[axle].push_back(load);
+                    });
   return loads;
 }
 
@@ -96,11 +83,6 @@ Linearisation independent_roll(const ModelDefinition& def) {
   return L;
 }
 
-// Undamped natural frequencies and damped eigenvalues of M x'' + C x' + K x = 0.
-std::vector<Mode> roll_modes_of(const Linearisation& L) {
-  return modes(L);
-}
-
 }  // namespace
 
 TEST_CASE("truck3d on a road the same under both tracks carries the planar FL6's axle loads") {
@@ -143,8 +125,8 @@ TEST_CASE("truck3d: the roll modes equal an independent linear model") {
     for (int j = 0; j < model.free_count(); ++j)
       if (std::find(std::begin(roll), std::end(roll), j) == std::end(roll))
         CHECK(std::abs(full.K(i, j)) < 1e-6 * full.K(i, i));
-  const auto expected = roll_modes_of(independent_roll(def));
-  const auto actual = roll_modes_of(block);
+  const auto expected = modes(independent_roll(def));
+  const auto actual = modes(block);
   REQUIRE(actual.size() == 4);
   for (int i = 0; i < 4; ++i) {
     INFO("roll mode " << i + 1);
