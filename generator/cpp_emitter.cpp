@@ -122,12 +122,6 @@ std::string frame_index(const Model& model, const std::string& name) {
   return "{false, -1}";  // validation refused unknown frames
 }
 
-const Field* field(const std::vector<Field>& fields, const std::string& name) {
-  for (const auto& f : fields)
-    if (f.name == name) return &f;
-  return nullptr;
-}
-
 int axis_code(const std::string& axis) {
   if (axis.empty()) return -1;
   const int base = axis.back() - 'x';
@@ -157,7 +151,7 @@ std::string fields_text(const std::vector<Field>& fields) {
 std::string force_row(const Model& model, const ValueLayout& v, const ForceDeclaration& f) {
   auto at = [&](const char* name) { return v.first(f.name, name); };
   auto rows = [&](const char* name) { return v.count(f.name, name) / 2; };
-  const Field* preload = field(f.fields, "preload");
+  const Field* preload = find_field(f.fields, "preload");
   const std::string comment =
       fmt::format("    // {}: {} {} -> {}{}; {}\n", f.name, f.law, f.from, f.to,
                   f.axis.empty() ? "" : " along " + f.axis, fields_text(f.fields));
@@ -180,8 +174,8 @@ std::string tyre_row(const Model& model, const ValueLayout& v, const TyreDeclara
   for (std::size_t i = 0; i < model.axles.size(); ++i)
     for (const auto& tyre : model.axles[i].tyres)
       if (tyre == t.name) axle = static_cast<int>(i);
-  const Field* track = field(t.fields, "track");
-  const Field* kind = field(t.fields, "model");
+  const Field* track = find_field(t.fields, "track");
+  const Field* kind = find_field(t.fields, "model");
   const std::string comment =
       fmt::format("    // {} at {}; {}\n", t.name, t.at, fields_text(t.fields));
   return comment + fmt::format(

@@ -53,21 +53,14 @@ std::string field_list(const FieldRules& rules) {
   return list;
 }
 
-const Field* find(const std::vector<Field>& fields, const std::string& name) {
-  for (const Field& f : fields)
-    if (f.name == name) return &f;
-  return nullptr;
-}
-
 void check_fields(const Model& model, const std::string& kind, const std::string& owner,
                   const SourceLocation& where, const std::vector<Field>& fields) {
   const FieldRules& rules = rules_for(kind);
   for (const Field& f : fields) {
     const auto rule = rules.find(f.name);
     if (rule == rules.end())
-      throw ModelError(f.where,
-                       fmt::format("unknown field '{}' in {} '{}' (expected {})", f.name,
-                                   kind == "tyre" ? "tyre" : kind, owner, field_list(rules)));
+      throw ModelError(f.where, fmt::format("unknown field '{}' in {} '{}' (expected {})", f.name,
+                                            kind, owner, field_list(rules)));
     const int n = rule->second.values;
     if (!f.word.empty()) {
       const bool valid = (f.name == "track" && (f.word == "left" || f.word == "right")) ||
@@ -86,9 +79,8 @@ void check_fields(const Model& model, const std::string& kind, const std::string
       check_expression(model, value, Allowed::parameters, "a " + f.name);
   }
   for (const auto& [name, rule] : rules)
-    if (rule.required && !find(fields, name))
-      throw ModelError(
-          where, fmt::format("{} '{}' has no '{}'", kind == "tyre" ? "tyre" : kind, owner, name));
+    if (rule.required && !find_field(fields, name))
+      throw ModelError(where, fmt::format("{} '{}' has no '{}'", kind, owner, name));
 }
 
 std::set<std::string> frame_names(const Model& model) {
@@ -114,14 +106,14 @@ void check_force(const Model& model, const std::set<std::string>& frames,
   check_fields(model, f.law, f.name, f.where, f.fields);
   if (f.law != "spring_damper") return;
   auto both = [&](const char* a, const char* b) {
-    if (find(f.fields, a) && find(f.fields, b))
-      throw ModelError(find(f.fields, b)->where,
+    if (find_field(f.fields, a) && find_field(f.fields, b))
+      throw ModelError(find_field(f.fields, b)->where,
                        fmt::format("give either {} or {}, not both", a, b));
   };
   both("stiffness", "force_deflection");
   both("damping", "force_velocity");
-  if (!find(f.fields, "stiffness") && !find(f.fields, "force_deflection") &&
-      !find(f.fields, "damping") && !find(f.fields, "force_velocity"))
+  if (!find_field(f.fields, "stiffness") && !find_field(f.fields, "force_deflection") &&
+      !find_field(f.fields, "damping") && !find_field(f.fields, "force_velocity"))
     throw ModelError(f.where, "spring_damper '" + f.name +
                                   "' has no stiffness, force_deflection, damping or "
                                   "force_velocity");
@@ -150,10 +142,10 @@ void validate_elements(const Model& model) {
   for (const auto& t : model.tyres) {
     check_frame(frames, t.at, t.at_where);
     check_fields(model, "tyre", t.name, t.where, t.fields);
-    const Field* kind = find(t.fields, "model");
+    const Field* kind = find_field(t.fields, "model");
     if (kind && kind->word == "point") continue;
     for (const char* needed : {"width", "brush", "friction"})
-      if (!find(t.fields, needed))
+      if (!find_field(t.fields, needed))
         throw ModelError(t.where, fmt::format("tyre '{}' has no '{}' (a Fromm tyre needs width, "
                                               "brush and friction; or declare 'model point')",
                                               t.name, needed));

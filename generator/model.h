@@ -66,6 +66,13 @@ struct Field {
   SourceLocation where;                // of the field's name
 };
 
+// The field of that name, or null.
+inline const Field* find_field(const std::vector<Field>& fields, const std::string& name) {
+  for (const Field& f : fields)
+    if (f.name == name) return &f;
+  return nullptr;
+}
+
 // A force element between two frames (bodies or points): a spring-damper or a bump stop,
 // along the line through the frames or along an axis of the first frame's body.
 struct ForceDeclaration {
