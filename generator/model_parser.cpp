@@ -376,10 +376,9 @@ class ModelReader {
       block_ = Block::none;
       return;
     }
-    for (const Field& f : fields)
-      if (f.name == keyword)
-        throw ModelError(
-            where, "second '" + keyword + "' (first at line " + std::to_string(f.where.line) + ")");
+    if (const Field* first = find_field(fields, keyword))
+      throw ModelError(where, "second '" + keyword + "' (first at line " +
+                                  std::to_string(first->where.line) + ")");
     fields.push_back(parse_field(keyword, where, line));
   }
 
