@@ -34,6 +34,7 @@ add_library(soil_core STATIC
   moving_loads.cpp
   newmark_stepper.cpp
   parallel.cpp
+  perfectly_matched_layer.cpp
   rayleigh_damping.cpp
   receivers.cpp
   resolution.cpp

@@ -18,7 +18,14 @@ struct DomainLayout {
   MeshSpec mesh;
   std::string symmetry_note;  // why the full hemisphere is built, when symmetry was asked for
   std::vector<std::string> warnings;  // receivers where the border's echo is larger
+  double absorbing_layer = 0;  // thickness of the border's perfectly matched layer [m] (0: none)
 };
+
+// The perfectly matched layer's default thickness (spectral elements): two elements (8 GLL
+// intervals at order 4: 0.3 % echo measured, one element 1.4 %), at most a quarter of R.
+inline double default_absorbing_layer(double radius, double element_size) {
+  return element_size * 2 < radius / 4 ? element_size * 2 : radius / 4;
+}
 
 // `loads` are the run's load histories, one per case (none for a test pulse): one domain
 // holds them all. Throws std::invalid_argument.

@@ -1,6 +1,7 @@
 #include "elastic_operator.h"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <stdexcept>
 
@@ -26,7 +27,8 @@ Eigen::Matrix3d trilinear_jacobian(const SpectralMesh& m, int e, const Eigen::Ve
 }  // namespace
 
 ElasticOperator::ElasticOperator(const SpectralMesh& m, const MaterialAt& material,
-                                 const std::vector<int>& owner, int rank) {
+                                 const std::vector<int>& owner, int rank,
+                                 const PerfectlyMatchedLayer& layer) {
   n_ = m.order() + 1, q_ = m.nodes_per_element();
   if (!batch_kernel(n_)) throw std::invalid_argument("spectral elements: the order must be 1 to 8");
   derivative_.resize(n_ * n_);
@@ -34,6 +36,7 @@ ElasticOperator::ElasticOperator(const SpectralMesh& m, const MaterialAt& materi
     for (int j = 0; j < n_; ++j) derivative_[i * n_ + j] = m.basis.derivative(i, j);
   take_elements(m, owner, rank);
   const std::vector<double> point_mass = store_geometry(m, material);
+  store_layer(m, layer);
   plan_shares(m, owner, rank);
   // The mass, summed like the forces.
   for (int le = 0; le < elements_; ++le)
@@ -100,6 +103,51 @@ std::vector<double> ElasticOperator::store_geometry(const SpectralMesh& m,
   if (std::any_of(scale.begin(), scale.end(), [&](double s) { return s != uniform_scale_; }))
     scale_ = std::move(scale);
   return point_mass;
+}
+
+void ElasticOperator::store_layer(const SpectralMesh& m, const PerfectlyMatchedLayer& layer) {
+  layer_slot_.assign(batches_, -1);
+  if (!layer.active()) return;
+  const auto& x = m.basis.points;
+  const std::size_t block = static_cast<std::size_t>(q_) * kernel_lanes;
+  for (int b = 0; b < batches_; ++b) {
+    std::vector<PerfectlyMatchedLayer::Point> points(block);
+    bool inside = false;
+    for (int l = 0; l < kernel_lanes; ++l) {
+      const int source = elements_list_[std::min(b * kernel_lanes + l, elements_ - 1)];
+      for (int k = 0; k < n_; ++k)
+        for (int j = 0; j < n_; ++j)
+          for (int i = 0; i < n_; ++i) {
+            const Eigen::Vector3d p = m.position(source, Eigen::Vector3d(x[i], x[j], x[k]));
+            auto& point = points[std::size_t(i + n_ * (j + n_ * k)) * kernel_lanes + l];
+            point = layer.at(p);
+            inside = inside || point.d > 0;
+          }
+    }
+    if (!inside) continue;
+    layer_slot_[b] = layer_batches();
+    for (int a = 0; a < 3; ++a)
+      for (const auto& point : points) layer_points_.push_back(point.direction[a]);
+    for (const auto& point : points) layer_rates_.push_back(point.d);
+    for (const auto& point : points) layer_rates_.push_back(point.a);
+  }
+}
+
+LayerState ElasticOperator::start_layer(double dt, int cases) const {
+  LayerState s;
+  s.dt = dt;
+  const std::size_t block = static_cast<std::size_t>(q_) * kernel_lanes;
+  for (int slot = 0; slot < layer_batches(); ++slot) {
+    const double* n = &layer_points_[3 * block * slot];
+    const double* rates = &layer_rates_[2 * block * slot];
+    s.profile.insert(s.profile.end(), n, n + 3 * block);
+    s.profile.insert(s.profile.end(), rates, rates + 2 * block);
+    for (int r = 0; r < 2; ++r)
+      for (std::size_t p = 0; p < block; ++p)
+        s.profile.push_back(std::exp(-rates[r * block + p] * dt));
+  }
+  s.memory.assign(cases, std::vector<float>(layer_memory_arrays * block * layer_batches(), 0.0f));
+  return s;
 }
 
 void ElasticOperator::plan_shares(const SpectralMesh& m, const std::vector<int>& owner, int rank) {
@@ -190,19 +238,43 @@ void ElasticOperator::gather(double* y, long stride) const {
   }
 }
 
-void ElasticOperator::apply(const double* x, const double* z, double* y, long stride) const {
+void ElasticOperator::run_kernel(const double* x, const double* z, double* y, long stride,
+                                 LayerState* layer, int column) const {
   const BatchKernel kernel = batch_kernel(n_);
   const double* scale = scale_.empty() ? nullptr : scale_.data();
   const std::size_t batch_geometry = static_cast<std::size_t>(kernel_lanes) * geometry_arrays * q_;
-#pragma omp parallel for schedule(static)
-  for (int b = 0; b < batches_; ++b)
-    kernel({derivative_.data(), &geometry_[b * batch_geometry],
-            scale ? scale + static_cast<std::size_t>(b) * kernel_lanes * q_ : nullptr,
-            uniform_scale_, &batch_nodes_[static_cast<std::size_t>(b) * kernel_lanes * q_],
-            std::min(kernel_lanes, elements_ - b * kernel_lanes), x, z, stride,
-            &shares_[static_cast<std::size_t>(b) * kernel_lanes * 3 * q_]});
+  const std::size_t block = static_cast<std::size_t>(kernel_lanes) * q_;
+  // Round robin: the absorbing layer's batches, heavier, come last (move_outer_cells_last).
+#pragma omp parallel for schedule(static, 1)
+  for (int b = 0; b < batches_; ++b) {
+    KernelBatch batch{derivative_.data(),
+                      &geometry_[b * batch_geometry],
+                      scale ? scale + static_cast<std::size_t>(b) * block : nullptr,
+                      uniform_scale_,
+                      &batch_nodes_[static_cast<std::size_t>(b) * block],
+                      std::min(kernel_lanes, elements_ - b * kernel_lanes),
+                      x,
+                      z,
+                      stride,
+                      &shares_[static_cast<std::size_t>(b) * 3 * block]};
+    if (const int slot = layer_slot_[b]; layer && slot >= 0) {
+      batch.layer = &layer->profile[layer_arrays * block * slot];
+      batch.memory = &layer->memory[column][layer_memory_arrays * block * slot];
+      batch.dt = layer->dt;
+    }
+    kernel(batch);
+  }
   exchange_shares();
   gather(y, stride);
+}
+
+void ElasticOperator::apply(const double* x, const double* z, double* y, long stride) const {
+  run_kernel(x, z, y, stride, nullptr, 0);
+}
+
+void ElasticOperator::apply(const double* x, const double* z, double* y, long stride,
+                            LayerState& layer, int column) const {
+  run_kernel(x, z, y, stride, &layer, column);
 }
 
 void ElasticOperator::apply(const Eigen::VectorXd& x, Eigen::VectorXd& y) const {

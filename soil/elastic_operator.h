@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "parallel.h"
+#include "perfectly_matched_layer.h"
 #include "spectral_kernel.h"
 #include "spectral_mesh.h"
 
@@ -31,11 +32,21 @@ struct PointMaterial {
 };
 using MaterialAt = std::function<PointMaterial(const Eigen::Vector3d& point)>;
 
+// The perfectly matched layer's stepping memory, one block per load case, and its profile
+// for the step dt (ElasticOperator::start_layer).
+struct LayerState {
+  double dt = 0;
+  std::vector<double> profile;             // per layer batch, layer_arrays x points x lanes
+  std::vector<std::vector<float>> memory;  // per case, per layer batch, memory arrays
+};
+
 class ElasticOperator {
  public:
-  // `owner` (element -> process, empty: all this one's) and this process's rank.
+  // `owner` (element -> process, empty: all this one's) and this process's rank. With a
+  // layer, the batches that hold a point inside it step its stress (apply with a LayerState).
   ElasticOperator(const SpectralMesh& mesh, const MaterialAt& material,
-                  const std::vector<int>& owner = {}, int rank = 0);
+                  const std::vector<int>& owner = {}, int rank = 0,
+                  const PerfectlyMatchedLayer& layer = {});
 
   // y = K (x - s z) for fields of 3 DOFs per node (ux, uy, uz), node after node; `stride`
   // apart when they are columns of a row-major matrix of load cases. z may be null (s z = 0);
@@ -43,6 +54,16 @@ class ElasticOperator {
   // written; x and z are read there only.
   void apply(const double* x, const double* z, double* y, long stride = 1) const;
   void apply(const Eigen::VectorXd& x, Eigen::VectorXd& y) const;
+  // The same while stepping: in the layer's batches the stretched stress, its memory for
+  // case `column` advanced by one step (call once per step and case).
+  void apply(const double* x, const double* z, double* y, long stride, LayerState& layer,
+             int column) const;
+  // The layer's memory at rest for `cases` cases stepped at dt (empty without a layer).
+  LayerState start_layer(double dt, int cases) const;
+  int batches() const { return batches_; }
+  int layer_batches() const {
+    return static_cast<int>(layer_points_.size() / (3 * std::size_t(q_) * kernel_lanes));
+  }
 
   const Eigen::VectorXd& lumped_mass() const { return mass_; }  // per DOF (this one's nodes)
   Eigen::VectorXd diagonal() const;                             // of K, per DOF (one process)
@@ -53,6 +74,9 @@ class ElasticOperator {
 
  private:
   void take_elements(const SpectralMesh& mesh, const std::vector<int>& owner, int rank);
+  void store_layer(const SpectralMesh& mesh, const PerfectlyMatchedLayer& layer);
+  void run_kernel(const double* x, const double* z, double* y, long stride, LayerState* layer,
+                  int column) const;
   // The geometry and moduli per point; returns each point's mass.
   std::vector<double> store_geometry(const SpectralMesh& mesh, const MaterialAt& material);
   // This process's nodes, their shares' order, and what goes to and comes from neighbours.
@@ -70,6 +94,11 @@ class ElasticOperator {
   // lambda / (w det J) and mu / (w det J) (spectral_kernel.h).
   std::vector<double> geometry_;
   std::vector<double> scale_;  // per GLL point and lane, when the damping scale varies
+  // The layer: per batch its slot among the layer's batches (-1: none), and per slot the
+  // profile (n, then d and a: 3 + 2 arrays of points x lanes, kept as d, a in [3 q, 5 q)).
+  std::vector<int> layer_slot_;
+  std::vector<double> layer_points_;  // per slot, 3 arrays (n_x, n_y, n_z) x points x lanes
+  std::vector<double> layer_rates_;   // per slot, 2 arrays (d, a) x points x lanes
   double uniform_scale_ = 1;
   Eigen::VectorXd mass_;
   std::vector<int> nodes_;  // touched by this process's elements

@@ -198,4 +198,15 @@ long hemisphere_element_count(const MeshSpec& spec) {
   return OGrid(spec).element_count();
 }
 
+void move_outer_cells_last(HemisphereMesh& mesh, double radius) {
+  auto outer = [&](const std::array<int, 8>& cell) {
+    // The distance from the centre is convex: its largest over the cell is at a vertex.
+    for (int v : cell)
+      if ((mesh.nodes[v] - mesh.centre).norm() > radius) return true;
+    return false;
+  };
+  std::stable_partition(mesh.elements.begin(), mesh.elements.end(),
+                        [&](const std::array<int, 8>& cell) { return !outer(cell); });
+}
+
 }  // namespace soil

@@ -131,8 +131,14 @@ RunDescription parse_run_description(const std::string& text, const std::string&
   r.site = SoilProfile(std::move(layers),
                        material(s.object("halfspace", {"cs", "cp", "nu", "rho", "damping"})));
   // Domain and resolution.
-  const Object d = root.object("domain", {"radius", "centre", "symmetry", "core_fraction"});
+  const Object d = root.object("domain", {"radius", "centre", "symmetry", "core_fraction",
+                                          "absorbing_layer", "layer_reflection"});
   r.domain_radius = d.positive("radius");
+  if (d.has("absorbing_layer"))
+    r.absorbing_layer = d.in_range("absorbing_layer", 0, 0.5 * r.domain_radius,
+                                   "must lie in [0, R/2) (0: no layer)");
+  if (d.has("layer_reflection"))
+    r.layer_reflection = d.in_range("layer_reflection", 1e-6, 0.5, "must lie in [1e-6, 0.5)");
   if (d.has("core_fraction"))
     r.core_fraction = d.in_range("core_fraction", 0.1, 0.55, "must lie in [0.1, 0.55)");
   if (d.has("centre")) {

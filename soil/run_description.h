@@ -33,6 +33,11 @@ struct RunDescription {
   std::optional<std::array<double, 2>> domain_centre;  // default: the middle of the load path
   bool use_symmetry = true;             // the vehicle's centre line y = 0 as a plane of symmetry
   std::optional<double> core_fraction;  // the core box's half-width over R (mesh default)
+  // Spectral elements: a perfectly matched layer of this thickness [m] in the outer shell,
+  // ending on the dashpots (perfectly_matched_layer.h); 0: the dashpots and springs alone.
+  // Default (unset): a fraction of the radius (domain_layout.h).
+  std::optional<double> absorbing_layer;
+  double layer_reflection = 0.01;  // its design reflection (no credit for the dashpots)
   double max_frequency = 0;
   // Spectral elements of this order (GLL nodes, matrix-free); 1: the trilinear hexahedra.
   int order = 4;

@@ -71,6 +71,8 @@ PreparedRun prepare(const RunDescription& run, const PrepareOptions& options) {
         p.estimate.stepping_seconds));
   }
   p.mesh = make_hemisphere_mesh(p.layout.mesh);
+  if (p.layout.absorbing_layer > 0)
+    move_outer_cells_last(p.mesh, p.mesh.radius - p.layout.absorbing_layer);
   return p;
 }
 
@@ -134,10 +136,16 @@ void print_report(const PreparedRun& p) {
     fmt::print("  load path: the core's cells under the tyres' lateral bands split {}x across\n",
                p.layout.mesh.path_split);
   for (const std::string& w : p.layout.warnings) fmt::print("  WARNING: {}\n", w);
-  fmt::print(
-      "  border: {} infinite elements (1/r decay) for the static state; while stepping, their "
-      "reaction held, dashpots rho c_p, rho c_s and springs 4G/R, 3G/R\n",
-      m.border.size());
+  if (p.layout.absorbing_layer > 0)
+    fmt::print(
+        "  border: {} infinite elements (1/r decay) for the static state; while stepping, from "
+        "rest on the loads' change, a perfectly matched layer of {:.2f} m ending on dashpots\n",
+        m.border.size(), p.layout.absorbing_layer);
+  else
+    fmt::print(
+        "  border: {} infinite elements (1/r decay) for the static state; while stepping, their "
+        "reaction held, dashpots rho c_p, rho c_s and springs 4G/R, 3G/R\n",
+        m.border.size());
   if (run.order != 1) {
     print_spectral_estimate(p);
     return;
@@ -183,7 +191,10 @@ class CaseOutputs {
   }
   void start_stepping(double dt) {
     stepping_ = std::chrono::steady_clock::now();
-    interval_ = std::max(dt, options_.output_interval);
+    // Every so many steps, so that the samples are evenly spaced (the band limit's filter
+    // takes them so; recording at the first step past each interval had jittered them).
+    step_ = dt;
+    stride_ = std::max(1L, std::lround(options_.output_interval / dt));
   }
   // Several processes: each snapshot node's values from the lowest process that steps it.
   void use_processes(const std::vector<int>& local_nodes, std::size_t node_count) {
@@ -196,13 +207,22 @@ class CaseOutputs {
     owned_.clear();
     for (int o : owner) owned_.push_back(o == world().rank);
   }
-  void sample(const SteppingState& s) {
+  // Stepping from rest on the loads' change: the static state to add to the displacements.
+  void add_static_state(const CaseMatrix& u0) { static_state_ = &u0; }
+  void sample(const SteppingState& stepped) {
     if (const int signal = interrupted())
-      throw std::runtime_error(fmt::format(
-          "interrupted (signal {}) at t = {:.3f} s; the earlier outputs are kept", signal, s.t));
-    if (s.t + 1e-12 >= next_output_) {
+      throw std::runtime_error(
+          fmt::format("interrupted (signal {}) at t = {:.3f} s; the earlier outputs are kept",
+                      signal, stepped.t));
+    const bool record = std::lround(stepped.t / step_) % stride_ == 0;
+    const bool snap = std::any_of(snapshots_.begin(), snapshots_.end(),
+                                  [&](const SurfaceSnapshots& s) { return s.due(stepped.t); });
+    std::optional<SteppingState> total;
+    if (static_state_ && (record || snap))
+      total = SteppingState{stepped.t, stepped.u + *static_state_, stepped.v};
+    const SteppingState& s = total ? *total : stepped;
+    if (record) {
       for (long j = 0; j < cases(); ++j) receivers_[j].record(s.t, s.u, s.v, j);
-      next_output_ += interval_;
     }
     for (std::size_t j = 0; j < snapshots_.size(); ++j) snapshot(j, s);
     const double wall = seconds_since(stepping_);
@@ -239,13 +259,15 @@ class CaseOutputs {
       snap.skip();
   }
   std::vector<char> owned_;  // per snapshot node, whether this process sends it
+  const CaseMatrix* static_state_ = nullptr;
   const RunDescription& run_;
   SimulationOptions options_;
   std::vector<MovingLoads> loads_;
   std::vector<Receivers> receivers_;
   std::vector<SurfaceSnapshots> snapshots_;
   std::chrono::steady_clock::time_point stepping_;
-  double interval_ = 0, next_output_ = 0, last_progress_ = 0;
+  double step_ = 1, last_progress_ = 0;
+  long stride_ = 1;
 };
 
 std::optional<double> symmetry_plane(const PreparedRun& p) {
@@ -350,6 +372,17 @@ void gather_receivers(std::vector<Receivers>& receivers, const std::vector<int>&
     }
 }
 
+// The border's perfectly matched layer for the run (none: inactive).
+PerfectlyMatchedLayer absorbing_layer(const PreparedRun& p) {
+  const double thickness = p.layout.absorbing_layer;
+  if (thickness <= 0) return {};
+  double fastest = p.run.site.half_space().pressure_wave_speed;
+  for (const auto& l : p.run.site.layers())
+    fastest = std::max(fastest, l.material.pressure_wave_speed);
+  return PerfectlyMatchedLayer::design(p.mesh.centre, p.mesh.radius, thickness, fastest,
+                                       p.run.layer_reflection);
+}
+
 std::vector<Receivers> simulate_spectral(const PreparedRun& p, const SimulationOptions& options,
                                          SimulationSummary* summary) {
   const auto start = std::chrono::steady_clock::now();
@@ -357,8 +390,9 @@ std::vector<Receivers> simulate_spectral(const PreparedRun& p, const SimulationO
   const Processes processes = world();
   // The whole model on every process for the static state and the step (the same on all, so
   // they agree bit for bit); with several processes, each then steps its own part.
+  const PerfectlyMatchedLayer layer = absorbing_layer(p);
   auto whole = std::make_unique<SpectralModel>(make_spectral_mesh(p.mesh, run.order), run.site,
-                                               run.max_frequency);
+                                               run.max_frequency, std::vector<int>{}, 0, layer);
   SurfaceLoadIntegrator surface(p.mesh.surface, 8, symmetry_plane(p));
   surface.use_spectral_faces(whole->mesh().surface_nodes, whole->mesh().basis);
   CaseOutputs outputs(p, surface, p.mesh, options);
@@ -371,6 +405,12 @@ std::vector<Receivers> simulate_spectral(const PreparedRun& p, const SimulationO
         "{:.3g} s), {} steps{}\n",
         run.order, whole->dofs(), seconds_since(start), dt, limit, steps,
         processes.size > 1 ? fmt::format(", on {} processes", processes.size) : "");
+    if (layer.active())
+      fmt::print(
+          "absorbing layer: {:.2f} m to the border ({:.2f} m to {:.2f} m), d0 = {:.4g} 1/s; {} of "
+          "{} element batches step its memory\n",
+          layer.thickness, layer.inner_radius, p.mesh.radius, layer.peak_damping,
+          whole->stiffness().layer_batches(), whole->stiffness().batches());
     if (whole->damping().active()) {
       std::string ratios;
       for (double f : {1.0, 2.0, 5.0, 10.0, 20.0, 50.0, 100.0})
@@ -392,7 +432,7 @@ std::vector<Receivers> simulate_spectral(const PreparedRun& p, const SimulationO
   if (processes.size > 1)
     part = std::make_unique<SpectralModel>(
         make_spectral_mesh(p.mesh, run.order), run.site, run.max_frequency,
-        partition_elements(p.mesh, processes.size), processes.rank);
+        partition_elements(p.mesh, processes.size), processes.rank, layer);
   const SpectralModel& model = part ? *part : *whole;
   if (part) whole.reset();
   outputs.use_processes(model.stiffness().nodes(), model.mesh().nodes.size());
@@ -408,13 +448,25 @@ std::vector<Receivers> simulate_spectral(const PreparedRun& p, const SimulationO
     std::fflush(stdout);
   }
   outputs.start_stepping(dt);
-  run_spectral_explicit(
-      model, dt, run.duration,
-      [&](double t, CaseMatrix& f) {
-        outputs.add_forces(t, f);
-        for (long d : border_dofs) f.row(d) += held.row(d);
-      },
-      [&](const SteppingState& s) { outputs.sample(s); }, u0);
+  const StateSampler sample = [&](const SteppingState& s) { outputs.sample(s); };
+  if (layer.active()) {  // from rest, on the loads' change (spectral_model.h)
+    outputs.add_static_state(u0);
+    run_spectral_explicit(
+        model, dt, run.duration,
+        [&](double t, CaseMatrix& f) {
+          outputs.add_forces(t, f);
+          f -= f0;
+        },
+        sample, CaseMatrix::Zero(model.dofs(), outputs.cases()));
+  } else {
+    run_spectral_explicit(
+        model, dt, run.duration,
+        [&](double t, CaseMatrix& f) {
+          outputs.add_forces(t, f);
+          for (long d : border_dofs) f.row(d) += held.row(d);
+        },
+        sample, u0);
+  }
   if (summary) {
     summary->steps = steps, summary->time_step = dt, summary->dofs = model.dofs();
     summary->seconds_setup = setup, summary->seconds_stepping = outputs.seconds_stepping();

@@ -22,7 +22,17 @@ struct KernelBatch {
   const double* z;
   long stride;
   double* out;  // per lane, 3 arrays of n^3 forces (lane after lane)
+  // The perfectly matched layer's stress (perfectly_matched_layer.h) where non-null: per point
+  // and lane, layer_arrays of profile (n_x, n_y, n_z, d, a, exp(-d dt), exp(-a dt)) and
+  // layer_memory_arrays of memory, advanced by one step of dt in each call. The memory is in
+  // single precision: it enters the layer's stress only, and halves the kernel's traffic.
+  const double* layer = nullptr;
+  float* memory = nullptr;
+  double dt = 0;
 };
+
+constexpr int layer_arrays = 7;
+constexpr int layer_memory_arrays = 24;
 
 using BatchKernel = void (*)(const KernelBatch&);
 

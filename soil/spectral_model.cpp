@@ -60,12 +60,18 @@ MaterialAt unrelaxed(const SoilProfile& site, const ViscoelasticDamping& damping
 }  // namespace
 
 SpectralModel::SpectralModel(SpectralMesh mesh, const SoilProfile& site, double max_frequency,
-                             const std::vector<int>& owner, int rank)
+                             const std::vector<int>& owner, int rank,
+                             const PerfectlyMatchedLayer& layer)
     : mesh_(std::move(mesh)),
       site_(site),
       damping_(damping_for(site, max_frequency)),
-      stiffness_(mesh_, unrelaxed(site, damping_), owner, rank),
-      border_(spectral_border(mesh_, site)) {
+      stiffness_(mesh_, unrelaxed(site, damping_), owner, rank, layer),
+      border_(spectral_border(mesh_, site)),
+      layer_(layer) {
+  if (layer_.active())
+    for (int node : stiffness_.nodes())
+      if (const auto p = layer_.at(mesh_.nodes[node]); p.d > 0)
+        layer_nodes_.push_back({node, p.d + 2 * p.a, 2 * p.a * p.d + p.a * p.a, p.a * p.a * p.d});
   for (int node : mesh_.symmetry_nodes) constrained_dofs_.push_back(3 * node + 1);
   if (!owner.empty()) {  // this process's border nodes only
     std::vector<char> local(mesh_.nodes.size(), 0);
@@ -103,11 +109,16 @@ void SpectralModel::add_far_field(const CaseMatrix& x, CaseMatrix& y) const {
   }
 }
 
-void SpectralModel::internal_forces(const CaseMatrix& x, const CaseMatrix* z, CaseMatrix& y) const {
+void SpectralModel::internal_forces(const CaseMatrix& x, const CaseMatrix* z, CaseMatrix& y,
+                                    LayerState* layer) const {
   const long k = x.cols();
   y.resize(x.rows(), k);
   for (long j = 0; j < k; ++j)
-    stiffness_.apply(x.data() + j, z ? z->data() + j : nullptr, y.data() + j, k);
+    if (layer)
+      stiffness_.apply(x.data() + j, z ? z->data() + j : nullptr, y.data() + j, k, *layer,
+                       static_cast<int>(j));
+    else
+      stiffness_.apply(x.data() + j, z ? z->data() + j : nullptr, y.data() + j, k);
 #pragma omp parallel for schedule(static)
   for (const BorderNode& b : border_)
     y.middleRows<3>(3 * b.node) += b.stiffness() * x.middleRows<3>(3 * b.node);
@@ -212,6 +223,14 @@ void run_spectral_explicit(const SpectralModel& model, double dt, double duratio
   CaseMatrix fixed = CaseMatrix::Ones(n, 1);
   model.constrain(fixed);
   inverse_mass.array() *= fixed.col(0).array();
+  // The layer's nodes: their own damping (implicit like the dashpots) and the integral of
+  // their displacement (trapezoidal rule).
+  std::vector<int> layer_index(n / 3, -1);
+  const auto& layer_nodes = model.layer_nodes();
+  for (std::size_t i = 0; i < layer_nodes.size(); ++i) layer_index[layer_nodes[i].node] = int(i);
+  std::vector<double> displacement_integral(layer_nodes.size() * 3 * k, 0.0);
+  LayerState layer_state = model.stiffness().start_layer(dt, static_cast<int>(k));
+  LayerState* layer = model.layer().active() ? &layer_state : nullptr;
   // The border's dashpots, 3x3 per node, by the trapezoidal rule over the step:
   // (M + dt/2 C) v+ = (M - dt/2 C) v- + dt r, node by node after the sweep over the others.
   struct Dashpot {
@@ -221,7 +240,9 @@ void run_spectral_explicit(const SpectralModel& model, double dt, double duratio
   std::vector<Dashpot> dashpots;
   std::vector<char> on_border(n / 3, 0);
   for (const BorderNode& b : model.border()) {
-    const Eigen::Matrix3d M = mass.segment<3>(3 * b.node).asDiagonal(), C = b.damping();
+    const Eigen::Matrix3d M = mass.segment<3>(3 * b.node).asDiagonal();
+    Eigen::Matrix3d C = b.damping();
+    if (const int i = layer_index[b.node]; i >= 0) C += layer_nodes[i].damping * M;
     Eigen::Matrix3d implicit = M + 0.5 * dt * C, explicit_part = M - 0.5 * dt * C;
     // A constrained component (u_y on the symmetry plane) stays at rest: out of the system,
     // so that neither its reaction nor its dashpot reaches the others.
@@ -262,7 +283,7 @@ void run_spectral_explicit(const SpectralModel& model, double dt, double duratio
   const long steps = std::lround(std::ceil(duration / dt));
   for (long step = 0; step < steps; ++step) {
     forces(s.t, f);
-    model.internal_forces(s.u, mechanisms ? &z : nullptr, r);
+    model.internal_forces(s.u, mechanisms ? &z : nullptr, r, layer);
     double* F = f.data();
     double* R = r.data();
     double* V = half_velocity.data();
@@ -281,10 +302,35 @@ void run_spectral_explicit(const SpectralModel& model, double dt, double duratio
       }
       Z[e] = zeta;
     };
+    // The layer's mass terms other than rho u'': into the residual (the damping's share at
+    // the new velocity is taken below).
+    double* I = displacement_integral.data();
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < layer_nodes.size(); ++i) {
+      const long node = layer_nodes[i].node;
+      for (long e = 3 * node * k; e < 3 * (node + 1) * k; ++e)
+        R[e] += mass[e / k] * (layer_nodes[i].stiffness * U[e] +
+                               layer_nodes[i].integral * I[3 * i * k + e - 3 * node * k]);
+    }
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < layer_nodes.size(); ++i) {
+      const long node = layer_nodes[i].node;
+      if (on_border[node]) continue;
+      const double h = 0.5 * dt * layer_nodes[i].damping;
+      for (long e = 3 * node * k; e < 3 * (node + 1) * k; ++e) {
+        const double im = inverse_mass[e / k];
+        const double previous = V[e], v = ((1 - h) * previous + dt * im * (F[e] - R[e])) / (1 + h);
+        F[e] = 0;
+        V[e] = im == 0 ? 0.0 : v;
+        S[e] = 0.5 * (previous + V[e]);
+        N[e] = U[e] + dt * V[e];
+        if (mechanisms) relax(e);
+      }
+    }
 #pragma omp parallel for schedule(static)
     for (long i = 0; i < node_count; ++i) {
       const long node = nodes[i];
-      if (on_border[node]) continue;
+      if (on_border[node] || layer_index[node] >= 0) continue;
       for (long c = 0; c < 3; ++c) {
         const double im = inverse_mass[3 * node + c];
         for (long e = (3 * node + c) * k; e < (3 * node + c + 1) * k; ++e) {
@@ -315,6 +361,11 @@ void run_spectral_explicit(const SpectralModel& model, double dt, double duratio
           if (mechanisms) relax(e);
         }
       }
+    for (std::size_t i = 0; i < layer_nodes.size(); ++i) {
+      const long first = 3L * layer_nodes[i].node * k;
+      for (long e = first; e < first + 3 * k; ++e)
+        I[3 * i * k + e - first] += 0.5 * dt * (U[e] + N[e]);
+    }
     // Divergence, once there, fills the mesh within steps: a look every 64 steps finds it.
     if (step % 64 == 0 && !s.v.allFinite())
       throw std::runtime_error(

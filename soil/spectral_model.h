@@ -4,7 +4,10 @@
 // of the spherical border (tributary areas and normals from the faces' GLL quadrature), and
 // u_y = 0 on a half mesh's symmetry plane. As with the hexahedra (finite_element_model.h), the
 // static state is the relaxed ground's with infinite elements on the border, and stepping holds
-// their reaction less the springs' while springs and dashpots take the increments.
+// their reaction less the springs' while springs and dashpots take the increments. With a
+// perfectly matched layer in the outer shell (perfectly_matched_layer.h), stepping starts from
+// rest instead and takes the loads' change from their initial state (the static state is added
+// to the displacements outside): the layer's memory would drift under a held static field.
 #include <Eigen/Dense>
 #include <Eigen/Sparse>
 #include <vector>
@@ -25,7 +28,8 @@ class SpectralModel {
   // touch, its border nodes): for stepping; the static state and the step come from a whole
   // model.
   SpectralModel(SpectralMesh mesh, const SoilProfile& site, double max_frequency,
-                const std::vector<int>& owner = {}, int rank = 0);
+                const std::vector<int>& owner = {}, int rank = 0,
+                const PerfectlyMatchedLayer& layer = {});
 
   const SpectralMesh& mesh() const { return mesh_; }
   const ElasticOperator& stiffness() const { return stiffness_; }
@@ -39,8 +43,19 @@ class SpectralModel {
   const SoilProfile& site() const { return site_; }
   const std::vector<int>& constrained_dofs() const { return constrained_dofs_; }
 
-  // y = K_U (x - s z) + springs x, one load case per column.
-  void internal_forces(const CaseMatrix& x, const CaseMatrix* z, CaseMatrix& y) const;
+  // y = K_U (x - s z) + springs x, one load case per column; while stepping with a layer,
+  // its stretched stress in its elements (the memory advanced by one step).
+  void internal_forces(const CaseMatrix& x, const CaseMatrix* z, CaseMatrix& y,
+                       LayerState* layer = nullptr) const;
+
+  // The layer's mass terms at a node of this process: rho (u'' + damping u' + stiffness u +
+  // integral int u) per unit of its lumped mass.
+  struct LayerNode {
+    int node;
+    double damping, stiffness, integral;  // d + 2a, 2ad + a^2, a^2 d
+  };
+  const PerfectlyMatchedLayer& layer() const { return layer_; }
+  const std::vector<LayerNode>& layer_nodes() const { return layer_nodes_; }
   void constrain(CaseMatrix& v) const {
     for (int d : constrained_dofs_) v.row(d).setZero();
   }
@@ -51,6 +66,8 @@ class SpectralModel {
   ViscoelasticDamping damping_;
   ElasticOperator stiffness_;
   std::vector<BorderNode> border_;
+  PerfectlyMatchedLayer layer_;
+  std::vector<LayerNode> layer_nodes_;
   Eigen::SparseMatrix<double, Eigen::RowMajor> far_field_static_;
   std::vector<long> border_dofs_;
   std::vector<int> constrained_dofs_;

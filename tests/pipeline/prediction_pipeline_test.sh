@@ -10,7 +10,7 @@ here=$(cd "$(dirname "$0")/../.." && pwd)
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 fail() { echo "FAILED: $*" >&2; exit 1; }
-tiny=(--fmax 15 --radius 12 --duration 0.6 --distances "2, 4, 8" --centre 0.5 --build-dir "$build")
+tiny=(--fmax 15 --radius 14 --duration 0.6 --distances "2, 4, 8" --centre 0.5 --build-dir "$build")
 "$here/tools/predict" --out "$work/low" --height 0.04 "${tiny[@]}" >/dev/null
 "$here/tools/predict" --out "$work/high" --height 0.08 "${tiny[@]}" >/dev/null
 for f in loads.csv axle_loads.csv axle_loads.png axle_spectra.png report.md report.html \
@@ -64,7 +64,7 @@ cat >"$work/mine.json" <<'JSON'
  "site": {"layers": [{"thickness": 2, "cs": 140, "nu": 0.35, "rho": 1750, "damping": 0.04}],
           "halfspace": {"cs": 260, "nu": 0.3, "rho": 1950, "damping": 0.02}},
  "receivers": {"line": {"x": 3.75, "distances": [3, 6, 12]}},
- "soil": {"fmax": 10, "radius": 14, "duration": 0.6, "centre": 0.5}}
+ "soil": {"fmax": 10, "radius": 18, "duration": 0.6, "centre": 0.5}}
 JSON
 "$here/tools/predict" "$work/mine.json" --out "$work/mine" --build-dir "$build" >/dev/null
 [ "$(awk -F, 'NR > 1 {printf "%s ", $4 + 0}' "$work/mine/soil/ppv.csv")" = "3 6 12 " ] ||
@@ -88,7 +88,7 @@ paste -d, "$work/mine-study/halfsine_h0.03_v35/soil/ppv.csv" "$work/mine-study/h
 # mirror-symmetric, so soilfe meshes the whole hemisphere.
 cat >"$work/tandem.json" <<'JSON'
 {"vehicle": "tandem_truck", "speed_kmh": 30,
- "soil": {"fmax": 10, "radius": 12, "duration": 0.6, "centre": 0.5},
+ "soil": {"fmax": 10, "radius": 15, "duration": 0.6, "centre": 0.5},
  "receivers": {"line": {"x": 3.85, "distances": [3, 6]}}}
 JSON
 "$here/tools/predict" "$work/tandem.json" --out "$work/tandem" --build-dir "$build" >/dev/null

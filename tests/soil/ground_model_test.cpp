@@ -319,7 +319,7 @@ std::filesystem::path pulse_run(const std::string& tag, const std::string& outpu
   std::filesystem::create_directories(dir);
   std::ofstream(dir / "run.json") << R"({
     "site": {"halfspace": {"cs": 200, "nu": 0.3333333333333333, "rho": 1800, "damping": 0.02}},
-    "domain": {"radius": 10},
+    "domain": {"radius": 12},
     "resolution": {"fmax": 20},
     "time": {"duration": 0.12, "scheme": "explicit"},
     "load": {"pulse": {"kind": "hann", "amplitude": 10000, "duration": 0.04}},
@@ -351,7 +351,7 @@ TEST_CASE("soilfe estimates a run too large for the machine and refuses it witho
     std::ifstream in(dir / "run.json");
     text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
   }
-  text.replace(text.find("\"radius\": 10"), 12, "\"radius\": 60");
+  text.replace(text.find("\"radius\": 12"), 12, "\"radius\": 60");
   text.replace(text.find("\"fmax\": 20"), 10, "\"fmax\": 1000");
   std::ofstream(dir / "run.json", std::ios::trunc) << text;
   auto run = [&](const std::string& args) {
