@@ -72,9 +72,9 @@ std::vector<double> lamb_errors(const LambRun& c) {
 
 }  // namespace
 
-// Measured (order 4, 5 GLL intervals per shortest wavelength, the default): nu = 1/3 2.0, 0.74,
-// 0.98 % at 5, 10, 20 m; the issue's bars are 2 % at 10 m and 3 % at 20 m. The same errors with
-// R = 80 m instead of 40 m (so they are not the border's).
+// Measured (order 4, 5 GLL intervals per shortest wavelength, the default, the perfectly matched
+// layer on the border): nu = 1/3 1.6, 0.52, 1.5 % at 5, 10, 20 m (with the dashpots alone 2.0,
+// 0.74, 0.98 %, the same with R = 80 m); the issue's bars are 2 % at 10 m and 3 % at 20 m.
 TEST_CASE("spectral elements, Lamb nu = 1/3 at the default resolution: RMS error at 5, 10, 20 m") {
   const auto e = lamb_errors({});
   INFO("RMS errors " << e[0] << " (5 m), " << e[1] << " (10 m), " << e[2] << " (20 m)");
@@ -84,7 +84,7 @@ TEST_CASE("spectral elements, Lamb nu = 1/3 at the default resolution: RMS error
 }
 
 // The trilinear engine's own Lamb case (nu = 1/4, Pekeris' classic), on the spectral elements.
-// Measured: 1.1, 0.51, 1.4 % at 5, 10, 20 m.
+// Measured: 1.1, 0.51, 1.4 % at 5, 10, 20 m (the same with the dashpots alone).
 TEST_CASE("spectral elements, Lamb nu = 1/4 at the default resolution: RMS error at 5, 10, 20 m") {
   const auto e = lamb_errors({.nu = 0.25});
   INFO("RMS errors " << e[0] << " (5 m), " << e[1] << " (10 m), " << e[2] << " (20 m)");
