@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(Bumpwave VERSION 0.6.0 LANGUAGES CXX
+project(Bumpwave VERSION 0.7.0 LANGUAGES CXX
   DESCRIPTION "Ground-borne vibration from heavy vehicles crossing speed bumps")
 
 set(CMAKE_CXX_STANDARD 20)

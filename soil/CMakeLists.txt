@@ -1,7 +1,7 @@
 # soilfe, the soil step: a separate executable that reads a run file and a vehicle's load
 # file, builds the hemisphere of finite elements, steps it in time and writes the receivers.
 find_package(nlohmann_json 3 REQUIRED)
-# The explicit scheme's sparse product shares rows among the cores (sparse_product.cpp).
+# The spectral kernel shares its element batches and nodes among the cores (OpenMP).
 find_package(OpenMP REQUIRED)
 # Several processes or machines: MPI, METIS to share the elements among them.
 find_package(MPI REQUIRED COMPONENTS CXX)
@@ -20,22 +20,19 @@ bumpwave_warnings(soil_spectra)
 
 add_library(soil_core STATIC
   atomic_write.cpp
+  coarse_stiffness.cpp
   domain_layout.cpp
   elastic_operator.cpp
   element_partition.cpp
-  explicit_stepper.cpp
   far_field_boundary.cpp
-  finite_element_model.cpp
   gll_basis.cpp
   hemisphere_mesh.cpp
   hex8_element.cpp
   infinite_element.cpp
   load_history.cpp
   moving_loads.cpp
-  newmark_stepper.cpp
   parallel.cpp
   perfectly_matched_layer.cpp
-  rayleigh_damping.cpp
   receivers.cpp
   resolution.cpp
   run_description.cpp
@@ -43,7 +40,6 @@ add_library(soil_core STATIC
   output_staging.cpp
   run_estimate.cpp
   soil_simulation.cpp
-  sparse_product.cpp
   spectral_kernel.cpp
   spectral_mesh.cpp
   spectral_model.cpp

@@ -69,20 +69,19 @@ DomainLayout plan_domain(const RunDescription& run, const Resolution& resolution
                          const std::vector<LoadHistory>& loads) {
   DomainLayout layout;
   const Eigen::Vector2d c = default_centre(run, loads);
-  layout.absorbing_layer = run.order == 1 ? 0.0
-                                          : run.absorbing_layer.value_or(default_absorbing_layer(
-                                                run.domain_radius, resolution.element_size));
-  // Loads an element clear of the border (spectral elements: a node spacing, p per element),
-  // and loads and receivers clear of the absorbing layer.
+  layout.absorbing_layer = run.absorbing_layer.value_or(
+      default_absorbing_layer(run.domain_radius, resolution.element_size));
+  // Loads a node spacing (p per element) clear of the border or the absorbing layer,
+  // receivers inside them.
   check_inside(run, c, resolution.element_size / run.order, layout.absorbing_layer, loads);
   layout.mesh.centre = c;
   layout.mesh.radius = run.domain_radius;
   layout.mesh.element_size = resolution.element_size;
   layout.mesh.interfaces = run.site.interface_depths();
-  // Spectral elements: a smaller core leaves the shell's corner cells thicker (a 1.35x longer
-  // step) at no loss measured at 2-16 m (docs/validation.md); the trilinear engine keeps its.
-  layout.mesh.core_fraction = run.core_fraction.value_or(run.order == 1 ? 0.45 : 0.4);
-  layout.mesh.path_split = run.order == 1 ? 1 : run.path_split;
+  // A core of 0.4 R (0.45 R before) leaves the shell's corner cells thicker (a 1.35x longer
+  // step) at no loss measured at 2-16 m (docs/validation.md).
+  layout.mesh.core_fraction = run.core_fraction.value_or(0.4);
+  layout.mesh.path_split = run.path_split;
   for (const LoadHistory& h : loads)
     for (const auto& band : h.lateral_bands(run.duration)) layout.mesh.path_bands.push_back(band);
   if (run.use_symmetry) {

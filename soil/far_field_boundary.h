@@ -6,7 +6,8 @@
 // mode (whose waves are pure P, the normal dashpot's) and of its torsion (pure S, the
 // tangential one's), so that each direction has its wave's low- and high-frequency limits. The
 // static state itself comes from the infinite elements (infinite_element.h); stepping holds their
-// reaction and the springs take the increments (finite_element_model.h says why).
+// reaction and the springs take the increments (spectral_model.h). Built on the spectral
+// elements' border nodes by spectral_border() (spectral_model.h).
 #include <Eigen/Dense>
 #include <vector>
 
@@ -26,7 +27,5 @@ struct BorderNode {
   Eigen::Matrix3d damping() const;
   Eigen::Matrix3d stiffness() const;
 };
-
-std::vector<BorderNode> far_field_boundary(const HemisphereMesh& mesh, const SoilProfile& site);
 
 }  // namespace soil

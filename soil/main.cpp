@@ -86,8 +86,7 @@ int run(int argc, char** argv) {
     if (root) soil::print_report(prepared);
     if (root && prepared.resolution.under_resolved)
       std::cerr << "soilfe: warning: the element size resolves the shortest wavelength with fewer "
-                   "than "
-                << prepared.run.elements_per_wavelength << " elements\n";
+                   "GLL intervals than asked\n";
     if (check) return 0;
     if (root) check_output_directory(out_dir);
     // The root writes everything into a staging folder and commits it as a whole at the end.

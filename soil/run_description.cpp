@@ -157,12 +157,15 @@ RunDescription parse_run_description(const std::string& text, const std::string&
   r.max_frequency = res.positive("fmax");
   if (res.has("order")) {
     const double order = res.number("order");
-    if (!(order >= 1 && order <= 8 && order == std::floor(order)))
-      res.fail("order", fmt::format("must be a whole number from 1 to 8 (got {})", order));
+    if (order == 1)
+      res.fail("order",
+               "1, the trilinear hexahedra, was removed in version 0.7: every validation "
+               "test passes on the spectral elements (orders 2 to 8, default 4)");
+    if (!(order >= 2 && order <= 8 && order == std::floor(order)))
+      res.fail("order", fmt::format("must be a whole number from 2 to 8 (got {})", order));
     r.order = static_cast<int>(order);
   }
   if (res.has("points_per_wavelength")) {
-    if (r.order == 1) res.fail("points_per_wavelength", "applies to order 2 and above");
     r.points_per_wavelength = res.positive("points_per_wavelength");
   }
   if (res.has("elements_per_wavelength")) {
@@ -174,27 +177,17 @@ RunDescription parse_run_description(const std::string& text, const std::string&
     const double split = res.number("path_split");
     if (!(split >= 1 && split <= 4 && split == std::floor(split)))
       res.fail("path_split", fmt::format("must be a whole number from 1 to 4 (got {})", split));
-    if (r.order == 1 && split > 1) res.fail("path_split", "applies to order 2 and above");
     r.path_split = static_cast<int>(split);
   }
   // Time.
   const Object t = root.object("time", {"duration", "step", "scheme", "hht_alpha"});
   r.duration = t.positive("duration");
   if (t.has("step")) r.time_step = t.positive("step");
-  if (t.has("scheme")) {
-    const std::string scheme = t.text("scheme");
-    if (scheme != "newmark" && scheme != "explicit")
-      t.fail("scheme", "must be newmark or explicit");
-    r.scheme = scheme == "explicit" ? Scheme::explicit_central : Scheme::newmark;
-  }
-  if (t.has("hht_alpha")) {
-    r.hht_alpha = t.number("hht_alpha");
-    if (!(r.hht_alpha >= -1.0 / 3.0 && r.hht_alpha <= 0))
-      t.fail("hht_alpha", fmt::format("must lie in [-1/3, 0] (got {})", r.hht_alpha));
-    if (r.scheme != Scheme::newmark) t.fail("hht_alpha", "applies to the newmark scheme only");
-  }
-  if (r.scheme == Scheme::newmark && r.order != 1)
-    t.fail("scheme", "newmark needs the trilinear hexahedra (resolution.order 1)");
+  // Earlier run files name the scheme; explicit is the only one (Newmark went with the
+  // trilinear hexahedra in 0.7).
+  if (t.has("scheme") && t.text("scheme") != "explicit")
+    t.fail("scheme", "must be explicit (newmark was the trilinear hexahedra's, removed in 0.7)");
+  if (t.has("hht_alpha")) t.fail("hht_alpha", "applied to the newmark scheme, removed in 0.7");
   // Load: a vehicle's load file or a test pulse.
   const Object l = root.object("load", {"file", "cases", "pulse"});
   if (l.has("file") + l.has("cases") + l.has("pulse") != 1)

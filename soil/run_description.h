@@ -10,7 +10,6 @@
 
 namespace soil {
 
-enum class Scheme { newmark, explicit_central };
 enum class PulseKind { hann, ricker, smoothed_step };
 
 struct TestPulse {  // a vertical load on a small square patch, for validation runs
@@ -33,27 +32,25 @@ struct RunDescription {
   std::optional<std::array<double, 2>> domain_centre;  // default: the middle of the load path
   bool use_symmetry = true;             // the vehicle's centre line y = 0 as a plane of symmetry
   std::optional<double> core_fraction;  // the core box's half-width over R (mesh default)
-  // Spectral elements: a perfectly matched layer of this thickness [m] in the outer shell,
+  // A perfectly matched layer of this thickness [m] in the outer shell,
   // ending on the dashpots (perfectly_matched_layer.h); 0: the dashpots and springs alone.
   // Default (unset): a fraction of the radius (domain_layout.h).
   std::optional<double> absorbing_layer;
   double layer_reflection = 0.01;  // its design reflection (no credit for the dashpots)
   double max_frequency = 0;
-  // Spectral elements of this order (GLL nodes, matrix-free); 1: the trilinear hexahedra.
+  // Spectral elements of this order, 2 to 8 (GLL nodes, matrix-free).
   int order = 4;
-  // Order >= 2: GLL intervals per shortest wavelength (element size p c_s,min / (n f_max)).
+  // GLL intervals per shortest wavelength (element size p c_s,min / (n f_max)).
   double points_per_wavelength = 5;
-  // Finer cells along the load path (order >= 2): the columns of core cells under the tyres'
-  // lateral bands split path_split times across (1: none).
+  // Finer cells along the load path: the columns of core cells under the tyres' lateral
+  // bands split path_split times across (1: none).
   int path_split = 2;
-  // Order 1 (or given): hexahedra per shortest wavelength.
+  // Or, when given: elements per shortest wavelength.
   double elements_per_wavelength = 8;
   bool elements_per_wavelength_given = false;
   std::optional<double> element_size;
   double duration = 0;
   std::optional<double> time_step;
-  Scheme scheme = Scheme::explicit_central;  // the fast one; Newmark on request
-  double hht_alpha = 0;                      // Newmark: HHT's alpha in [-1/3, 0]
   // Vehicles' load files (resolved against the run file), stepped together on one mesh; a
   // single `load.file` is one case with an empty name (its outputs go straight into DIR).
   std::vector<LoadCase> load_cases;

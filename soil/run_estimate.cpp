@@ -18,26 +18,22 @@ constexpr double max_steps = 2e7;  // a day of stepping on the reference mesh
 }  // namespace
 
 // Measured on the reference case: spectral elements step at 0.47 of the cubes' limit, with
-// about 15 ns per DOF and step on two cores; per GLL point 14 numbers (geometry, memory
-// variables' weights), per DOF and case 15 (state, forces, memory variables). The trilinear
-// engine holds an assembled K of 78 nonzeros per row, its peak about 2.7 times that.
+// about 22 ns per DOF and step on two cores (15 without the absorbing layer); per GLL point 14
+// numbers (geometry, memory variables' weights) and, in the layer (about half the points), 24
+// single-precision memory variables per case; per DOF and case 15 (state, forces, memory).
 RunEstimate estimate_run(const RunDescription& run, const Resolution& resolution,
                          const DomainLayout& layout) {
   RunEstimate e;
   e.hexahedra = hemisphere_element_count(layout.mesh);
   const double p = run.order, cases = run.load_cases.size() + (run.pulse ? 1 : 0);
-  const double nodes = run.order == 1 ? 1.1 * e.hexahedra : 1.05 * e.hexahedra * p * p * p;
+  const double nodes = 1.05 * e.hexahedra * p * p * p;
   e.dofs = static_cast<long>(3 * nodes);
   const double points = e.hexahedra * (p + 1) * (p + 1) * (p + 1);
-  if (run.order == 1) {
-    e.steps = std::ceil(run.duration / resolution.time_step);
-    e.memory_mb = 2.7 * e.dofs * 78 * 12 / 1e6;
-    e.stepping_seconds = e.steps * e.dofs * cases * 60e-9;
-  } else {
-    e.steps = std::ceil(run.duration / (0.47 * resolution.explicit_stable_step));
-    e.memory_mb = 2.5 * (14 * points + 15 * e.dofs * cases) * 8 / 1e6 + 30;  // + solvers, mesh
-    e.stepping_seconds = e.steps * e.dofs * cases * 15e-9;
-  }
+  const bool layer = layout.absorbing_layer > 0;
+  e.steps = std::ceil(run.duration / (0.47 * resolution.explicit_stable_step));
+  e.memory_mb = 2.5 * ((14 + (layer ? 6 * cases : 0)) * points + 15 * e.dofs * cases) * 8 / 1e6 +
+                30;  // + solvers, mesh
+  e.stepping_seconds = e.steps * e.dofs * cases * (layer ? 22e-9 : 15e-9);
   const double available = 0.8 * physical_memory_mb();
   if (e.memory_mb > available)
     e.excess = fmt::format("about {:.0f} MB of memory, more than 80 % of this machine's {:.0f} MB",

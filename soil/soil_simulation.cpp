@@ -10,14 +10,10 @@
 #include <memory>
 
 #include "element_partition.h"
-#include "explicit_stepper.h"
 #include "file_checksum.h"
-#include "finite_element_model.h"
 #include "moving_loads.h"
-#include "newmark_stepper.h"
 #include "output_staging.h"
 #include "parallel.h"
-#include "rayleigh_damping.h"
 #include "spectral_model.h"
 #include "surface_snapshots.h"
 
@@ -40,10 +36,6 @@ void print_site(const RunDescription& run) {
   };
   for (const auto& l : run.site.layers()) row(fmt::format("{:.2f} m", l.thickness), l.material);
   row("half-space", run.site.half_space());
-}
-
-RayleighDamping damping_of(const RunDescription& run) {
-  return fit_rayleigh_damping(run.site.largest_damping_ratio(), 1.0, run.max_frequency);
 }
 
 }  // namespace
@@ -100,22 +92,12 @@ void print_report(const PreparedRun& p) {
                p.loads[i].tyres.size(), p.loads[i].times.size(), p.loads[i].times.front(),
                p.loads[i].times.back(), file_checksum(run.load_cases[i].file));
   print_site(run);
-  const auto rayleigh = damping_of(run);
-  if (run.order == 1)
-    fmt::print("Rayleigh damping over 1-{:.0f} Hz: alpha = {:.4g} 1/s, beta = {:.4g} s{}\n",
-               run.max_frequency, rayleigh.alpha, rayleigh.beta,
-               run.site.layers().empty()
-                   ? ""
-                   : fmt::format(" for xi = {:.3g}, scaled in each layer by its xi over that",
-                                 run.site.largest_damping_ratio()));
-  else
-    fmt::print("damping: constant Q over 1-{:.0f} Hz (3 viscoelastic mechanisms){}\n",
-               run.max_frequency,
-               run.site.uniform_damping() ? "" : ", each layer's weights scaled by its xi");
-  fmt::print("element size {:.3f} m ({:.1f} {} per shortest wavelength {:.2f} m){}\n",
+  fmt::print("damping: constant Q over 1-{:.0f} Hz (3 viscoelastic mechanisms){}\n",
+             run.max_frequency,
+             run.site.uniform_damping() ? "" : ", each layer's weights scaled by its xi");
+  fmt::print("element size {:.3f} m ({:.1f} GLL intervals per shortest wavelength {:.2f} m){}\n",
              r.element_size, run.order * r.shortest_wavelength / r.element_size,
-             run.order == 1 ? "elements" : "GLL intervals", r.shortest_wavelength,
-             r.under_resolved ? "  WARNING: under-resolved" : "");
+             r.shortest_wavelength, r.under_resolved ? "  WARNING: under-resolved" : "");
   if (p.mesh.elements.empty()) {
     fmt::print(
         "estimated, not built: {} hexahedra, {} DOFs, {:.3g} steps, about {:.0f} MB, {:.0f} s of "
@@ -146,29 +128,12 @@ void print_report(const PreparedRun& p) {
         "  border: {} infinite elements (1/r decay) for the static state; while stepping, their "
         "reaction held, dashpots rho c_p, rho c_s and springs 4G/R, 3G/R\n",
         m.border.size());
-  if (run.order != 1) {
-    print_spectral_estimate(p);
-    return;
-  }
-  // Each node couples with at most 27 (itself included): 81 nonzeros per DOF row, 12 bytes each.
-  const bool layered_damping = !run.site.uniform_damping();
-  fmt::print(
-      "  stiffness about {:.0f} MB{}; time step {}\n",
-      (layered_damping ? 2 : 1) * 3.0 * m.nodes.size() * 81 * 12 / 1e6,
-      layered_damping ? " (with the layers' damping, a second such matrix)" : "",
-      run.scheme == Scheme::newmark
-          ? fmt::format("{:.3g} s (Newmark{}), {} steps", r.time_step,
-                        run.hht_alpha != 0 ? fmt::format(", HHT alpha {}", run.hht_alpha) : "",
-                        static_cast<long>(std::ceil(run.duration / r.time_step)))
-          : fmt::format("from the assembled mesh's stable limit (explicit; cubes alone "
-                        "would allow {:.3g} s, the shell's thinnest cells and the "
-                        "damping allow less)",
-                        r.explicit_stable_step));
+  print_spectral_estimate(p);
 }
 
 namespace {
 
-// What both engines share while stepping: the loads of every case, the receivers, the
+// What stepping needs besides the model: the loads of every case, the receivers, the
 // snapshots and the progress line.
 class CaseOutputs {
  public:
@@ -272,52 +237,6 @@ class CaseOutputs {
 
 std::optional<double> symmetry_plane(const PreparedRun& p) {
   return p.layout.mesh.half ? std::optional<double>(p.mesh.centre.y()) : std::nullopt;
-}
-
-std::vector<Receivers> simulate_trilinear(const PreparedRun& p, const SimulationOptions& options,
-                                          SimulationSummary* summary) {
-  const auto start = std::chrono::steady_clock::now();
-  const RunDescription& run = p.run;
-  const FiniteElementModel model = assemble(p.mesh, run.site);
-  const SurfaceLoadIntegrator surface(model.mesh.surface, 8, symmetry_plane(p));
-  CaseOutputs outputs(p, surface, model.mesh, options);
-  const long cases = outputs.cases();
-  const RayleighDamping damping = damping_of(run);
-  const bool implicit = run.scheme == Scheme::newmark;
-  const double limit = implicit ? p.resolution.implicit_step : stable_time_step(model, damping);
-  const double dt =
-      implicit ? run.time_step.value_or(limit) : std::min(run.time_step.value_or(limit), limit);
-  const long steps = std::lround(std::ceil(run.duration / dt));
-  fmt::print(
-      "assembled {} DOFs, {} nonzeros in K ({:.1f} s); time step {:.3g} s ({} limit {:.3g} "
-      "s), {} steps\n",
-      model.dofs(), model.stiffness.nonZeros(), seconds_since(start), dt,
-      implicit ? "Newmark" : "stable", limit, steps);
-  std::fflush(stdout);
-  // Start from the static equilibrium under the initial loads: no start-up shock.
-  CaseMatrix u0(model.dofs(), cases), f0 = CaseMatrix::Zero(model.dofs(), cases);
-  outputs.add_forces(0.0, f0);
-  for (long j = 0; j < cases; ++j) u0.col(j) = solve_static(model, f0.col(j));
-  const CaseMatrix held = held_border_forces(model, u0);
-  const double setup = seconds_since(start);
-  fmt::print("static equilibrium under the initial loads: {:.1f} s\n", setup);
-  std::fflush(stdout);
-  outputs.start_stepping(dt);
-  const CaseForces forces = [&](double t, CaseMatrix& f) {
-    outputs.add_forces(t, f);
-    f += held;
-  };
-  const StateSampler sample = [&](const SteppingState& s) { outputs.sample(s); };
-  if (implicit)
-    run_newmark(model, damping, dt, run.duration, forces, sample, u0, run.hht_alpha);
-  else
-    run_explicit(model, damping, dt, run.duration, forces, sample, u0);
-  if (summary) {
-    summary->steps = steps, summary->time_step = dt, summary->dofs = model.dofs();
-    summary->stiffness_nonzeros = model.stiffness.nonZeros();
-    summary->seconds_setup = setup, summary->seconds_stepping = outputs.seconds_stepping();
-  }
-  return outputs.finish();
 }
 
 // The initial loads' static state, when they are large enough to matter: a load of less than
@@ -480,8 +399,7 @@ std::vector<Receivers> simulate_spectral(const PreparedRun& p, const SimulationO
 
 std::vector<Receivers> simulate(const PreparedRun& p, const SimulationOptions& options,
                                 SimulationSummary* summary) {
-  std::vector<Receivers> receivers = p.run.order == 1 ? simulate_trilinear(p, options, summary)
-                                                      : simulate_spectral(p, options, summary);
+  std::vector<Receivers> receivers = simulate_spectral(p, options, summary);
   if (options.limit_band)
     for (Receivers& r : receivers) r.limit_band(p.run.max_frequency);
   return receivers;

@@ -49,7 +49,6 @@ struct SimulationSummary {
   long steps = 0;
   double time_step = 0, seconds_setup = 0, seconds_stepping = 0;
   int dofs = 0;
-  long stiffness_nonzeros = 0;
 };
 
 // Steps the prepared run's load cases together and returns their receivers, one per case

@@ -3,8 +3,7 @@
 #include <Eigen/CholmodSupport>
 #include <stdexcept>
 
-#include "finite_element_model.h"
-#include "infinite_element.h"
+#include "coarse_stiffness.h"
 
 namespace soil {
 
@@ -44,13 +43,11 @@ StaticPreconditioner::StaticPreconditioner(const SpectralMesh& m, const SoilProf
         }
   interpolation_.resize(fine, vertices);
   interpolation_.setFromTriplets(p.begin(), p.end());
-  // A_c: the hexahedra's stiffness (its springs are the stepping's, not the static state's:
-  // taken out again) with the infinite elements; constrained DOFs decoupled.
-  const FiniteElementModel hex = assemble(m.hex, site);
-  Eigen::SparseMatrix<double> A = hex.stiffness + hex.far_field_static;
+  // A_c: the hexahedra's stiffness with the infinite elements; constrained DOFs decoupled
+  // (the vertices keep their numbers among the GLL nodes).
   for (int d : constrained)
     if (d / 3 < static_cast<int>(m.hex.nodes.size())) coarse_->constrained.push_back(d);
-  coarse_->factor.compute(A);
+  coarse_->factor.compute(coarse_static_stiffness(m.hex, site, coarse_->constrained));
   if (coarse_->factor.info() != Eigen::Success)
     throw std::runtime_error("static preconditioner: the coarse factorisation failed");
 }

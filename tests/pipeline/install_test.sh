@@ -24,7 +24,7 @@ cat >"$work/project/CMakeLists.txt" <<'CMAKE'
 cmake_minimum_required(VERSION 3.25)
 project(my_vehicle LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 20)
-find_package(Bumpwave 0.6 REQUIRED)
+find_package(Bumpwave 0.7 REQUIRED)
 bumpwave_add_vehicle(NAME corner MODEL my_corner.mbs)
 CMAKE
 cmake -S "$work/project" -B "$work/project/build" -G Ninja -DCMAKE_PREFIX_PATH="$work/prefix" \

@@ -28,7 +28,7 @@ cases=(
   "unknown field|s/\"radius\": 12/\"radius\": 12, \"radious\": 3/|-|domain.radious: unknown field"
   "number for a list|s/\[2, 4\]/4/|-|receivers.line.distances: must be a list of numbers"
   "receiver outside|s/\[2, 4\]/[2, 40]/|-|receiver (0, 40) lies outside the domain"
-  "order 9|s/\"fmax\": 10/\"fmax\": 10, \"order\": 9/|-|resolution.order: must be a whole number from 1 to 8"
+  "order 9|s/\"fmax\": 10/\"fmax\": 10, \"order\": 9/|-|resolution.order: must be a whole number from 2 to 8"
   "path split 5|s/\"fmax\": 10/\"fmax\": 10, \"path_split\": 5/|-|resolution.path_split: must be a whole number from 1 to 4"
   "zero duration|s/\"duration\": 0.2/\"duration\": 0/|-|time.duration: must be positive"
   "run longer than loads|s/\"duration\": 0.2/\"duration\": 0.5/|-|before the run's time.duration = 0.5 s"

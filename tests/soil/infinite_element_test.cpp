@@ -1,14 +1,13 @@
 // The infinite elements on the spherical border against the strain energy of 1/r fields
-// outside a hemisphere in closed form, and the static state they give stepped without shock.
+// outside a hemisphere in closed form (stepping from the static state they give:
+// spectral_elements_test.cpp).
 #include "infinite_element.h"
 
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <numbers>
 
-#include "explicit_stepper.h"
-#include "finite_element_model.h"
-#include "surface_load.h"
+#include "hemisphere_mesh.h"
 
 using namespace soil;
 
@@ -72,34 +71,4 @@ TEST_CASE("infinite elements: a face numbered inward, or not seen from the pole,
   face.row(1).swap(face.row(3));
   CHECK_THROWS_AS(infinite_element_stiffness(face, Eigen::Vector3d::Zero(), D),
                   std::invalid_argument);
-}
-
-TEST_CASE("stepping from the static state under a steady load: the border holds it, no shock") {
-  // The static state includes the infinite elements; stepping has the springs instead and
-  // holds the difference of their reactions. Without that held force the same start rings.
-  const FiniteElementModel model = assemble(hemisphere(6, 0.75), SoilProfile({}, ground));
-  Eigen::VectorXd f = Eigen::VectorXd::Zero(model.dofs());
-  SurfaceLoadIntegrator(model.mesh.surface).add({0, 0, 0.2, 0.2, 50e3, 0, 0}, f);
-  const CaseMatrix u0 = solve_static(model, f);
-  const CaseMatrix held = held_border_forces(model, u0);
-  const RayleighDamping none{0, 0};
-  const double dt = stable_time_step(model, none);
-  auto peak_speed = [&](bool hold) {
-    double peak = 0;
-    run_explicit(
-        model, none, dt, 300 * dt,
-        [&](double, CaseMatrix& forces) {
-          forces.col(0) = f;
-          if (hold) forces += held;
-        },
-        [&](const SteppingState& s) { peak = std::max(peak, s.v.cwiseAbs().maxCoeff()); }, u0);
-    return peak;
-  };
-  const double held_peak = peak_speed(true), free_peak = peak_speed(false);
-  // A speed scale: the static settlement crossed in the time a shear wave crosses a cell.
-  const double scale = u0.cwiseAbs().maxCoeff() * cs / 0.75;
-  INFO("peak speed " << held_peak << " m/s with the held force, " << free_peak
-                     << " m/s without; scale " << scale << " m/s");
-  CHECK(held_peak < 1e-6 * scale);
-  CHECK(free_peak > 1e-3 * scale);
 }

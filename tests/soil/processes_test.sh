@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # soilfe on two MPI processes against one: the FL6's tyre loads (with the static state under
-# the initial loads, the damped ground's memory variables and the border's held reaction), and
+# the initial loads, the damped ground's memory variables and the border's absorbing layer), and
 # a test pulse on the whole hemisphere (receivers on both sides of the road, surface
 # snapshots). Every receiver's history must be the same to the last digit written (the bar is
 # 1e-10 relative; the sums run in the same order on any number of processes, so they are bit

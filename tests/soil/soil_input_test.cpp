@@ -8,7 +8,6 @@
 
 #include "domain_layout.h"
 #include "load_history.h"
-#include "rayleigh_damping.h"
 #include "resolution.h"
 #include "run_description.h"
 
@@ -20,7 +19,7 @@ namespace {
 const char* reference_run = R"({
   "site": {"halfspace": {"cs": 200, "nu": 0.3333333333333333, "rho": 1800, "damping": 0.02}},
   "domain": {"radius": 20},
-  "resolution": {"fmax": 50, "order": 1, "elements_per_wavelength": 8},
+  "resolution": {"fmax": 50, "elements_per_wavelength": 8},
   "time": {"duration": 1.5},
   "load": {"pulse": {"kind": "hann", "amplitude": 1000, "duration": 0.02}},
   "receivers": {"line": {"distances": [2, 4, 8, 16]}}
@@ -58,44 +57,34 @@ TEST_CASE("the reference half-space: wave speeds and derived resolution") {
   CHECK(r.shortest_wavelength == Approx(4.0));  // 200 m/s / 50 Hz
   CHECK(r.element_size == Approx(0.5));
   CHECK_FALSE(r.under_resolved);
-  CHECK(r.implicit_step == Approx(1e-3));
-  CHECK(r.explicit_stable_step == Approx(0.9 * 0.5 / (400 * std::sqrt(3.0))));
+  // Cubes of the closest GLL spacing at order 4: (1 - sqrt(3/7)) / 2 of the element.
+  const double closest = 0.5 * (1 - std::sqrt(3.0 / 7.0)) * 0.5;
+  CHECK(r.explicit_stable_step == Approx(0.9 * closest / (400 * std::sqrt(3.0))));
 }
 
 TEST_CASE(
     "spectral elements' resolution: order p, n GLL intervals per wavelength, h = p lambda / n") {
-  const std::string order = "\"order\": 1, \"elements_per_wavelength\": 8";
+  const std::string order = "\"elements_per_wavelength\": 8";
   const Resolution r = resolve(parse_run_description(with(order, "\"order\": 4"), "run.json"));
   CHECK(r.element_size == Approx(4 * 4.0 / 5));  // the default: 5 per wavelength
   CHECK_FALSE(r.under_resolved);
   const std::string coarse = with(order, "\"order\": 4, \"element_size\": 4");
   CHECK(resolve(parse_run_description(coarse, "run.json")).under_resolved);
-  CHECK_THAT(error_of(with("\"order\": 1,", "\"order\": 2.5,")),
-             Catch::Contains("resolution.order: must be a whole number from 1 to 8 (got 2.5)"));
+  CHECK_THAT(error_of(with(order, "\"order\": 2.5")),
+             Catch::Contains("resolution.order: must be a whole number from 2 to 8 (got 2.5)"));
+  CHECK_THAT(error_of(with(order, "\"order\": 1")),
+             Catch::Contains("resolution.order: 1, the trilinear hexahedra, was removed"));
   CHECK(parse_run_description(with(order, "\"order\": 4"), "run.json").path_split == 2);
   CHECK_THAT(error_of(with(order, "\"order\": 4, \"path_split\": 5")),
              Catch::Contains("resolution.path_split: must be a whole number from 1 to 4 (got 5)"));
-  CHECK_THAT(error_of(with(order, "\"order\": 1, \"path_split\": 2")),
-             Catch::Contains("resolution.path_split: applies to order 2 and above"));
-  std::string implicit = with(order, "\"order\": 4");
-  implicit.replace(implicit.find("\"duration\": 1.5"), std::string("\"duration\": 1.5").size(),
-                   "\"duration\": 1.5, \"scheme\": \"newmark\"");
-  CHECK_THAT(error_of(implicit),
-             Catch::Contains("time.scheme: newmark needs the trilinear hexahedra"));
+  CHECK_THAT(error_of(with("\"duration\": 1.5", "\"duration\": 1.5, \"scheme\": \"newmark\"")),
+             Catch::Contains("time.scheme: must be explicit (newmark was the trilinear"));
 }
 
 TEST_CASE("Rayleigh wave speed: the classic ratio for nu = 1/4") {
   Material m{100, Material::pressure_speed_from(100, 0.25), 2000, 0};
   CHECK(m.pressure_wave_speed == Approx(100 * std::sqrt(3.0)));
   CHECK(m.rayleigh_wave_speed() == Approx(91.940).epsilon(1e-4));  // sqrt(2 - 2/sqrt(3)) c_s
-}
-
-TEST_CASE("Rayleigh damping matches the ratio at both ends of the band and stays below") {
-  const RayleighDamping d = fit_rayleigh_damping(0.02, 1.0, 50.0);
-  CHECK(d.ratio_at(1.0) == Approx(0.02));
-  CHECK(d.ratio_at(50.0) == Approx(0.02));
-  for (double f : {2.0, 7.0, 20.0, 40.0}) CHECK(d.ratio_at(f) < 0.02);
-  CHECK_THROWS(fit_rayleigh_damping(0.02, 10, 5));
 }
 
 TEST_CASE("bad run files name the field") {
@@ -105,14 +94,9 @@ TEST_CASE("bad run files name the field") {
                            "\"site\": {\"layers\": [{\"thickness\": -2, \"cs\": 150, \"nu\": 0.3, "
                            "\"rho\": 1700, \"damping\": 0.02}], ")),
              Catch::Contains("site.layers[0].thickness: must be positive (got -2)"));
-  CHECK_THAT(error_of(with("\"duration\": 1.5",
-                           "\"duration\": 1.5, \"scheme\": \"newmark\", "
-                           "\"hht_alpha\": -0.5")),
-             Catch::Contains("time.hht_alpha: must lie in [-1/3, 0] (got -0.5)"));
   CHECK_THAT(error_of(with("\"duration\": 1.5", "\"duration\": 1.5, \"hht_alpha\": -0.1")),
-             Catch::Contains("time.hht_alpha: applies to the newmark scheme only"));
-  CHECK(error_of(with("\"duration\": 1.5",
-                      "\"duration\": 1.5, \"scheme\": \"newmark\", \"hht_alpha\": -0.1")) ==
+             Catch::Contains("time.hht_alpha: applied to the newmark scheme, removed in 0.7"));
+  CHECK(error_of(with("\"duration\": 1.5", "\"duration\": 1.5, \"scheme\": \"explicit\"")) ==
         "no error");
   CHECK_THAT(error_of(with("\"radius\": 20", "\"radius\": 20, \"radious\": 3")),
              Catch::Contains("domain.radious: unknown field"));
@@ -152,10 +136,11 @@ TEST_CASE("bad run files name the field") {
   REQUIRE(cases.load_cases.size() == 2);
   CHECK(cases.load_cases[1].name == "v60");
   CHECK(cases.load_cases[1].file == "study/soil/v60/loads.csv");
-  CHECK_THAT(error_of(with("\"elements_per_wavelength\": 8", "\"element_size\": 1.0")),
-             Catch::Contains("no error"));
-  const RunDescription coarse =
-      parse_run_description(with("\"elements_per_wavelength\": 8", "\"element_size\": 1.0"), "r");
+  // A given size coarser than 8 elements per wavelength asks (0.5 m) is used, and flagged.
+  const std::string sized = with("\"elements_per_wavelength\": 8",
+                                 "\"elements_per_wavelength\": 8, \"element_size\": 1.0");
+  CHECK_THAT(error_of(sized), Catch::Contains("no error"));
+  const RunDescription coarse = parse_run_description(sized, "r");
   CHECK(resolve(coarse).under_resolved);
 }
 

@@ -6,9 +6,7 @@
 
 #include <chrono>
 
-#include "finite_element_model.h"
 #include "soil_simulation.h"
-#include "sparse_product.h"
 #include "spectral_model.h"
 
 using namespace soil;
@@ -32,26 +30,6 @@ double seconds_per_apply(const SpectralModel& model, int threads) {
 
 }  // namespace
 
-// The trilinear engine's assembled product (CSR, 81 nonzeros per row) on the same domain with
-// cells of `size`: nanoseconds per DOF on all threads.
-double csr_ns_per_dof(double size) {
-  MeshSpec spec;
-  spec.radius = 32, spec.element_size = size, spec.half = true;
-  const Material m{200, Material::pressure_speed_from(200, 1.0 / 3.0), 1800, 0.02};
-  const FiniteElementModel model = assemble(make_hemisphere_mesh(spec), SoilProfile({}, m));
-  CaseMatrix x = CaseMatrix::Random(model.dofs(), 1), y(model.dofs(), 1);
-  multiply_symmetric(model.stiffness, x, y);
-  int repeats = 0;
-  const auto start = std::chrono::steady_clock::now();
-  double elapsed = 0;
-  do {
-    multiply_symmetric(model.stiffness, x, y);
-    ++repeats;
-    elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  } while (elapsed < 2.0);
-  return elapsed / repeats / model.dofs() * 1e9;
-}
-
 int main() {
   const int threads = omp_get_max_threads();
   fmt::print(
@@ -73,8 +51,4 @@ int main() {
                model.mesh().elements(), model.dofs(), stable_time_step(model), 1e3 * one, 1e3 * all,
                2 * model.stiffness().operations_per_apply() / all / 1e9, all / model.dofs() * 1e9);
   }
-  fmt::print(
-      "\nThe trilinear engine's assembled product (CSR, symmetric kernel) on the same domain with "
-      "0.8 m cells, in the same run: {:.1f} ns per DOF ({} threads).\n",
-      csr_ns_per_dof(0.8), threads);
 }

@@ -1,16 +1,12 @@
-// soilfe against Lamb's problem in closed form (Pekeris, nu = 1/4; Mooney, nu = 1/3): the
-// vertical surface response to a vertical Hann pulse on a small patch, run through the whole
-// soil step (run file, half mesh on the symmetry plane, explicit scheme, receivers). The
-// closed-form checks run the trilinear hexahedra (resolution.order 1; the spectral elements
-// have their own in spectral_lamb_test.cpp); the border and the layers' damping are checked on
-// the spectral elements, soilfe's default.
+// The border and the layers' damping, each by a vertical Hann pulse on a small patch run
+// through the whole soil step (run file, half mesh on the symmetry plane, receivers) and
+// compared with another run: a domain twice as large, a layer's damping changed. (Lamb's
+// problem in closed form: spectral_lamb_test.cpp.)
 #include <algorithm>
-#include <array>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <string>
 
-#include "lamb_closed_form.h"
 #include "soil_simulation.h"
 
 using namespace soil;
@@ -26,7 +22,7 @@ struct Trace {
 std::vector<Trace> run_pulse(double nu, double radius, double size, double duration,
                              const std::string& points = "[[5, 0], [8, 0]]",
                              double core_half_width = 0, double blend_radius = 0,
-                             double time_step = 0, std::string site = "", int order = 1,
+                             double time_step = 0, std::string site = "", int order = 4,
                              const std::string& domain_extra = "", bool band_limited = false) {
   if (site.empty())
     site = R"({"halfspace": {"cs": 100, "nu": )" + std::to_string(nu) +
@@ -67,98 +63,7 @@ std::vector<Trace> run_pulse(double nu, double radius, double size, double durat
   return traces;
 }
 
-// Linear interpolation of a sampled trace.
-double at(const std::vector<double>& t, const std::vector<double>& u, double time) {
-  if (time <= t.front()) return u.front();
-  if (time >= t.back()) return u.back();
-  const std::size_t k = std::upper_bound(t.begin(), t.end(), time) - t.begin();
-  const double w = (time - t[k - 1]) / (t[k] - t[k - 1]);
-  return (1 - w) * u[k - 1] + w * u[k];
-}
-
-// The delay of the computed trace behind the closed form over a time window: the shift that
-// maximises their normalised correlation there (to 0.05 ms). A phase's arrival in the computation
-// is its exact arrival plus this delay.
-double delay(const std::vector<double>& t, const std::vector<double>& computed,
-             const std::vector<double>& exact, double from, double to) {
-  double best = -1e300, best_shift = 0;
-  for (double shift = -0.01; shift <= 0.01; shift += 5e-5) {
-    double c = 0, norm = 0;  // normalised, so that no shift wins by bringing in amplitude
-    for (std::size_t i = 0; i < t.size(); ++i)
-      if (t[i] >= from && t[i] <= to) {
-        const double v = at(t, computed, t[i] + shift);
-        c += v * exact[i], norm += v * v;
-      }
-    if (norm > 0 && c / std::sqrt(norm) > best) best = c / std::sqrt(norm), best_shift = shift;
-  }
-  return best_shift;
-}
-
-double minimum(const std::vector<double>& u) {
-  return *std::min_element(u.begin(), u.end());
-}
-
-struct Errors {
-  double peak, pulse;  // relative: the Rayleigh peak's, and the RMS of the Rayleigh pulse's
-};
-
-// Checks the issue's bars (unless only measuring) and returns the errors at each receiver
-// (5 and 8 m).
-std::array<Errors, 2> check_against_closed_form(double nu, double radius, double size = 0.3,
-                                                bool bars = true) {
-  const double cs = 100, G = 2000 * cs * cs, T = 0.08;
-  const double cp = cs * std::sqrt((2 - 2 * nu) / (1 - 2 * nu)), cr = cs / lamb::rayleigh_tau(nu);
-  const auto traces = run_pulse(nu, radius, size, 0.2);
-  std::array<Errors, 2> errors{};
-  for (std::size_t k = 0; k < traces.size(); ++k) {
-    const double r = k == 0 ? 5 : 8;
-    const auto& t = traces[k].t;
-    const auto exact = lamb::hann_response(nu, cs, G, 1000, T, r, t);
-    // The P phase alone arrives before the S wave; the Rayleigh pulse spans [r/c_R, r/c_R + T].
-    const double p_arrival = r / cp + delay(t, traces[k].uz, exact, 0, r / cs);
-    const double r_arrival = r / cr + delay(t, traces[k].uz, exact, r / cr, r / cr + T);
-    const double peak = minimum(traces[k].uz), exact_peak = minimum(exact);
-    INFO("r = " << r << " m: P arrival " << p_arrival << " s (exact " << r / cp
-                << " s), Rayleigh arrival " << r_arrival << " s (exact " << r / cr
-                << " s), Rayleigh peak " << peak << " m (exact " << exact_peak << " m)");
-    if (bars) {
-      CHECK(p_arrival == Approx(r / cp).epsilon(0.02));
-      CHECK(r_arrival == Approx(r / cr).epsilon(0.02));
-      CHECK(peak == Approx(exact_peak).epsilon(0.10));
-    }
-    double misfit = 0, norm = 0;
-    for (std::size_t i = 0; i < t.size(); ++i)
-      if (t[i] >= r / cp && t[i] <= (2 * radius - r) / cp)
-        misfit += std::pow(traces[k].uz[i] - exact[i], 2), norm += exact[i] * exact[i];
-    errors[k] = {std::abs(peak / exact_peak - 1), std::sqrt(misfit / norm)};
-  }
-  return errors;
-}
-
 }  // namespace
-
-TEST_CASE("Lamb's problem, nu = 1/4 (Pekeris): arrivals, Rayleigh peak, and convergence") {
-  // The bars on 0.3 m cells. Convergence where nothing but the mesh can err: at 5 m, until
-  // the border's first echo can arrive ((2 R - r) / c_p, just after the Rayleigh peak there).
-  // The trace's RMS error falls steadily (measured 4.1, 3.6, 3.1, 1.4 % for 0.6, 0.5, 0.4,
-  // 0.3 m cells; second order would give 0.56 from 0.4 to 0.3 m). The peak's own error is
-  // small and changes sign along the way (2.1, 2.9, 0.05, 0.5 %), so it is checked from the
-  // coarsest to the finest only.
-  const auto fine = check_against_closed_form(0.25, 12, 0.3);
-  const auto coarse = check_against_closed_form(0.25, 12, 0.4, false);
-  const auto coarsest = check_against_closed_form(0.25, 12, 0.6, false);
-  INFO("at 5 m, RMS error until the border's echo "
-       << coarsest[0].pulse << " (0.6 m), " << coarse[0].pulse << " (0.4 m), " << fine[0].pulse
-       << " (0.3 m); peak error " << coarsest[0].peak << ", " << coarse[0].peak << ", "
-       << fine[0].peak);
-  CHECK(fine[0].pulse < 0.6 * coarse[0].pulse);
-  CHECK(coarse[0].pulse < coarsest[0].pulse);
-  CHECK(fine[0].peak < 0.5 * coarsest[0].peak);
-}
-
-TEST_CASE("Lamb's problem, nu = 1/3: P and Rayleigh arrivals and the Rayleigh peak (Mooney)") {
-  check_against_closed_form(1.0 / 3.0, 12);
-}
 
 namespace {
 
