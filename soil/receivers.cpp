@@ -40,6 +40,15 @@ void Receivers::record(double t, const CaseMatrix& u, const CaseMatrix& v, Eigen
   }
 }
 
+void Receivers::add_displacement(const CaseMatrix& u, Eigen::Index column) {
+  for (std::size_t r = 0; r < points_.size(); ++r) {
+    Eigen::Vector3d steady = Eigen::Vector3d::Zero();
+    for (std::size_t k = 0; k < points_[r].nodes.size(); ++k)
+      steady += points_[r].weights[k] * u.block<3, 1>(3 * points_[r].nodes[k], column);
+    for (auto& m : motion_[r]) m.head<3>() += steady;
+  }
+}
+
 std::vector<double> Receivers::history(std::size_t r) const {
   std::vector<double> values;
   for (const auto& m : motion_[r]) values.insert(values.end(), m.data(), m.data() + 6);

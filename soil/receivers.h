@@ -17,6 +17,9 @@ class Receivers {
   Receivers(const SurfaceLoadIntegrator& surface, const std::vector<std::array<double, 2>>& points);
   // Records load case `column` of the stepped state (u, v: DOFs x cases).
   void record(double t, const CaseMatrix& u, const CaseMatrix& v, Eigen::Index column = 0);
+  // Adds a steady displacement field (case `column` of u) to every recorded displacement:
+  // the static state, when the stepping ran on the loads' change from it.
+  void add_displacement(const CaseMatrix& u, Eigen::Index column = 0);
   // Low-passes every recorded history at f_max (spectra.h), once the run is done: the mesh
   // resolves the ground's motion up to f_max only, and PPV is a peak, which content above that
   // (the mesh's own, not the ground's) would set.

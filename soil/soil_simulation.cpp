@@ -179,16 +179,15 @@ class CaseOutputs {
       throw std::runtime_error(
           fmt::format("interrupted (signal {}) at t = {:.3f} s; the earlier outputs are kept",
                       signal, stepped.t));
-    const bool record = std::lround(stepped.t / step_) % stride_ == 0;
+    // (The static state is added to the receivers' displacements at the end.)
+    if (std::lround(stepped.t / step_) % stride_ == 0)
+      for (long j = 0; j < cases(); ++j) receivers_[j].record(stepped.t, stepped.u, stepped.v, j);
     const bool snap = std::any_of(snapshots_.begin(), snapshots_.end(),
                                   [&](const SurfaceSnapshots& s) { return s.due(stepped.t); });
     std::optional<SteppingState> total;
-    if (static_state_ && (record || snap))
+    if (static_state_ && snap)
       total = SteppingState{stepped.t, stepped.u + *static_state_, stepped.v};
     const SteppingState& s = total ? *total : stepped;
-    if (record) {
-      for (long j = 0; j < cases(); ++j) receivers_[j].record(s.t, s.u, s.v, j);
-    }
     for (std::size_t j = 0; j < snapshots_.size(); ++j) snapshot(j, s);
     const double wall = seconds_since(stepping_);
     if (options_.progress && world().root() && wall > last_progress_ + 1.0) {
@@ -200,6 +199,8 @@ class CaseOutputs {
   }
   std::vector<Receivers> finish() {
     if (last_progress_ > 0) std::fprintf(stderr, "\n");
+    if (static_state_)
+      for (long j = 0; j < cases(); ++j) receivers_[j].add_displacement(*static_state_, j);
     if (world().root())
       for (const SurfaceSnapshots& s : snapshots_) s.finish();
     return std::move(receivers_);
@@ -370,11 +371,14 @@ std::vector<Receivers> simulate_spectral(const PreparedRun& p, const SimulationO
   const StateSampler sample = [&](const SteppingState& s) { outputs.sample(s); };
   if (layer.active()) {  // from rest, on the loads' change (spectral_model.h)
     outputs.add_static_state(u0);
+    std::vector<long> loaded;  // the rows of the initial loads (a few surface nodes')
+    for (long d = 0; d < f0.rows(); ++d)
+      if (!f0.row(d).isZero()) loaded.push_back(d);
     run_spectral_explicit(
         model, dt, run.duration,
         [&](double t, CaseMatrix& f) {
           outputs.add_forces(t, f);
-          f -= f0;
+          for (long d : loaded) f.row(d) -= f0.row(d);
         },
         sample, CaseMatrix::Zero(model.dofs(), outputs.cases()));
   } else {

@@ -361,6 +361,7 @@ void run_spectral_explicit(const SpectralModel& model, double dt, double duratio
           if (mechanisms) relax(e);
         }
       }
+#pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < layer_nodes.size(); ++i) {
       const long first = 3L * layer_nodes[i].node * k;
       for (long e = first; e < first + 3 * k; ++e)
