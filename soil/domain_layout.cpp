@@ -88,6 +88,11 @@ DomainLayout plan_domain(const RunDescription& run, const Resolution& resolution
     layout.symmetry_note = symmetry_obstacle(run, c, loads);
     layout.mesh.half = layout.symmetry_note.empty();
   }
+  if (layout.absorbing_layer > 0 && layout.absorbing_layer < 2 * resolution.element_size * 0.999)
+    layout.warnings.push_back(fmt::format(
+        "the absorbing layer ({:.2f} m) is thinner than two elements ({:.2f} m): its echo grows "
+        "(measured 0.3 % at two elements, 1.4 % at one; docs/soil-run-format.md)",
+        layout.absorbing_layer, 2 * resolution.element_size));
   // (A receiver a few per cent of R off the line through the centre counts as within.)
   const double half_radius = 0.5 * run.domain_radius;
   for (const auto& [x, y] : run.receivers)

@@ -277,9 +277,9 @@ void run_spectral_explicit(const SpectralModel& model, double dt, double duratio
   std::vector<double*> M;
   for (CaseMatrix& m : memory) M.push_back(m.data());
   const std::vector<double>& Y = damping.weights;
-  // One pass over every DOF off the border: velocity and displacement updated together, the
-  // force consumed (left zero for the next step's loads); then the border's nodes, then the
-  // memory variables.
+  // One pass over every DOF: velocity and displacement updated together, the force consumed
+  // (left zero for the next step's loads), the memory variables after them; the layer's and
+  // the border's nodes each in their own loop.
   const long steps = std::lround(std::ceil(duration / dt));
   for (long step = 0; step < steps; ++step) {
     forces(s.t, f);
@@ -302,70 +302,80 @@ void run_spectral_explicit(const SpectralModel& model, double dt, double duratio
       }
       Z[e] = zeta;
     };
-    // The layer's mass terms other than rho u'': into the residual (the damping's share at
-    // the new velocity is taken below).
+    // The layer's mass terms other than rho u'' into a node's residual (its damping is taken
+    // at the new velocity), and its displacement's integral once the new one is known.
     double* I = displacement_integral.data();
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < layer_nodes.size(); ++i) {
-      const long node = layer_nodes[i].node;
-      for (long e = 3 * node * k; e < 3 * (node + 1) * k; ++e)
+    auto layer_residual = [&](std::size_t i) {
+      const long first = 3L * layer_nodes[i].node * k;
+      for (long e = first; e < first + 3 * k; ++e)
         R[e] += mass[e / k] * (layer_nodes[i].stiffness * U[e] +
-                               layer_nodes[i].integral * I[3 * i * k + e - 3 * node * k]);
-    }
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < layer_nodes.size(); ++i) {
-      const long node = layer_nodes[i].node;
-      if (on_border[node]) continue;
-      const double h = 0.5 * dt * layer_nodes[i].damping;
-      for (long e = 3 * node * k; e < 3 * (node + 1) * k; ++e) {
-        const double im = inverse_mass[e / k];
-        const double previous = V[e], v = ((1 - h) * previous + dt * im * (F[e] - R[e])) / (1 + h);
-        F[e] = 0;
-        V[e] = im == 0 ? 0.0 : v;
-        S[e] = 0.5 * (previous + V[e]);
-        N[e] = U[e] + dt * V[e];
-        if (mechanisms) relax(e);
-      }
-    }
-#pragma omp parallel for schedule(static)
-    for (long i = 0; i < node_count; ++i) {
-      const long node = nodes[i];
-      if (on_border[node] || layer_index[node] >= 0) continue;
-      for (long c = 0; c < 3; ++c) {
-        const double im = inverse_mass[3 * node + c];
-        for (long e = (3 * node + c) * k; e < (3 * node + c + 1) * k; ++e) {
-          const double previous = V[e], v = previous + dt * im * (F[e] - R[e]);
-          F[e] = 0;
-          V[e] = v;
-          S[e] = 0.5 * (previous + v);
-          N[e] = U[e] + dt * v;
-          if (mechanisms) relax(e);
-        }
-      }
-    }
-#pragma omp parallel for schedule(static)
-    for (const Dashpot& d : dashpots)
-      for (long j = 0; j < k; ++j) {
-        Eigen::Vector3d previous, residual;
-        for (int c = 0; c < 3; ++c) {
-          const long e = (3 * d.node + c) * k + j;
-          previous[c] = V[e], residual[c] = F[e] - R[e];
-          F[e] = 0;
-        }
-        const Eigen::Vector3d v = d.implicit_inverse * (d.explicit_part * previous + dt * residual);
-        for (int c = 0; c < 3; ++c) {
-          const long e = (3 * d.node + c) * k + j;
-          V[e] = v[c];
-          S[e] = 0.5 * (previous[c] + V[e]);
-          N[e] = U[e] + dt * V[e];
-          if (mechanisms) relax(e);
-        }
-      }
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < layer_nodes.size(); ++i) {
+                               layer_nodes[i].integral * I[3 * i * k + e - first]);
+    };
+    auto integrate = [&](std::size_t i) {
       const long first = 3L * layer_nodes[i].node * k;
       for (long e = first; e < first + 3 * k; ++e)
         I[3 * i * k + e - first] += 0.5 * dt * (U[e] + N[e]);
+    };
+    // The three kinds of node are disjoint: one parallel region, no barrier between them.
+#pragma omp parallel
+    {
+#pragma omp for schedule(static) nowait
+      for (std::size_t i = 0; i < layer_nodes.size(); ++i) {
+        const long node = layer_nodes[i].node;
+        if (on_border[node]) continue;
+        layer_residual(i);
+        const double h = 0.5 * dt * layer_nodes[i].damping;
+        for (long e = 3 * node * k; e < 3 * (node + 1) * k; ++e) {
+          const double im = inverse_mass[e / k];
+          const double previous = V[e],
+                       v = ((1 - h) * previous + dt * im * (F[e] - R[e])) / (1 + h);
+          F[e] = 0;
+          V[e] = im == 0 ? 0.0 : v;
+          S[e] = 0.5 * (previous + V[e]);
+          N[e] = U[e] + dt * V[e];
+          if (mechanisms) relax(e);
+        }
+        integrate(i);
+      }
+#pragma omp for schedule(static) nowait
+      for (long i = 0; i < node_count; ++i) {
+        const long node = nodes[i];
+        if (on_border[node] || layer_index[node] >= 0) continue;
+        for (long c = 0; c < 3; ++c) {
+          const double im = inverse_mass[3 * node + c];
+          for (long e = (3 * node + c) * k; e < (3 * node + c + 1) * k; ++e) {
+            const double previous = V[e], v = previous + dt * im * (F[e] - R[e]);
+            F[e] = 0;
+            V[e] = v;
+            S[e] = 0.5 * (previous + v);
+            N[e] = U[e] + dt * v;
+            if (mechanisms) relax(e);
+          }
+        }
+      }
+#pragma omp for schedule(static) nowait
+      for (const Dashpot& d : dashpots) {
+        const int i = layer_index[d.node];
+        if (i >= 0) layer_residual(i);
+        for (long j = 0; j < k; ++j) {
+          Eigen::Vector3d previous, residual;
+          for (int c = 0; c < 3; ++c) {
+            const long e = (3 * d.node + c) * k + j;
+            previous[c] = V[e], residual[c] = F[e] - R[e];
+            F[e] = 0;
+          }
+          const Eigen::Vector3d v =
+              d.implicit_inverse * (d.explicit_part * previous + dt * residual);
+          for (int c = 0; c < 3; ++c) {
+            const long e = (3 * d.node + c) * k + j;
+            V[e] = v[c];
+            S[e] = 0.5 * (previous[c] + V[e]);
+            N[e] = U[e] + dt * V[e];
+            if (mechanisms) relax(e);
+          }
+        }
+        if (i >= 0) integrate(i);
+      }
     }
     // Divergence, once there, fills the mesh within steps: a look every 64 steps finds it.
     if (step % 64 == 0 && !s.v.allFinite())
