@@ -90,7 +90,7 @@ void Receivers::write(const std::string& directory, double max_frequency) const 
             "receiver {} at ({}, {}): non-finite motion at t = {:.4g} s; nothing written", r,
             points_[r].at[0], points_[r].at[1], times_[i]));
   std::filesystem::create_directories(directory);
-  std::string history = "t,receiver,x,y,ux,uy,uz,vx,vy,vz\n";
+  std::string history = "t_s,receiver,x_m,y_m,ux_m,uy_m,uz_m,vx_m_s,vy_m_s,vz_m_s\n";
   for (std::size_t i = 0; i < times_.size(); ++i)
     for (std::size_t r = 0; r < points_.size(); ++r) {
       const auto& m = motion_[r][i];
@@ -98,7 +98,7 @@ void Receivers::write(const std::string& directory, double max_frequency) const 
                              times_[i], r, points_[r].at[0], points_[r].at[1], m[0], m[1], m[2],
                              m[3], m[4], m[5]);
     }
-  std::string table = "receiver,x,y,distance,ppv_x,ppv_y,ppv_z,ppv\n";
+  std::string table = "receiver,x_m,y_m,distance_m,ppv_x_m_s,ppv_y_m_s,ppv_z_m_s,ppv_m_s\n";
   for (std::size_t r = 0; r < points_.size(); ++r) {
     const Eigen::Vector4d p = ppv(r);
     table +=
@@ -109,8 +109,8 @@ void Receivers::write(const std::string& directory, double max_frequency) const 
   const double dt = times_.size() > 1 ? times_[1] - times_[0] : 1.0;
   std::vector<double> frequencies;
   for (double f = 0; f <= max_frequency + 1e-9; f += 0.25) frequencies.push_back(f);
-  std::string spectra = "receiver,f,vx,vy,vz\n",
-              octaves = "receiver,centre,lower,upper,rms_x,rms_y,rms_z\n";
+  std::string spectra = "receiver,f_Hz,vx_m_s_per_Hz,vy_m_s_per_Hz,vz_m_s_per_Hz\n",
+              octaves = "receiver,centre_Hz,lower_Hz,upper_Hz,rms_x_m_s,rms_y_m_s,rms_z_m_s\n";
   for (std::size_t r = 0; r < points_.size(); ++r) {
     std::vector<std::vector<double>> amplitude, bands_rms;
     std::vector<Band> bands;

@@ -238,7 +238,7 @@ TEST_CASE("soilfe runs a pulse end to end: PPV falls with distance, files comple
   std::ifstream in(dir / "out" / "ppv.csv");
   std::string line;
   std::getline(in, line);
-  CHECK(line == "receiver,x,y,distance,ppv_x,ppv_y,ppv_z,ppv");
+  CHECK(line == "receiver,x_m,y_m,distance_m,ppv_x_m_s,ppv_y_m_s,ppv_z_m_s,ppv_m_s");
   std::vector<double> ppv;
   while (std::getline(in, line)) ppv.push_back(std::stod(line.substr(line.rfind(',') + 1)));
   REQUIRE(ppv.size() == 3);
