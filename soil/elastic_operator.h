@@ -94,8 +94,8 @@ class ElasticOperator {
   // lambda / (w det J) and mu / (w det J) (spectral_kernel.h).
   std::vector<double> geometry_;
   std::vector<double> scale_;  // per GLL point and lane, when the damping scale varies
-  // The layer: per batch its slot among the layer's batches (-1: none), and per slot the
-  // profile (n, then d and a: 3 + 2 arrays of points x lanes, kept as d, a in [3 q, 5 q)).
+  // The layer: per batch its slot among the layer's batches (-1: none), and per slot its
+  // profile at every point and lane (start_layer adds the decays for a step).
   std::vector<int> layer_slot_;
   std::vector<double> layer_points_;  // per slot, 3 arrays (n_x, n_y, n_z) x points x lanes
   std::vector<double> layer_rates_;   // per slot, 2 arrays (d, a) x points x lanes

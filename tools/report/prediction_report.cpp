@@ -190,8 +190,8 @@ std::vector<Assessed> write_ppv(std::ostream& out, const std::string& soil,
                                 const std::vector<double>& tracks) {
   const Table ppv(soil + "/ppv.csv"), spectra(soil + "/spectra.csv");
   const int id = ppv.column("receiver"), y = ppv.column("y_m"), d = ppv.column("distance_m"),
-            px = ppv.column("ppv_x_m_s"), py = ppv.column("ppv_y_m_s"), pz = ppv.column("ppv_z_m_s"),
-            vector = ppv.column("ppv_m_s");
+            px = ppv.column("ppv_x_m_s"), py = ppv.column("ppv_y_m_s"),
+            pz = ppv.column("ppv_z_m_s"), vector = ppv.column("ppv_m_s");
   out << "## Peak particle velocity\n\nDistances from the vehicle's centre line, and from the "
          "nearest wheel track.\n\n"
          "| from the centre line [m] | from the nearest track [m] | PPV x [mm/s] | PPV y [mm/s] | "
@@ -286,8 +286,10 @@ void check_same_run(const std::string& loads, const std::string& soil) {
 // probability of adverse comment" in residential buildings.
 void write_human_response(std::ostream& out, const std::string& soil) {
   const Table receivers(soil + "/receivers.csv");
-  const int t = receivers.column("t_s"), id = receivers.column("receiver"), y = receivers.column("y_m");
-  const int v[3] = {receivers.column("vx_m_s"), receivers.column("vy_m_s"), receivers.column("vz_m_s")};
+  const int t = receivers.column("t_s"), id = receivers.column("receiver"),
+            y = receivers.column("y_m");
+  const int v[3] = {receivers.column("vx_m_s"), receivers.column("vy_m_s"),
+                    receivers.column("vz_m_s")};
   std::map<int, std::array<std::vector<double>, 3>> histories;
   std::map<int, double> distance;
   std::vector<double> times;
