@@ -296,11 +296,8 @@ void gather_receivers(std::vector<Receivers>& receivers, const std::vector<int>&
 PerfectlyMatchedLayer absorbing_layer(const PreparedRun& p) {
   const double thickness = p.layout.absorbing_layer;
   if (thickness <= 0) return {};
-  double fastest = p.run.site.half_space().pressure_wave_speed;
-  for (const auto& l : p.run.site.layers())
-    fastest = std::max(fastest, l.material.pressure_wave_speed);
-  return PerfectlyMatchedLayer::design(p.mesh.centre, p.mesh.radius, thickness, fastest,
-                                       p.run.layer_reflection);
+  return PerfectlyMatchedLayer::design(p.mesh.centre, p.mesh.radius, thickness,
+                                       p.run.site.fastest_pressure_speed(), p.run.layer_reflection);
 }
 
 std::vector<Receivers> simulate_spectral(const PreparedRun& p, const SimulationOptions& options,
@@ -346,8 +343,18 @@ std::vector<Receivers> simulate_spectral(const PreparedRun& p, const SimulationO
   outputs.add_forces(0.0, f0);
   int iterations = 0;
   const CaseMatrix u0 = initial_state(*whole, f0, peak_loads(p), &iterations);
-  // The border's held reaction, on the border's DOFs only (no pass over the others).
-  const CaseMatrix held = held_border_forces(*whole, u0);
+  // What stepping adds to the loads, row by row. With the layer it steps from rest on the
+  // loads' change (spectral_model.h): less the initial loads, on their few rows. Without, from
+  // the static state: the border's held reaction, on the border's DOFs only.
+  std::vector<long> offset_rows;
+  CaseMatrix offset;
+  if (layer.active()) {
+    offset = -f0;
+    for (long d = 0; d < f0.rows(); ++d)
+      if (!f0.row(d).isZero()) offset_rows.push_back(d);
+  } else {
+    offset = held_border_forces(*whole, u0);
+  }
   std::unique_ptr<SpectralModel> part;
   if (processes.size > 1)
     part = std::make_unique<SpectralModel>(
@@ -356,9 +363,9 @@ std::vector<Receivers> simulate_spectral(const PreparedRun& p, const SimulationO
   const SpectralModel& model = part ? *part : *whole;
   if (part) whole.reset();
   outputs.use_processes(model.stiffness().nodes(), model.mesh().nodes.size());
-  std::vector<long> border_dofs;
-  for (const BorderNode& b : model.border())
-    for (int c = 0; c < 3; ++c) border_dofs.push_back(3L * b.node + c);
+  if (!layer.active())
+    for (const BorderNode& b : model.border())
+      for (int c = 0; c < 3; ++c) offset_rows.push_back(3L * b.node + c);
   const double setup = seconds_since(start);
   if (processes.root()) {
     fmt::print("static equilibrium under the initial loads: {} ({:.1f} s set-up)\n",
@@ -368,28 +375,15 @@ std::vector<Receivers> simulate_spectral(const PreparedRun& p, const SimulationO
     std::fflush(stdout);
   }
   outputs.start_stepping(dt);
-  const StateSampler sample = [&](const SteppingState& s) { outputs.sample(s); };
-  if (layer.active()) {  // from rest, on the loads' change (spectral_model.h)
-    outputs.add_static_state(u0);
-    std::vector<long> loaded;  // the rows of the initial loads (a few surface nodes')
-    for (long d = 0; d < f0.rows(); ++d)
-      if (!f0.row(d).isZero()) loaded.push_back(d);
-    run_spectral_explicit(
-        model, dt, run.duration,
-        [&](double t, CaseMatrix& f) {
-          outputs.add_forces(t, f);
-          for (long d : loaded) f.row(d) -= f0.row(d);
-        },
-        sample, CaseMatrix::Zero(model.dofs(), outputs.cases()));
-  } else {
-    run_spectral_explicit(
-        model, dt, run.duration,
-        [&](double t, CaseMatrix& f) {
-          outputs.add_forces(t, f);
-          for (long d : border_dofs) f.row(d) += held.row(d);
-        },
-        sample, u0);
-  }
+  if (layer.active()) outputs.add_static_state(u0);
+  run_spectral_explicit(
+      model, dt, run.duration,
+      [&](double t, CaseMatrix& f) {
+        outputs.add_forces(t, f);
+        for (long d : offset_rows) f.row(d) += offset.row(d);
+      },
+      [&](const SteppingState& s) { outputs.sample(s); },
+      layer.active() ? CaseMatrix::Zero(model.dofs(), outputs.cases()) : u0);
   if (summary) {
     summary->steps = steps, summary->time_step = dt, summary->dofs = model.dofs();
     summary->seconds_setup = setup, summary->seconds_stepping = outputs.seconds_stepping();
