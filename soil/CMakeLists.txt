@@ -26,6 +26,7 @@ add_library(soil_core STATIC
   element_partition.cpp
   far_field_boundary.cpp
   gll_basis.cpp
+  hanging_nodes.cpp
   hemisphere_mesh.cpp
   hex8_element.cpp
   infinite_element.cpp

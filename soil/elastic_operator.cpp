@@ -10,20 +10,6 @@ namespace {
 
 constexpr int geometry_arrays = 11;
 
-// dx/dxi of the trilinear map at natural coordinates r: J(i, d) = dx_i / dxi_d.
-Eigen::Matrix3d trilinear_jacobian(const SpectralMesh& m, int e, const Eigen::Vector3d& r) {
-  static constexpr int sign[8][3] = {{-1, -1, -1}, {1, -1, -1}, {1, 1, -1}, {-1, 1, -1},
-                                     {-1, -1, 1},  {1, -1, 1},  {1, 1, 1},  {-1, 1, 1}};
-  Eigen::Matrix3d J = Eigen::Matrix3d::Zero();
-  for (int a = 0; a < 8; ++a) {
-    const double f[3] = {1 + sign[a][0] * r[0], 1 + sign[a][1] * r[1], 1 + sign[a][2] * r[2]};
-    const Eigen::Vector3d dN(0.125 * sign[a][0] * f[1] * f[2], 0.125 * sign[a][1] * f[0] * f[2],
-                             0.125 * sign[a][2] * f[0] * f[1]);
-    J += m.hex.nodes[m.hex.elements[e][a]] * dN.transpose();
-  }
-  return J;
-}
-
 }  // namespace
 
 ElasticOperator::ElasticOperator(const SpectralMesh& m, const MaterialAt& material,
@@ -82,7 +68,7 @@ std::vector<double> ElasticOperator::store_geometry(const SpectralMesh& m,
         for (int i = 0; i < n_; ++i) {
           const int p = i + n_ * (j + n_ * k);
           const Eigen::Vector3d r(x[i], x[j], x[k]);
-          const Eigen::Matrix3d J = trilinear_jacobian(m, source, r);
+          const Eigen::Matrix3d J = m.jacobian(source, r);
           const double det = J.determinant();
           if (!(det > 0))
             throw std::invalid_argument("spectral elements: an inverted or degenerate cell");
@@ -154,34 +140,60 @@ void ElasticOperator::plan_shares(const SpectralMesh& m, const std::vector<int>&
   const int all = m.elements(), node_count = static_cast<int>(m.nodes.size());
   auto owner_of = [&](int e) { return owner.empty() ? 0 : owner[e]; };
   auto node_of = [&](int e, int p) { return m.element_nodes[std::size_t(e) * q_ + p]; };
-  // Which processes touch each node; this one's nodes.
+  // Where a point's share goes: its node, or a hanging node's masters with their weights.
+  std::vector<int> hanging_of(node_count, -1);
+  for (std::size_t h = 0; h < m.hanging.size(); ++h) hanging_of[m.hanging[h].node] = int(h);
+  auto for_targets = [&](int node, auto visit) {
+    if (const int h = hanging_of[node]; h < 0)
+      visit(node, 1.0);
+    else
+      for (std::size_t i = 0; i < m.hanging[h].masters.size(); ++i)
+        visit(m.hanging[h].masters[i], m.hanging[h].weights[i]);
+  };
+  // Which processes' shares reach each node; this one's nodes (those, and the hanging nodes
+  // its elements read).
   std::vector<std::vector<int>> touching(node_count);
+  std::vector<char> reads(node_count, 0);
   for (int e = 0; e < all; ++e)
     for (int p = 0; p < q_; ++p) {
-      auto& t = touching[node_of(e, p)];
-      if (std::find(t.begin(), t.end(), owner_of(e)) == t.end()) t.push_back(owner_of(e));
+      if (owner_of(e) == rank) reads[node_of(e, p)] = 1;
+      for_targets(node_of(e, p), [&](int t, double) {
+        auto& who = touching[t];
+        if (std::find(who.begin(), who.end(), owner_of(e)) == who.end()) who.push_back(owner_of(e));
+      });
     }
   std::vector<int> local(node_count, -1);
   for (int i = 0; i < node_count; ++i)
-    if (std::find(touching[i].begin(), touching[i].end(), rank) != touching[i].end())
+    if (reads[i] || std::find(touching[i].begin(), touching[i].end(), rank) != touching[i].end())
       local[i] = static_cast<int>(nodes_.size()), nodes_.push_back(i);
-  // What goes out: this process's shares on nodes a neighbour touches, its elements ascending
-  // and their points ascending.
+  // What goes out: this process's shares that reach nodes a neighbour's shares reach too, its
+  // elements ascending and their points ascending.
   std::map<int, Neighbour> neighbours;
   for (int le = 0; le < elements_; ++le)
-    for (int p = 0; p < q_; ++p)
-      for (int other : touching[element_nodes_[std::size_t(le) * q_ + p]])
-        if (other != rank)
-          neighbours.emplace(other, Neighbour{other, {}, 0})
-              .first->second.send.push_back(3 * (le * q_ + p));
+    for (int p = 0; p < q_; ++p) {
+      std::vector<int> to;
+      for_targets(element_nodes_[std::size_t(le) * q_ + p], [&](int t, double) {
+        for (int other : touching[t])
+          if (other != rank && std::find(to.begin(), to.end(), other) == to.end())
+            to.push_back(other);
+      });
+      for (int other : to)
+        neighbours.emplace(other, Neighbour{other, {}, 0})
+            .first->second.send.push_back(3 * (le * q_ + p));
+    }
   // What comes in: a block per neighbour after this process's own shares, in the order it
   // sends them.
+  auto reaches_here = [&](int e, int p) {
+    bool here = false;
+    for_targets(node_of(e, p), [&](int t, double) { here = here || local[t] >= 0; });
+    return here;
+  };
   int received = 3 * elements_ * q_;
   std::map<int, int> receive_count, cursor;
   for (int e = 0; e < all; ++e)
     if (owner_of(e) != rank)
       for (int p = 0; p < q_; ++p)
-        if (local[node_of(e, p)] >= 0) ++receive_count[owner_of(e)];
+        if (reaches_here(e, p)) ++receive_count[owner_of(e)];
   for (auto& [r, n] : neighbours) {
     n.receive_at = cursor[r] = received;
     received += 3 * receive_count[r];
@@ -189,23 +201,36 @@ void ElasticOperator::plan_shares(const SpectralMesh& m, const std::vector<int>&
     buffers_.push_back(
         {r, std::vector<double>(3 * n.send.size()), std::vector<double>(3 * receive_count[r])});
   }
-  // Every node's shares, (global element, offset), summed in the elements' order.
-  std::vector<std::vector<std::pair<int, int>>> shares(nodes_.size());
+  // Every node's shares, (global element, offset, weight), summed in the elements' order.
+  struct Share {
+    int element, offset;
+    double weight;
+    bool operator<(const Share& o) const {
+      return element != o.element ? element < o.element : offset < o.offset;
+    }
+  };
+  std::vector<std::vector<Share>> shares(nodes_.size());
   for (int le = 0; le < elements_; ++le)
     for (int p = 0; p < q_; ++p)
-      shares[local[element_nodes_[std::size_t(le) * q_ + p]]].push_back(
-          {elements_list_[le], 3 * (le * q_ + p)});
+      for_targets(element_nodes_[std::size_t(le) * q_ + p], [&](int t, double w) {
+        shares[local[t]].push_back({elements_list_[le], 3 * (le * q_ + p), w});
+      });
   for (int e = 0; e < all; ++e)
     if (owner_of(e) != rank)
       for (int p = 0; p < q_; ++p)
-        if (const int node = node_of(e, p); local[node] >= 0) {
-          shares[local[node]].push_back({e, cursor[owner_of(e)]});
+        if (reaches_here(e, p)) {
+          for_targets(node_of(e, p), [&](int t, double w) {
+            if (local[t] >= 0) shares[local[t]].push_back({e, cursor[owner_of(e)], w});
+          });
           cursor[owner_of(e)] += 3;
         }
   gather_start_.assign(nodes_.size() + 1, 0);
   for (std::size_t i = 0; i < nodes_.size(); ++i) {
     std::sort(shares[i].begin(), shares[i].end());
-    for (const auto& [e, offset] : shares[i]) gather_points_.push_back(offset);
+    for (const Share& share : shares[i]) {
+      gather_points_.push_back(share.offset);
+      if (!m.hanging.empty()) gather_weights_.push_back(share.weight);
+    }
     gather_start_[i + 1] = static_cast<int>(gather_points_.size());
   }
   shares_.assign(received, 0.0);
@@ -227,12 +252,14 @@ void ElasticOperator::exchange_shares() const {
 
 void ElasticOperator::gather(double* y, long stride) const {
   const int count = static_cast<int>(nodes_.size());
+  const double* weight = gather_weights_.empty() ? nullptr : gather_weights_.data();
 #pragma omp parallel for schedule(static)
   for (int i = 0; i < count; ++i) {
     double sum[3] = {0, 0, 0};
     for (int s = gather_start_[i]; s < gather_start_[i + 1]; ++s) {
       const double* share = &shares_[gather_points_[s]];
-      sum[0] += share[0], sum[1] += share[1], sum[2] += share[2];
+      const double w = weight ? weight[s] : 1.0;  // a hanging node's share: its master's part
+      sum[0] += w * share[0], sum[1] += w * share[1], sum[2] += w * share[2];
     }
     for (int c = 0; c < 3; ++c) y[stride * (3L * nodes_[i] + c)] = sum[c];
   }

@@ -11,6 +11,10 @@
 // nodes they touch; shares on nodes that other processes touch too are exchanged (the other
 // processes' elements' shares in, its own out), so every process has the whole sum there.
 //
+// A hanging node's shares go to its masters, weighted (hanging_nodes.h): the product is
+// C^T K C on a field whose hanging nodes hold their interpolation (the callers keep them so);
+// the hanging nodes' own rows come out zero, and so does their mass.
+//
 // Memory variables of the viscoelastic ground act through a second field z: the stress is that
 // of x less s(point) times that of z, s being each point's damping over the reference damping
 // (one gradient more per element where the layers' damping differs; none where it does not).
@@ -105,6 +109,7 @@ class ElasticOperator {
   // Node by node (of nodes_), where its elements' shares lie in shares_ (3 values each), in
   // the order of the elements' global numbers.
   std::vector<int> gather_start_, gather_points_;
+  std::vector<double> gather_weights_;  // per entry of gather_points_ (with hanging nodes)
   // Shares: this process's elements' ((element, point) x 3), then those received.
   mutable std::vector<double> shares_;
   struct Neighbour {

@@ -12,6 +12,11 @@
 // y-range meets a wheel's lateral band is cut `path_split` times along y. The node planes run
 // through the whole core and on through the shell, so the mesh stays conforming; halved, the
 // cells are no thinner than the shell's thinnest, which set the explicit step already.
+// Below `coarsening_depth` (a ground whose slowest wave there is at least twice as fast as
+// above) the cells are twice as large every way: 2 x 2 x 2 of the lattice in the core, two
+// layers by two lattice lines in the shell. Where fine meets coarse the mesh does not conform:
+// the fine cells' corners on a coarse face lie on its map (so the faces match), and their
+// nodes hang on the coarse face's (hanging_nodes.h).
 #include <Eigen/Dense>
 #include <array>
 #include <vector>
@@ -38,6 +43,8 @@ struct MeshSpec {
   // Finer cells along the load path (none when path_split is 1).
   std::vector<std::array<double, 2>> path_bands;  // [y_min, y_max] the tyres cover [m]
   int path_split = 1;                             // pieces per split cell
+  // Twice as large cells below the core's node plane nearest this depth [m] (0: none).
+  double coarsening_depth = 0;
 };
 
 struct HemisphereMesh {
@@ -49,6 +56,7 @@ struct HemisphereMesh {
   std::vector<SurfaceFace> surface;          // faces on z = 0, counter-clockwise from above
   std::vector<BorderFace> border;            // faces on the sphere
   std::vector<int> symmetry_nodes;           // on the plane y = centre.y (half meshes)
+  double coarsened_below = 0;                // where the coarser cells begin [m] (0: nowhere)
 };
 
 // Throws std::invalid_argument for a radius or size that are not positive.

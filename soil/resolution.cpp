@@ -1,5 +1,6 @@
 #include "resolution.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -7,13 +8,48 @@
 
 namespace soil {
 
+double slowest_shear_speed_below(const SoilProfile& site, double depth) {
+  double slowest = site.half_space().shear_wave_speed, top = 0;
+  for (const Layer& l : site.layers()) {
+    if (top + l.thickness > depth) slowest = std::min(slowest, l.material.shear_wave_speed);
+    top += l.thickness;
+  }
+  return slowest;
+}
+
+namespace {
+
+// The shallowest interface below which cells of twice the size resolve the ground, one
+// shortest wavelength deeper: the slow layer's surface waves reach into the faster ground
+// below with their own short wavelength, decaying within about one (0: none such).
+double automatic_coarsening(const RunDescription& run, double element_size, double wavelength) {
+  for (double depth : run.site.interface_depths())
+    if (wanted_element_size(run, slowest_shear_speed_below(run.site, depth)) >=
+        2 * element_size * (1 - 1e-12))
+      return depth + wavelength;
+  return 0;
+}
+
+}  // namespace
+
+double wanted_element_size(const RunDescription& run, double shear_speed) {
+  const double wavelength = shear_speed / run.max_frequency;
+  return run.elements_per_wavelength_given ? wavelength / run.elements_per_wavelength
+                                           : run.order * wavelength / run.points_per_wavelength;
+}
+
 Resolution resolve(const RunDescription& run) {
   Resolution r{};
   r.shortest_wavelength = run.site.slowest_shear_speed() / run.max_frequency;
-  const double wanted = run.elements_per_wavelength_given
-                            ? r.shortest_wavelength / run.elements_per_wavelength
-                            : run.order * r.shortest_wavelength / run.points_per_wavelength;
+  const double wanted = wanted_element_size(run, run.site.slowest_shear_speed());
   r.element_size = run.element_size.value_or(wanted);
+  r.coarsening_depth = run.coarsening_depth.value_or(
+      automatic_coarsening(run, r.element_size, r.shortest_wavelength));
+  r.coarse_under_resolved =
+      r.coarsening_depth > 0 &&
+      2 * r.element_size >
+          wanted_element_size(run, slowest_shear_speed_below(run.site, r.coarsening_depth)) *
+              (1 + 1e-12);
   r.under_resolved = r.element_size > wanted * (1 + 1e-12);
   // As for cubes of the closest GLL nodes' spacing (x_1 - x_0 of the element): dt <= h /
   // (c_p sqrt(3)), with a safety factor (the mesh's own limit comes once it is built).

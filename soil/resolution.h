@@ -11,7 +11,17 @@ struct Resolution {
   bool under_resolved;          // fewer elements per wavelength than asked (a given size)
   double explicit_stable_step;  // [s], Courant limit of cubes of the closest GLL spacing
   double time_step;             // the one the run uses (until the mesh is built)
+  // Cells twice element_size below this depth [m] (0: none), and whether those resolve the
+  // ground there as asked (a depth given where it is too slow for them).
+  double coarsening_depth;
+  bool coarse_under_resolved;
 };
+
+// The slowest shear speed at or below `depth` [m/s].
+double slowest_shear_speed_below(const SoilProfile& site, double depth);
+
+// The element size that resolves shear speed c as the run asks [m].
+double wanted_element_size(const RunDescription& run, double shear_speed);
 
 Resolution resolve(const RunDescription& run);
 

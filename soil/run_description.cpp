@@ -153,7 +153,7 @@ RunDescription parse_run_description(const std::string& text, const std::string&
   }
   const Object res = root.object(
       "resolution", {"fmax", "order", "points_per_wavelength", "elements_per_wavelength",
-                     "element_size", "path_split", "path_depth"});
+                     "element_size", "path_split", "path_depth", "coarsening_depth"});
   r.max_frequency = res.positive("fmax");
   if (res.has("order")) {
     const double order = res.number("order");
@@ -179,6 +179,9 @@ RunDescription parse_run_description(const std::string& text, const std::string&
       res.fail("path_split", fmt::format("must be a whole number from 1 to 4 (got {})", split));
     r.path_split = static_cast<int>(split);
   }
+  if (res.has("coarsening_depth"))
+    r.coarsening_depth = res.in_range("coarsening_depth", 0, 0.5 * r.domain_radius,
+                                      "must lie in [0, R/2) (0: no coarser cells)");
   // Time.
   const Object t = root.object("time", {"duration", "step", "scheme", "hht_alpha"});
   r.duration = t.positive("duration");

@@ -117,6 +117,11 @@ void print_report(const PreparedRun& p) {
   if (p.layout.mesh.path_split > 1 && !p.layout.mesh.path_bands.empty())
     fmt::print("  load path: the core's cells under the tyres' lateral bands split {}x across\n",
                p.layout.mesh.path_split);
+  if (m.coarsened_below > 0)
+    fmt::print("  coarser cells ({:.3f} m) below {:.2f} m, where c_s >= {:.0f} m/s{}\n",
+               2 * r.element_size, m.coarsened_below,
+               slowest_shear_speed_below(run.site, m.coarsened_below),
+               r.coarse_under_resolved ? "  WARNING: under-resolved there" : "");
   for (const std::string& w : p.layout.warnings) fmt::print("  WARNING: {}\n", w);
   if (p.layout.absorbing_layer > 0)
     fmt::print(

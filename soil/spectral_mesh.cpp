@@ -65,6 +65,19 @@ Eigen::Vector3d SpectralMesh::position(int e, const Eigen::Vector3d& r) const {
   return x;
 }
 
+Eigen::Matrix3d SpectralMesh::jacobian(int e, const Eigen::Vector3d& r) const {
+  static constexpr int sign[8][3] = {{-1, -1, -1}, {1, -1, -1}, {1, 1, -1}, {-1, 1, -1},
+                                     {-1, -1, 1},  {1, -1, 1},  {1, 1, 1},  {-1, 1, 1}};
+  Eigen::Matrix3d J = Eigen::Matrix3d::Zero();
+  for (int a = 0; a < 8; ++a) {
+    const double f[3] = {1 + sign[a][0] * r[0], 1 + sign[a][1] * r[1], 1 + sign[a][2] * r[2]};
+    const Eigen::Vector3d dN(0.125 * sign[a][0] * f[1] * f[2], 0.125 * sign[a][1] * f[0] * f[2],
+                             0.125 * sign[a][2] * f[0] * f[1]);
+    J += hex.nodes[hex.elements[e][a]] * dN.transpose();
+  }
+  return J;
+}
+
 SpectralMesh make_spectral_mesh(HemisphereMesh hex, int order) {
   SpectralMesh m;
   m.basis = make_gll_basis(order);
@@ -108,6 +121,7 @@ SpectralMesh make_spectral_mesh(HemisphereMesh hex, int order) {
     for (int i = 0; i < static_cast<int>(m.nodes.size()); ++i)
       if (std::abs(m.nodes[i].y() - m.hex.centre.y()) <= 1e-9 * m.hex.radius)
         m.symmetry_nodes.push_back(i);
+  m.hanging = find_hanging_nodes(m);
   return m;
 }
 

@@ -3,11 +3,13 @@
 // geometry and carries (p+1)^3 Gauss-Lobatto-Legendre nodes, shared with its neighbours on
 // common vertices, edges and faces. The hexahedra's vertices keep their numbers (nodes
 // 0 .. V-1), so the surface faces, border faces and symmetry nodes of the hexahedral mesh
-// name the same points here; the other GLL nodes follow in the order they are met.
+// name the same points here; the other GLL nodes follow in the order they are met. Where fine
+// cells meet coarse ones, the fine cells' nodes on the coarse face hang on its (hanging_nodes.h).
 #include <Eigen/Dense>
 #include <vector>
 
 #include "gll_basis.h"
+#include "hanging_nodes.h"
 #include "hemisphere_mesh.h"
 
 namespace soil {
@@ -24,12 +26,16 @@ struct SpectralMesh {
   // (1, -1), 2 at (1, 1), 3 at (-1, 1)).
   std::vector<std::vector<int>> surface_nodes, border_nodes;
   std::vector<int> symmetry_nodes;  // on the plane y = centre.y (half meshes)
+  // Nodes of fine cells on coarse cells' faces (a coarsened mesh), by node number.
+  std::vector<HangingNode> hanging;
 
   int order() const { return basis.order; }
   int nodes_per_element() const { return (order() + 1) * (order() + 1) * (order() + 1); }
   int elements() const { return static_cast<int>(hex.elements.size()); }
   // The position of natural coordinates (xi, eta, zeta) of element e (trilinear map).
   Eigen::Vector3d position(int e, const Eigen::Vector3d& natural) const;
+  // dx/dxi there: J(i, d) = dx_i / dxi_d.
+  Eigen::Matrix3d jacobian(int e, const Eigen::Vector3d& natural) const;
 };
 
 SpectralMesh make_spectral_mesh(HemisphereMesh hex, int order);

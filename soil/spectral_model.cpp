@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <stdexcept>
@@ -31,6 +32,18 @@ std::vector<BorderNode> spectral_border(const SpectralMesh& mesh, const SoilProf
         normal.emplace(id, Eigen::Vector3d::Zero()).first->second += nw;
       }
   }
+  // A hanging node's share of the border goes to its masters (lumped like the mass: C^T D C's
+  // row sums), so that the dashpots and springs act on free nodes only.
+  for (const HangingNode& h : mesh.hanging)
+    if (auto it = area.find(h.node); it != area.end()) {
+      for (std::size_t i = 0; i < h.masters.size(); ++i) {
+        area[h.masters[i]] += h.weights[i] * it->second;
+        normal.emplace(h.masters[i], Eigen::Vector3d::Zero()).first->second +=
+            h.weights[i] * normal.at(h.node);
+      }
+      area.erase(h.node);
+      normal.erase(h.node);
+    }
   std::vector<BorderNode> border;
   for (const auto& [node, a] : area) {
     const Material& m = site.at_depth(-mesh.nodes[node].z());
@@ -68,11 +81,18 @@ SpectralModel::SpectralModel(SpectralMesh mesh, const SoilProfile& site, double 
       stiffness_(mesh_, unrelaxed(site, damping_), owner, rank, layer),
       border_(spectral_border(mesh_, site)),
       layer_(layer) {
+  std::vector<char> hanging(mesh_.nodes.size(), 0);
+  for (const HangingNode& h : mesh_.hanging) hanging[h.node] = 1;
   if (layer_.active())
     for (int node : stiffness_.nodes())
-      if (const auto p = layer_.at(mesh_.nodes[node]); p.d > 0)
+      if (const auto p = layer_.at(mesh_.nodes[node]); p.d > 0 && !hanging[node])
         layer_nodes_.push_back({node, p.d + 2 * p.a, 2 * p.a * p.d + p.a * p.a, p.a * p.a * p.d});
-  for (int node : mesh_.symmetry_nodes) constrained_dofs_.push_back(3 * node + 1);
+  // Hanging nodes follow their masters (fill_hanging): no unknowns of their own.
+  for (int node : mesh_.symmetry_nodes)
+    if (!hanging[node]) constrained_dofs_.push_back(3 * node + 1);
+  for (const HangingNode& h : mesh_.hanging)
+    for (int c = 0; c < 3; ++c) constrained_dofs_.push_back(3 * h.node + c);
+  std::sort(constrained_dofs_.begin(), constrained_dofs_.end());
   if (!owner.empty()) {  // this process's border nodes only
     std::vector<char> local(mesh_.nodes.size(), 0);
     for (int node : stiffness_.nodes()) local[node] = 1;
@@ -86,7 +106,15 @@ SpectralModel::SpectralModel(SpectralMesh mesh, const SoilProfile& site, double 
   }
   Eigen::SparseMatrix<double> spring_matrix(dofs(), dofs());
   spring_matrix.setFromTriplets(springs.begin(), springs.end());
-  far_field_static_ = infinite_elements(mesh_, site) - spring_matrix;
+  if (mesh_.hanging.empty()) {
+    far_field_static_ = infinite_elements(mesh_, site) - spring_matrix;
+  } else {
+    const Eigen::SparseMatrix<double> C =
+        constraint_matrix(mesh_.hanging, static_cast<int>(mesh_.nodes.size()));
+    far_field_static_ =
+        Eigen::SparseMatrix<double>(C.transpose() * infinite_elements(mesh_, site) * C) -
+        spring_matrix;
+  }
   far_field_static_.makeCompressed();
   for (const BorderNode& b : border_)
     for (int c = 0; c < 3; ++c) border_dofs_.push_back(3L * b.node + c);
@@ -150,8 +178,15 @@ CaseMatrix solve_static(const SpectralModel& model, const CaseMatrix& f, double 
   model.constrain(b);
   const long k = b.cols();
   CaseMatrix u = CaseMatrix::Zero(b.rows(), k), r = b, z, p, q;
-  preconditioner.apply(r, z);
+  // CG on the free DOFs: the preconditioned residual constrained, the search direction's
+  // hanging nodes their interpolation (so u's are too).
+  auto precondition = [&] {
+    preconditioner.apply(r, z);
+    model.constrain(z);
+  };
+  precondition();
   p = z;
+  model.fill_hanging(p);
   // Each case its own step lengths (cases stepped together share the products only).
   Eigen::ArrayXd rz = (r.cwiseProduct(z)).colwise().sum().transpose();
   const Eigen::ArrayXd target = tolerance * b.colwise().norm().transpose().array();
@@ -164,10 +199,11 @@ CaseMatrix solve_static(const SpectralModel& model, const CaseMatrix& f, double 
       const double step = pq[j] > 0 ? rz[j] / pq[j] : 0.0;
       u.col(j) += step * p.col(j), r.col(j) -= step * q.col(j);
     }
-    preconditioner.apply(r, z);
+    precondition();
     const Eigen::ArrayXd next = r.cwiseProduct(z).colwise().sum().transpose();
     for (long j = 0; j < k; ++j)
       p.col(j) = z.col(j) + (rz[j] > 0 ? next[j] / rz[j] : 0.0) * p.col(j);
+    model.fill_hanging(p);
     rz = next;
   }
   if (iterations) *iterations = it;
@@ -187,7 +223,9 @@ CaseMatrix held_border_forces(const SpectralModel& model, const CaseMatrix& u0) 
 double stable_time_step(const SpectralModel& model) {
   // M^-1/2 (K + springs) M^-1/2 is symmetric: its largest eigenvalue by power iteration, from a
   // fixed pseudo-random start (so that runs repeat bit for bit).
-  const Eigen::VectorXd s = model.stiffness().lumped_mass().cwiseSqrt().cwiseInverse();
+  const Eigen::VectorXd& mass = model.stiffness().lumped_mass();
+  // (A hanging node has no mass: its value comes from its masters.)
+  const Eigen::VectorXd s = (mass.array() > 0).select(mass.cwiseSqrt().cwiseInverse(), 0.0);
   CaseMatrix x(model.dofs(), 1), y;
   unsigned state = 12345;
   for (Eigen::Index i = 0; i < x.rows(); ++i) {
@@ -198,7 +236,8 @@ double stable_time_step(const SpectralModel& model) {
   double lambda = 0;
   for (int it = 0; it < 80; ++it) {
     x /= x.norm();
-    const CaseMatrix scaled = s.asDiagonal() * x;
+    CaseMatrix scaled = s.asDiagonal() * x;
+    model.fill_hanging(scaled);
     model.internal_forces(scaled, nullptr, y);
     y = s.asDiagonal() * y;
     model.constrain(y);
@@ -219,7 +258,7 @@ void run_spectral_explicit(const SpectralModel& model, double dt, double duratio
   const Eigen::VectorXd& mass = model.stiffness().lumped_mass();
   // A constrained DOF (u_y on the symmetry plane) has no inverse mass: it never moves. (Nodes
   // of other processes have no mass here, and are never stepped.)
-  Eigen::VectorXd inverse_mass = mass.cwiseInverse();
+  Eigen::VectorXd inverse_mass = (mass.array() > 0).select(mass.cwiseInverse(), 0.0);
   CaseMatrix fixed = CaseMatrix::Ones(n, 1);
   model.constrain(fixed);
   inverse_mass.array() *= fixed.col(0).array();
@@ -377,6 +416,10 @@ void run_spectral_explicit(const SpectralModel& model, double dt, double duratio
         if (i >= 0) integrate(i);
       }
     }
+    // Hanging nodes (held above) take their masters' new state.
+    model.fill_hanging(next);
+    model.fill_hanging(s.v);
+    if (mechanisms) model.fill_hanging(z);
     // Divergence, once there, fills the mesh within steps: a look every 64 steps finds it.
     if (step % 64 == 0 && !s.v.allFinite())
       throw std::runtime_error(

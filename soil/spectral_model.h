@@ -56,6 +56,10 @@ class SpectralModel {
   };
   const PerfectlyMatchedLayer& layer() const { return layer_; }
   const std::vector<LayerNode>& layer_nodes() const { return layer_nodes_; }
+  // A hanging node's DOFs (among the constrained ones) set to its masters' interpolation.
+  void fill_hanging(CaseMatrix& v) const {
+    if (!mesh_.hanging.empty()) soil::fill_hanging(mesh_.hanging, v);
+  }
   void constrain(CaseMatrix& v) const {
     for (int d : constrained_dofs_) v.row(d).setZero();
   }

@@ -1,11 +1,30 @@
 #include "static_preconditioner.h"
 
+#include <omp.h>
+
 #include <Eigen/CholmodSupport>
 #include <stdexcept>
 
 #include "coarse_stiffness.h"
 
+// OpenBLAS's, when it is the BLAS (weak: absent with another BLAS).
+extern "C" void openblas_set_num_threads(int) __attribute__((weak));
+
 namespace soil {
+namespace {
+
+// CHOLMOD's supernodal factor and solve run in BLAS, whose threads split sums differently for
+// each count: on one thread the static state is the same bit for bit whatever the number of
+// processes and threads (measured: 263 CG iterations on two threads, 260 on one, on a
+// coarsened mesh). BLAS is not used elsewhere; OpenMP's own count is kept.
+void single_threaded_blas() {
+  if (!openblas_set_num_threads) return;
+  const int threads = omp_get_max_threads();
+  openblas_set_num_threads(1);
+  omp_set_num_threads(threads);
+}
+
+}  // namespace
 
 struct StaticPreconditioner::Coarse {
   Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>> factor;
@@ -16,6 +35,7 @@ StaticPreconditioner::StaticPreconditioner(const SpectralMesh& m, const SoilProf
                                            const Eigen::VectorXd& diagonal,
                                            const std::vector<int>& constrained)
     : inverse_diagonal_(diagonal.cwiseInverse()), coarse_(std::make_unique<Coarse>()) {
+  single_threaded_blas();
   for (int d : constrained) inverse_diagonal_[d] = 0;
   // P: each GLL node's trilinear weights on its first element's vertices.
   static constexpr int sign[8][3] = {{-1, -1, -1}, {1, -1, -1}, {1, 1, -1}, {-1, 1, -1},
