@@ -2,11 +2,13 @@
 // reproduce any linear field (continuity), the constrained stiffness passes the patch test
 // (a uniform strain leaves every inner node in equilibrium, its energy sigma : eps V) and is
 // symmetric, and the mass, lumped onto the free nodes, is the body's.
+// On a layered site, the PPV as on the conforming mesh and within the bar of one order higher.
 #include <catch2/catch.hpp>
 #include <functional>
 #include <random>
 
 #include "hex8_element.h"
+#include "soil_simulation.h"
 #include "spectral_model.h"
 
 using namespace soil;
@@ -123,4 +125,41 @@ TEST_CASE("coarsened mesh: the constrained stiffness is symmetric") {
   K.apply(Eigen::VectorXd(b.col(0)), Kb);
   CHECK(b.col(0).dot(Ka) == Approx(a.col(0).dot(Kb)).epsilon(1e-11));
   CHECK(a.col(0).dot(Ka) > 0);
+}
+
+namespace {
+
+// The vector PPV at 4, 8 and 11 m of a Hann pulse on 2 m of c_s 150 m/s over a half-space of
+// 400 m/s, f_max 40 Hz, 3 m cells (coarsened below 7.2 m by default).
+std::vector<double> layered_ppv(int order, const std::string& coarsening) {
+  const std::string json = R"({
+    "site": {"layers": [{"thickness": 2, "cs": 150, "nu": 0.3333, "rho": 1800, "damping": 0.03}],
+             "halfspace": {"cs": 400, "nu": 0.3333, "rho": 2000, "damping": 0.02}},
+    "domain": {"radius": 24},
+    "resolution": {"fmax": 40, "element_size": 3, "order": )" +
+                           std::to_string(order) + coarsening + R"(},
+    "time": {"duration": 0.2},
+    "load": {"pulse": {"kind": "hann", "amplitude": 10000, "duration": 0.03, "half_size": 0.5}},
+    "receivers": {"points": [[4, 0], [8, 0], [11, 0]]}
+  })";
+  const PreparedRun prepared = prepare(parse_run_description(json, "layered.json"));
+  if (coarsening.empty()) REQUIRE(prepared.mesh.coarsened_below == Approx(7.2));
+  const Receivers r = simulate(prepared, {.progress = false, .output_directory = ""}).at(0);
+  std::vector<double> ppv;
+  for (std::size_t i = 0; i < r.size(); ++i) ppv.push_back(r.ppv(i)[3]);
+  return ppv;
+}
+
+}  // namespace
+
+TEST_CASE("coarsened mesh: a layered site's PPV as on the conforming mesh, and converged") {
+  const std::vector<double> coarse = layered_ppv(4, ""),
+                            conforming = layered_ppv(4, R"(, "coarsening_depth": 0)"),
+                            reference = layered_ppv(5, R"(, "coarsening_depth": 0)");
+  for (std::size_t i = 0; i < coarse.size(); ++i) {
+    INFO("receiver " << i << ": coarsened " << coarse[i] << ", conforming " << conforming[i]
+                     << ", order 5 " << reference[i]);
+    CHECK(std::abs(coarse[i] / conforming[i] - 1) < 0.01);
+    CHECK(std::abs(coarse[i] / reference[i] - 1) < 0.025);
+  }
 }
