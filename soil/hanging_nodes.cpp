@@ -76,7 +76,8 @@ class PointGrid {
 
 }  // namespace
 
-std::vector<HangingNode> find_hanging_nodes(const SpectralMesh& m) {
+std::vector<HangingNode> find_hanging_nodes(const SpectralMesh& m,
+                                            std::vector<HangingNode>* vertices) {
   const auto& hex = m.hex;
   const int n = m.order() + 1, q = m.nodes_per_element();
   // Faces no other cell shares (by their corners): the boundary's and the non-conforming ones.
@@ -123,19 +124,35 @@ std::vector<HangingNode> find_hanging_nodes(const SpectralMesh& m) {
         nodes.insert(m.nodes[node], node), node_seen[node] = 1;
     }
   }
-  std::map<int, HangingNode> found;
+  std::map<int, HangingNode> found, found_vertices;
   for (const auto& [e, f] : open) {
     const LocalFace& face = faces[f];
     Eigen::Vector3d lo, hi;
     box(e, face, lo, hi);
     const auto own = hex.elements[e];
-    // A coarse face: another cell's corner on it that is none of its own.
+    // A coarse face: other cells' corners on it that are none of its own (they hang).
     bool coarse = false;
-    corners.near(lo, hi, [&](int v) {
-      if (coarse || std::find(own.begin(), own.end(), v) != own.end()) return;
+    std::vector<int> on_it;
+    corners.near(lo, hi, [&](int v) { on_it.push_back(v); });
+    std::sort(on_it.begin(), on_it.end());
+    for (int v : on_it) {
       Eigen::Vector3d r;
-      coarse = natural_coordinates(m, e, hex.nodes[v], r) && on_face(r, face);
-    });
+      if (std::find(own.begin(), own.end(), v) != own.end() ||
+          !natural_coordinates(m, e, hex.nodes[v], r) || !on_face(r, face))
+        continue;
+      coarse = true;
+      if (vertices && !found_vertices.count(v)) {
+        static constexpr int sign[8][3] = {{-1, -1, -1}, {1, -1, -1}, {1, 1, -1}, {-1, 1, -1},
+                                           {-1, -1, 1},  {1, -1, 1},  {1, 1, 1},  {-1, 1, 1}};
+        HangingNode h{v, {}, {}};
+        for (int a = 0; a < 8; ++a) {
+          const double w =
+              0.125 * (1 + sign[a][0] * r[0]) * (1 + sign[a][1] * r[1]) * (1 + sign[a][2] * r[2]);
+          if (std::abs(w) > 1e-13) h.masters.push_back(own[a]), h.weights.push_back(w);
+        }
+        found_vertices.emplace(v, std::move(h));
+      }
+    }
     if (!coarse) continue;
     const auto first = m.element_nodes.begin() + std::size_t(e) * q;
     std::vector<int> candidates;
@@ -155,6 +172,8 @@ std::vector<HangingNode> find_hanging_nodes(const SpectralMesh& m) {
       found.emplace(g, std::move(h));
     }
   }
+  if (vertices)
+    for (auto& [v, h] : found_vertices) vertices->push_back(std::move(h));
   std::vector<HangingNode> hanging;
   for (auto& [node, h] : found) hanging.push_back(std::move(h));
   for (const HangingNode& h : hanging)

@@ -23,7 +23,10 @@ struct HangingNode {
 
 // Every hanging node of the mesh, by node number. A node on a coarse edge shared by several
 // coarse elements takes the first element's weights (the same: only the edge's nodes weigh).
-std::vector<HangingNode> find_hanging_nodes(const SpectralMesh& mesh);
+// `vertices`, when given, receives the same for the hexahedra's vertices (the fine cells'
+// corners on coarse faces, each the coarse cell's trilinear interpolation of its corners).
+std::vector<HangingNode> find_hanging_nodes(const SpectralMesh& mesh,
+                                            std::vector<HangingNode>* vertices = nullptr);
 
 // v_h = sum_m w_hm v_m on every hanging node listed, every column (3 DOFs per node).
 void fill_hanging(const std::vector<HangingNode>& hanging, CaseMatrix& v);

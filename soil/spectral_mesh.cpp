@@ -121,7 +121,7 @@ SpectralMesh make_spectral_mesh(HemisphereMesh hex, int order) {
     for (int i = 0; i < static_cast<int>(m.nodes.size()); ++i)
       if (std::abs(m.nodes[i].y() - m.hex.centre.y()) <= 1e-9 * m.hex.radius)
         m.symmetry_nodes.push_back(i);
-  m.hanging = find_hanging_nodes(m);
+  m.hanging = find_hanging_nodes(m, &m.hanging_vertices);
   return m;
 }
 

@@ -28,6 +28,7 @@ struct SpectralMesh {
   std::vector<int> symmetry_nodes;  // on the plane y = centre.y (half meshes)
   // Nodes of fine cells on coarse cells' faces (a coarsened mesh), by node number.
   std::vector<HangingNode> hanging;
+  std::vector<HangingNode> hanging_vertices;  // the same among the hexahedra's vertices
 
   int order() const { return basis.order; }
   int nodes_per_element() const { return (order() + 1) * (order() + 1) * (order() + 1); }

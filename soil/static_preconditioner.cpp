@@ -63,11 +63,24 @@ StaticPreconditioner::StaticPreconditioner(const SpectralMesh& m, const SoilProf
         }
   interpolation_.resize(fine, vertices);
   interpolation_.setFromTriplets(p.begin(), p.end());
+  // On a coarsened mesh, the trilinear level conforming too: its hanging vertices follow their
+  // coarse cells' corners (C_v), A_c = C_v' A C_v (their own rows the identity), P C_v.
+  Eigen::SparseMatrix<double> conforming;
+  if (!m.hanging_vertices.empty()) {
+    conforming = constraint_matrix(m.hanging_vertices, static_cast<int>(m.hex.nodes.size()));
+    interpolation_ = Eigen::SparseMatrix<double, Eigen::RowMajor>(interpolation_ * conforming);
+  }
   // A_c: the hexahedra's stiffness with the infinite elements; constrained DOFs decoupled
   // (the vertices keep their numbers among the GLL nodes).
   for (int d : constrained)
     if (d / 3 < static_cast<int>(m.hex.nodes.size())) coarse_->constrained.push_back(d);
-  coarse_->factor.compute(coarse_static_stiffness(m.hex, site, coarse_->constrained));
+  Eigen::SparseMatrix<double> A = coarse_static_stiffness(m.hex, site, coarse_->constrained);
+  if (!m.hanging_vertices.empty()) {
+    A = Eigen::SparseMatrix<double>(conforming.transpose() * A * conforming);
+    for (const HangingNode& h : m.hanging_vertices)
+      for (int c = 0; c < 3; ++c) A.coeffRef(3 * h.node + c, 3 * h.node + c) = 1;
+  }
+  coarse_->factor.compute(A);
   if (coarse_->factor.info() != Eigen::Success)
     throw std::runtime_error("static preconditioner: the coarse factorisation failed");
 }
