@@ -20,6 +20,12 @@ target_include_directories(bumpwave_atomic_output PUBLIC
 set_target_properties(bumpwave_atomic_output PROPERTIES EXPORT_NAME atomic_output)
 bumpwave_warnings(bumpwave_atomic_output)
 
+# The one CSV reader (load files, soilfe's results, the tools' tables): columns by name.
+add_library(bumpwave_csv STATIC csv_file.cpp)
+target_include_directories(bumpwave_csv PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
+target_link_libraries(bumpwave_csv PRIVATE fmt::fmt)
+bumpwave_warnings(bumpwave_csv)
+
 find_package(SUNDIALS 6 REQUIRED)
 
 add_library(bumpwave_runtime STATIC

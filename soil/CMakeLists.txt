@@ -49,7 +49,7 @@ add_library(soil_core STATIC
   surface_snapshots.cpp
   viscoelastic_damping.cpp)
 target_include_directories(soil_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(soil_core PUBLIC soil_spectra bumpwave_load_format bumpwave_atomic_output fmt::fmt Eigen3::Eigen MPI::MPI_CXX PRIVATE OpenMP::OpenMP_CXX
+target_link_libraries(soil_core PUBLIC soil_spectra bumpwave_load_format bumpwave_atomic_output bumpwave_csv fmt::fmt Eigen3::Eigen MPI::MPI_CXX PRIVATE OpenMP::OpenMP_CXX
   nlohmann_json::nlohmann_json ${CHOLMOD_LIBRARY} ${METIS_LIBRARY})
 target_include_directories(soil_core PRIVATE ${CHOLMOD_INCLUDE_DIR} ${METIS_INCLUDE_DIR})
 bumpwave_warnings(soil_core)

@@ -2,26 +2,16 @@
 
 #include <fmt/format.h>
 
-#include <charconv>
 #include <cmath>
-#include <fstream>
 #include <stdexcept>
 
+#include "csv_file.h"
 #include "load_format.h"
 
 namespace soil {
 namespace {
 
 const auto& columns = bumpwave::load_format::columns;  // shared with the writer
-
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> fields;
-  std::size_t start = 0;
-  for (std::size_t i = 0; i <= line.size(); ++i)
-    if (i == line.size() || line[i] == ',')
-      fields.push_back(line.substr(start, i - start)), start = i + 1;
-  return fields;
-}
 
 }  // namespace
 
@@ -136,45 +126,34 @@ void LoadHistory::check_covers(double duration, const std::string& path) const {
 }
 
 LoadHistory read_load_history(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::invalid_argument(path + ": cannot open load file");
+  bumpwave::CsvReader in(path, "load file");
   LoadHistory h;
-  std::string line;
-  int number = 0;
-  bool header_seen = false;
   std::size_t tyre_in_sample = 0;
-  while (std::getline(in, line)) {
-    ++number;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.empty()) continue;
-    if (line[0] == '#') {
-      check_format_version(line, path, number);
-      h.header.push_back(line.substr(1));
-      continue;
+  auto comment = [&](const std::string& text, int number) {
+    check_format_version(text, path, number);
+    h.header.push_back(text);
+  };
+  bool header_checked = false;
+  while (in.next(comment)) {
+    if (!header_checked) {
+      const auto& names = in.names();
+      const std::string at = fmt::format("{}:{}", path, in.header_line());
+      if (names.size() != columns.size())
+        throw std::invalid_argument(at + ": expected the columns t,wheel,x,y,fz,fx,fy,a,b");
+      for (std::size_t i = 0; i < columns.size(); ++i)
+        if (names[i] != columns[i])
+          throw std::invalid_argument(
+              fmt::format("{}: column {} is '{}', expected '{}'", at, i + 1, names[i], columns[i]));
+      header_checked = true;
     }
-    const std::vector<std::string> f = split(line);
-    if (!header_seen) {
-      if (f.size() != 9)
-        throw std::invalid_argument(
-            fmt::format("{}:{}: expected the columns t,wheel,x,y,fz,fx,fy,a,b", path, number));
-      for (std::size_t i = 0; i < 9; ++i)
-        if (f[i] != columns[i])
-          throw std::invalid_argument(fmt::format("{}:{}: column {} is '{}', expected '{}'", path,
-                                                  number, i + 1, f[i], columns[i]));
-      header_seen = true;
-      continue;
-    }
+    const std::vector<std::string>& f = in.fields();
+    const int number = in.line();
     if (f.size() != 9)
       throw std::invalid_argument(
           fmt::format("{}:{}: expected 9 fields, got {}", path, number, f.size()));
     double v[9] = {};
-    for (std::size_t i = 0; i < 9; ++i) {
-      if (i == 1) continue;
-      const auto [end, ec] = std::from_chars(f[i].data(), f[i].data() + f[i].size(), v[i]);
-      if (ec != std::errc() || end != f[i].data() + f[i].size() || !std::isfinite(v[i]))
-        throw std::invalid_argument(
-            fmt::format("{}:{}: {} '{}' is not a finite number", path, number, columns[i], f[i]));
-    }
+    for (std::size_t i = 0; i < 9; ++i)
+      if (i != 1) v[i] = in.number(i);
     check_row(f[1], v, path, number);
     // A new sample starts when the first tyre's name comes round again.
     if (h.times.empty() ||
@@ -204,7 +183,7 @@ LoadHistory read_load_history(const std::string& path) {
     h.tyres[tyre_in_sample].samples.push_back({v[2], v[3], v[4], v[5], v[6], v[7], v[8]});
     ++tyre_in_sample;
   }
-  if (!header_seen || h.times.size() < 2)
+  if (h.times.size() < 2)
     throw std::invalid_argument(path + ": no load samples (need at least two)");
   if (tyre_in_sample != h.tyres.size())
     throw std::invalid_argument(fmt::format("{}: the last sample lacks some tyres", path));

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "csv_file.h"
 #include "spectra.h"
 
 int main(int argc, char** argv) {
@@ -23,34 +24,36 @@ int main(int argc, char** argv) {
     std::cerr << "usage: axle_loads LOADS.csv HISTORY.csv SPECTRUM.csv\n";
     return 2;
   }
-  std::ifstream in(argv[1]);
-  if (!in) return std::cerr << argv[1] << ": cannot read\n", 1;
   std::vector<double> times;
   std::map<std::string, std::vector<double>> axles;  // axle -> load per sample
-  std::string line;
-  std::map<std::string, std::string> axle_of;  // tyre -> axle, from the header
-  while (std::getline(in, line)) {
-    if (line.starts_with("# axles: ")) {
-      std::stringstream groups(line.substr(9));
-      std::string group;
-      while (std::getline(groups, group, ';')) {
-        std::stringstream words(group);
-        std::string axle, equals, tyre;
-        words >> axle >> equals;
-        while (words >> tyre) axle_of[tyre] = axle;
-      }
+  std::map<std::string, std::string> axle_of;        // tyre -> axle, from the header
+  auto comment = [&](const std::string& text, int) {
+    if (!text.starts_with(" axles: ")) return;
+    std::stringstream groups(text.substr(8));
+    std::string group;
+    while (std::getline(groups, group, ';')) {
+      std::stringstream words(group);
+      std::string axle, equals, tyre;
+      words >> axle >> equals;
+      while (words >> tyre) axle_of[tyre] = axle;
     }
-    if (line.empty() || line[0] == '#' || line.starts_with("t,")) continue;
-    std::stringstream row(line);
-    std::string t, wheel, x, y, fz;
-    std::getline(row, t, ','), std::getline(row, wheel, ','), std::getline(row, x, ','),
-        std::getline(row, y, ','), std::getline(row, fz, ',');
-    const double time = std::stod(t);
-    if (times.empty() || time > times.back()) times.push_back(time);
-    const auto named = axle_of.find(wheel);
-    auto& a = axles[named != axle_of.end() ? named->second : wheel.substr(0, wheel.find('_'))];
-    a.resize(times.size(), 0.0);
-    a.back() += std::stod(fz);
+  };
+  try {
+    // The load format's columns by name (runtime/load_format.h: t, wheel, fz).
+    bumpwave::CsvReader in(argv[1], "load file");
+    while (in.next(comment)) {
+      const std::size_t t = in.column("t"), wheel_column = in.column("wheel"), fz = in.column("fz");
+      const double time = in.number(t);
+      if (wheel_column >= in.fields().size()) in.fail("wheel: missing");
+      const std::string& wheel = in.fields()[wheel_column];
+      if (times.empty() || time > times.back()) times.push_back(time);
+      const auto named = axle_of.find(wheel);
+      auto& a = axles[named != axle_of.end() ? named->second : wheel.substr(0, wheel.find('_'))];
+      a.resize(times.size(), 0.0);
+      a.back() += in.number(fz);
+    }
+  } catch (const std::exception& e) {
+    return std::cerr << "axle_loads: " << e.what() << "\n", 1;
   }
   if (times.size() < 4) return std::cerr << argv[1] << ": too few samples\n", 1;
   std::ofstream history(argv[2]), spectrum(argv[3]);

@@ -5,7 +5,7 @@ target_link_libraries(vibration_criteria PRIVATE soil_spectra)
 bumpwave_warnings(vibration_criteria)
 
 add_executable(prediction_report prediction_report.cpp html_page.cpp)
-target_link_libraries(prediction_report PRIVATE vibration_criteria bumpwave_runtime fmt::fmt
+target_link_libraries(prediction_report PRIVATE vibration_criteria bumpwave_runtime bumpwave_csv fmt::fmt
   CLI11::CLI11)
 # soil/file_checksum.h: the checksum soilfe records of its load file.
 target_include_directories(prediction_report PRIVATE ${PROJECT_SOURCE_DIR}/soil)

@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "atomic_output_file.h"
+#include "csv_file.h"
 #include "file_checksum.h"
 #include "html_page.h"
 #include "vibration_criteria.h"
@@ -31,64 +32,33 @@ namespace {
 
 using Row = std::vector<double>;
 
-// A CSV file's numeric rows after its header (comment lines skipped).
-std::vector<Row> read_table(const std::string& path, std::string* header = nullptr) {
-  std::ifstream in(path);
-  if (!in) throw std::invalid_argument(path + ": cannot read");
-  std::vector<Row> rows;
-  std::string line;
-  bool seen_header = false;
-  for (int number = 1; std::getline(in, line); ++number) {
-    if (line.empty() || line[0] == '#') continue;
-    if (!seen_header) {
-      seen_header = true;
-      if (header) *header = line;
-      continue;
-    }
-    Row row;
-    std::stringstream cells(line);
-    std::string cell;
-    while (std::getline(cells, cell, ',')) {
-      try {
-        row.push_back(std::stod(cell));
-      } catch (const std::exception&) {
-        row.push_back(0);  // a name column
-      }
-    }
-    rows.push_back(row);
-  }
-  if (rows.empty()) throw std::invalid_argument(path + ": no rows");
-  return rows;
-}
-
-// A CSV file's columns found by name in its header, so that a reordered or missing column is
-// an error naming it instead of a silently wrong number.
+// A CSV file's rows as numbers (a name column NaN), its columns found by name (the one CSV
+// reader, runtime/csv_file.h), so that a reordered or missing column is an error naming it
+// instead of a silently wrong number.
 class Table {
  public:
-  explicit Table(const std::string& path) : path_(path) {
-    std::string header;
-    rows = read_table(path, &header);
-    std::stringstream names(header);
-    for (std::string name; std::getline(names, name, ',');) names_.push_back(name);
+  explicit Table(const std::string& path) : csv_(bumpwave::read_csv_table(path)) {
+    for (const auto& fields : csv_.rows) {
+      Row row;
+      for (const std::string& field : fields) {
+        double value = std::nan("");
+        bumpwave::parse_finite(field, value);
+        row.push_back(value);
+      }
+      rows.push_back(std::move(row));
+    }
   }
-  int column(const std::string& name) const {
-    const auto it = std::find(names_.begin(), names_.end(), name);
-    if (it == names_.end()) throw std::invalid_argument(path_ + ": no column '" + name + "'");
-    return static_cast<int>(it - names_.begin());
-  }
+  int column(const std::string& name) const { return static_cast<int>(csv_.column(name)); }
+  const std::vector<std::string>& names() const { return csv_.names; }
   std::vector<Row> rows;
 
  private:
-  std::string path_;
-  std::vector<std::string> names_;
+  bumpwave::CsvTable csv_;
 };
 
+// A file's comment lines before its first row (the load file's header), after "# ".
 std::vector<std::string> comment_lines(const std::string& path) {
-  std::ifstream in(path);
-  std::vector<std::string> lines;
-  std::string line;
-  while (std::getline(in, line) && line.starts_with("#")) lines.push_back(line.substr(2));
-  return lines;
+  return bumpwave::read_csv_table(path).comments;
 }
 
 // The frequency (>= 1 Hz) of the largest amplitude in the receiver's spectrum of the velocity
@@ -104,11 +74,9 @@ double dominant_frequency(const Table& spectra, int receiver, const std::string&
 }
 
 void write_axles(std::ostream& out, const std::string& path) {
-  std::string header;
-  const auto rows = read_table(path, &header);
-  std::vector<std::string> names;
-  std::stringstream h(header);
-  for (std::string n; std::getline(h, n, ',');) names.push_back(n);
+  const Table table(path);
+  const std::vector<Row>& rows = table.rows;
+  const std::vector<std::string>& names = table.names();
   out << "## Axle loads\n\n| axle | static [kN] | peak [kN] | minimum [kN] | peak / static |\n"
          "|---|---|---|---|---|\n";
   std::vector<std::string> lifted;
