@@ -20,6 +20,8 @@ class AtomicOutputFile {
   // commit() in two steps, for commit_together: close and check, then rename into place.
   void finish();
   void publish();
+  const std::string& path() const { return path_; }
+  const std::string& temporary() const { return temporary_; }
 
  private:
   std::string path_, temporary_;
@@ -30,7 +32,9 @@ class AtomicOutputFile {
 
 // A run's outputs as one unit: every file finished (written and closed) before any is
 // renamed, so a full disk or a write error leaves all the earlier files as they were; the
-// renames run with SIGINT and SIGTERM held back, so a signal cannot split the set.
+// renames run with SIGINT and SIGTERM held back, so a signal cannot split the set; against
+// SIGKILL, a journal of the renames beside each file (TARGET.commitPID) lets the next run that
+// writes any of them complete the set.
 void commit_together(const std::vector<AtomicOutputFile*>& files);
 
 }  // namespace bumpwave

@@ -1,5 +1,7 @@
 // A run's outputs committed as one unit: a write that fails in any file leaves every earlier
-// file as it was and no temporary behind; when all succeed, all are replaced.
+// file as it was and no temporary behind; when all succeed, all are replaced; a set a SIGKILL
+// split between two renames is completed from its journal by the next run.
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <catch2/catch.hpp>
@@ -49,6 +51,32 @@ TEST_CASE("outputs committed together: all replaced, or none when one cannot be 
   }
   CHECK(slurp(a) == "new history\n");
   CHECK(slurp(b) == "new loads\n");
+  CHECK(std::distance(fs::directory_iterator(dir), fs::directory_iterator()) == 2);
+  fs::remove_all(dir);
+}
+
+TEST_CASE("a set whose renames a SIGKILL cut short is completed by the next run to write it") {
+  const fs::path dir =
+      fs::temp_directory_path() / ("bumpwave-journal-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const fs::path a = dir / "history.csv", b = dir / "loads.csv";
+  // A run that is gone (a child that has exited) renamed a and was killed before b: its
+  // journal lies beside both, b's finished temporary still there.
+  const pid_t gone = ::fork();
+  if (gone == 0) ::_exit(0);
+  REQUIRE(gone > 0);
+  ::waitpid(gone, nullptr, 0);
+  const std::string pid = std::to_string(gone);
+  std::ofstream(a) << "new history\n";
+  std::ofstream(b) << "old loads\n";
+  std::ofstream(b.string() + ".tmp" + pid) << "new loads\n";
+  for (const fs::path& target : {a, b})
+    std::ofstream(target.string() + ".commit" + pid)
+        << a.string() + ".tmp" + pid << '\t' << a.string() << '\n'
+        << b.string() + ".tmp" + pid << '\t' << b.string() << '\n';
+  { AtomicOutputFile next(a.string()); }  // the next run writes (here: abandons) one of them
+  CHECK(slurp(a) == "new history\n");
+  CHECK(slurp(b) == "new loads\n");  // the set whole again, the killed run's
   CHECK(std::distance(fs::directory_iterator(dir), fs::directory_iterator()) == 2);
   fs::remove_all(dir);
 }
