@@ -119,6 +119,8 @@ add_test(NAME "install: a vehicle of one's own builds against the installed tool
 add_test(NAME "tools: --help without side effects, --version on every program"
   COMMAND ${PROJECT_SOURCE_DIR}/tests/pipeline/help_version_test.sh ${PROJECT_SOURCE_DIR}
           ${CMAKE_BINARY_DIR} ${PROJECT_VERSION})
+add_test(NAME "tools: predict and study refuse bad options themselves, before writing anything"
+  COMMAND ${PROJECT_SOURCE_DIR}/tests/pipeline/tool_options_test.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME "runtime: fl6-sim's outputs survive SIGTERM and SIGINT; a killed run's temporaries are swept"
   COMMAND ${PROJECT_SOURCE_DIR}/tests/runtime/vehicle_signal_test.sh ${CMAKE_BINARY_DIR})
 add_test(NAME "soil: a corpus of bad run and load files, each refused with its field and nothing written"

@@ -30,6 +30,8 @@ cases=(
   "receiver outside|s/\[2, 4\]/[2, 40]/|-|receiver (0, 40) lies outside the domain"
   "order 9|s/\"fmax\": 10/\"fmax\": 10, \"order\": 9/|-|resolution.order: must be a whole number from 2 to 8"
   "path split 5|s/\"fmax\": 10/\"fmax\": 10, \"path_split\": 5/|-|resolution.path_split: must be a whole number from 1 to 4"
+  "coarsening depth negative|s/\"fmax\": 10/\"fmax\": 10, \"coarsening_depth\": -1/|-|resolution.coarsening_depth: must lie in [0, R/2)"
+  "coarsening depth a word|s/\"fmax\": 10/\"fmax\": 10, \"coarsening_depth\": \"deep\"/|-|resolution.coarsening_depth: must be a finite number"
   "zero duration|s/\"duration\": 0.2/\"duration\": 0/|-|time.duration: must be positive"
   "run longer than loads|s/\"duration\": 0.2/\"duration\": 0.5/|-|before the run's time.duration = 0.5 s"
   "too large|s/\"fmax\": 10/\"fmax\": 2000/|-|of memory, more than 80 % of this machine's"

@@ -43,11 +43,12 @@ read_scenario() {
   v=$(jq -r '.road.shape // empty' "$scenario"); [ -z "$v" ] || shape=$v
   v=$(scenario_number .road.height); [ -z "$v" ] || height=$v
   v=$(scenario_number .road.receivers_x); [ -z "$v" ] || receivers_x=$v
-  scenario_fields .soil fmax radius duration centre
+  scenario_fields .soil fmax radius duration centre coarsening_depth
   v=$(scenario_number .soil.fmax); [ -z "$v" ] || fmax=$v
   v=$(scenario_number .soil.radius); [ -z "$v" ] || radius=$v
   v=$(scenario_number .soil.duration); [ -z "$v" ] || duration=$v
   v=$(scenario_number .soil.centre); [ -z "$v" ] || centre=$v
+  v=$(scenario_number .soil.coarsening_depth); [ -z "$v" ] || coarsening=$v
   # The site and the receivers in soilfe's own format (docs/soil-run-format.md), which soilfe
   # checks field by field; their description for the report.
   if [ -n "$(scenario_value .site)" ]; then
