@@ -73,7 +73,8 @@ class OGrid {
       throw std::invalid_argument("hemisphere mesh: radius and element size must be positive");
     half_width_ = spec.core_fraction * spec.radius;
     n_ = std::max(2, static_cast<int>(std::ceil(half_width_ / spec.element_size)));
-    if (spec.coarsening_depth > 0) n_ += n_ % 2;  // whole coarse cells across the half core
+    coarsen_ = spec.coarsening_depth > 0 && coarse_plane_exists(n_ + n_ % 2);
+    if (coarsen_) n_ += n_ % 2;  // whole coarse cells across the half core
     blend_radius_ = spec.blend_radius > 0 ? spec.blend_radius : spec.radius;
     if (!(blend_radius_ > half_width_ && blend_radius_ <= spec.radius))
       throw std::invalid_argument(
@@ -142,9 +143,9 @@ class OGrid {
   // down (and each interface's), every other shell layer.
   void plan_coarsening(const std::vector<int>& base_y, const std::vector<bool>& on_interface) {
     fine_x_ = counting(0, nx_), fine_y_ = counting(0, ny_), fine_l_ = counting(0, layers_);
-    // The first plane at or below the depth asked for (none below the core: no coarsening).
+    // The first plane at or below the depth asked for.
     coarse_from_ = 1;
-    if (spec_.coarsening_depth > 0)
+    if (coarsen_)
       while (coarse_from_ < nz_ && zs_[coarse_from_] < spec_.coarsening_depth * (1 - 1e-9))
         ++coarse_from_;
     else
@@ -161,6 +162,16 @@ class OGrid {
       k += k + 2 <= nz_ && !on_interface[k + 1] ? 2 : 1;
     }
     coarse_z_.push_back(nz_);
+  }
+
+  // Whether a core of `cells` planes has one at or below the coarsening depth above its bottom
+  // (else nothing is coarsened, and the lattice is left as it would be without).
+  bool coarse_plane_exists(int cells) const {
+    std::vector<bool> on_interface;
+    const std::vector<double> z = core_depths(cells, half_width_, spec_.interfaces, on_interface);
+    for (int k = 1; k < cells; ++k)
+      if (z[k] >= spec_.coarsening_depth * (1 - 1e-9)) return true;
+    return false;
   }
 
   // Every cell (or, counting, their number).
@@ -307,6 +318,7 @@ class OGrid {
   // The lattice lines and layers of the fine and the coarse cells (indices).
   std::vector<int> fine_x_, fine_y_, fine_l_, coarse_x_, coarse_y_, coarse_z_, coarse_l_;
   int coarse_from_ = 0;  // the plane where the coarse cells begin (nz_: none)
+  bool coarsen_ = false;
   bool counting_ = false;
   long counted_ = 0;
   std::map<Key, int> ids_;

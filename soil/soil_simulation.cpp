@@ -117,6 +117,10 @@ void print_report(const PreparedRun& p) {
   if (p.layout.mesh.path_split > 1 && !p.layout.mesh.path_bands.empty())
     fmt::print("  load path: the core's cells under the tyres' lateral bands split {}x across\n",
                p.layout.mesh.path_split);
+  if (r.coarsening_depth > 0 && m.coarsened_below == 0)
+    fmt::print(
+        "  no coarser cells: the core (depth {:.2f} m) has no node plane at or below {:.2f} m\n",
+        m.core_half_width, r.coarsening_depth);
   if (m.coarsened_below > 0)
     fmt::print("  coarser cells ({:.3f} m) below {:.2f} m, where c_s >= {:.0f} m/s{}\n",
                2 * r.element_size, m.coarsened_below,
