@@ -4,6 +4,8 @@
 #include <array>
 #include <cmath>
 #include <map>
+#include <optional>
+#include <span>
 #include <stdexcept>
 #include <unordered_map>
 
@@ -48,7 +50,7 @@ bool on_face(Eigen::Vector3d& r, const LocalFace& f) {
 // Points in buckets of a uniform grid, for the points near a face.
 class PointGrid {
  public:
-  PointGrid(double cell) : cell_(cell) {}
+  explicit PointGrid(double cell) : cell_(cell) {}
   void insert(const Eigen::Vector3d& p, int id) { buckets_[key(bucket(p))].push_back(id); }
   template <class Visit>
   void near(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, Visit visit) const {
@@ -76,114 +78,166 @@ class PointGrid {
 
 }  // namespace
 
-std::vector<HangingNode> find_hanging_nodes(const SpectralMesh& m,
-                                            std::vector<HangingNode>* vertices) {
-  const auto& hex = m.hex;
-  const int n = m.order() + 1, q = m.nodes_per_element();
-  // Faces no other cell shares (by their corners): the boundary's and the non-conforming ones.
-  std::map<std::array<int, 4>, int> count;
-  auto sorted_corners = [&](int e, const LocalFace& f) {
+namespace {
+
+// The search, step by step: the faces no other cell shares (the boundary's and the
+// non-conforming ones), their corners and GLL nodes in grids, then on each such face that
+// other cells' corners lie on (a coarse face), those corners and GLL nodes that are none of its
+// own: they hang on it.
+class HangingNodeSearch {
+ public:
+  explicit HangingNodeSearch(const SpectralMesh& m)
+      : m_(m), n_(m.order() + 1), q_(m.nodes_per_element()) {
+    find_open_faces();
+    if (!open_.empty()) index_open_faces();
+  }
+
+  void run() {
+    for (const auto& [e, f] : open_)
+      if (hang_corners(e, faces[f])) hang_nodes(e, faces[f]);
+  }
+
+  std::vector<HangingNode> nodes() const { return listed(nodes_); }
+  std::vector<HangingNode> vertices() const { return listed(vertices_); }
+
+ private:
+  std::array<int, 4> sorted_corners(int e, const LocalFace& f) const {
     std::array<int, 4> c;
-    for (int a = 0; a < 4; ++a) c[a] = hex.elements[e][f.corners[a]];
+    for (int a = 0; a < 4; ++a) c[a] = m_.hex.elements[e][f.corners[a]];
     std::sort(c.begin(), c.end());
     return c;
-  };
-  for (int e = 0; e < m.elements(); ++e)
-    for (const LocalFace& f : faces) ++count[sorted_corners(e, f)];
-  std::vector<std::pair<int, int>> open;  // (element, face)
-  for (int e = 0; e < m.elements(); ++e)
-    for (int f = 0; f < 6; ++f)
-      if (count[sorted_corners(e, faces[f])] == 1) open.push_back({e, f});
-  if (open.empty()) return {};
-  // Their corners and GLL nodes, in grids of about the faces' size.
-  double size = 0;
-  auto box = [&](int e, const LocalFace& f, Eigen::Vector3d& lo, Eigen::Vector3d& hi) {
-    lo = hi = hex.nodes[hex.elements[e][f.corners[0]]];
+  }
+
+  void find_open_faces() {
+    std::map<std::array<int, 4>, int> count;
+    for (int e = 0; e < m_.elements(); ++e)
+      for (const LocalFace& f : faces) ++count[sorted_corners(e, f)];
+    for (int e = 0; e < m_.elements(); ++e)
+      for (int f = 0; f < 6; ++f)
+        if (count[sorted_corners(e, faces[f])] == 1) open_.push_back({e, f});
+  }
+
+  // The face's bounding box, a little enlarged.
+  void box(int e, const LocalFace& f, Eigen::Vector3d& lo, Eigen::Vector3d& hi) const {
+    lo = hi = m_.hex.nodes[m_.hex.elements[e][f.corners[0]]];
     for (int a : f.corners) {
-      lo = lo.cwiseMin(hex.nodes[hex.elements[e][a]]);
-      hi = hi.cwiseMax(hex.nodes[hex.elements[e][a]]);
+      lo = lo.cwiseMin(m_.hex.nodes[m_.hex.elements[e][a]]);
+      hi = hi.cwiseMax(m_.hex.nodes[m_.hex.elements[e][a]]);
     }
     const Eigen::Vector3d margin = Eigen::Vector3d::Constant(1e-6 * (hi - lo).norm());
     lo -= margin, hi += margin;
-  };
-  for (const auto& [e, f] : open) {
-    Eigen::Vector3d lo, hi;
-    box(e, faces[f], lo, hi);
-    size += (hi - lo).maxCoeff() / open.size();
   }
-  PointGrid corners(size), nodes(size);
-  std::vector<char> corner_seen(hex.nodes.size(), 0), node_seen(m.nodes.size(), 0);
-  for (const auto& [e, f] : open) {
-    for (int a : faces[f].corners)
-      if (const int v = hex.elements[e][a]; !corner_seen[v])
-        corners.insert(hex.nodes[v], v), corner_seen[v] = 1;
-    for (int p = 0; p < q; ++p) {
-      const int i[3] = {p % n, p / n % n, p / (n * n)};
-      const int node = m.element_nodes[std::size_t(e) * q + p];
-      if (i[faces[f].direction] == (faces[f].side < 0 ? 0 : n - 1) && !node_seen[node])
-        nodes.insert(m.nodes[node], node), node_seen[node] = 1;
+
+  // The open faces' corners and GLL nodes, in grids of about the faces' size.
+  void index_open_faces() {
+    double size = 0;
+    for (const auto& [e, f] : open_) {
+      Eigen::Vector3d lo, hi;
+      box(e, faces[f], lo, hi);
+      size += (hi - lo).maxCoeff() / open_.size();
     }
-  }
-  std::map<int, HangingNode> found, found_vertices;
-  for (const auto& [e, f] : open) {
-    const LocalFace& face = faces[f];
-    Eigen::Vector3d lo, hi;
-    box(e, face, lo, hi);
-    const auto own = hex.elements[e];
-    // A coarse face: other cells' corners on it that are none of its own (they hang).
-    bool coarse = false;
-    std::vector<int> on_it;
-    corners.near(lo, hi, [&](int v) { on_it.push_back(v); });
-    std::sort(on_it.begin(), on_it.end());
-    for (int v : on_it) {
-      Eigen::Vector3d r;
-      if (std::find(own.begin(), own.end(), v) != own.end() ||
-          !natural_coordinates(m, e, hex.nodes[v], r) || !on_face(r, face))
-        continue;
-      coarse = true;
-      if (vertices && !found_vertices.count(v)) {
-        static constexpr int sign[8][3] = {{-1, -1, -1}, {1, -1, -1}, {1, 1, -1}, {-1, 1, -1},
-                                           {-1, -1, 1},  {1, -1, 1},  {1, 1, 1},  {-1, 1, 1}};
-        HangingNode h{v, {}, {}};
-        for (int a = 0; a < 8; ++a) {
-          const double w =
-              0.125 * (1 + sign[a][0] * r[0]) * (1 + sign[a][1] * r[1]) * (1 + sign[a][2] * r[2]);
-          if (std::abs(w) > 1e-13) h.masters.push_back(own[a]), h.weights.push_back(w);
-        }
-        found_vertices.emplace(v, std::move(h));
+    corners_.emplace(size), gll_.emplace(size);
+    std::vector<char> corner_seen(m_.hex.nodes.size(), 0), node_seen(m_.nodes.size(), 0);
+    for (const auto& [e, f] : open_) {
+      for (int a : faces[f].corners)
+        if (const int v = m_.hex.elements[e][a]; !corner_seen[v])
+          corners_->insert(m_.hex.nodes[v], v), corner_seen[v] = 1;
+      for (int p = 0; p < q_; ++p) {
+        const int i[3] = {p % n_, p / n_ % n_, p / (n_ * n_)};
+        const int node = m_.element_nodes[std::size_t(e) * q_ + p];
+        if (i[faces[f].direction] == (faces[f].side < 0 ? 0 : n_ - 1) && !node_seen[node])
+          gll_->insert(m_.nodes[node], node), node_seen[node] = 1;
       }
     }
-    if (!coarse) continue;
-    const auto first = m.element_nodes.begin() + std::size_t(e) * q;
-    std::vector<int> candidates;
-    nodes.near(lo, hi, [&](int g) { candidates.push_back(g); });
-    std::sort(candidates.begin(), candidates.end());
-    for (int g : candidates) {
+  }
+
+  // Points of `grid` on face f of element e that `own` does not hold, ascending, with their
+  // natural coordinates there.
+  template <class Own>
+  std::vector<std::pair<int, Eigen::Vector3d>> on_face_not_own(
+      int e, const LocalFace& f, const PointGrid& grid,
+      const std::vector<Eigen::Vector3d>& positions, const Own& own) const {
+    Eigen::Vector3d lo, hi;
+    box(e, f, lo, hi);
+    std::vector<int> near;
+    grid.near(lo, hi, [&](int id) { near.push_back(id); });
+    std::sort(near.begin(), near.end());
+    std::vector<std::pair<int, Eigen::Vector3d>> found;
+    for (int id : near) {
       Eigen::Vector3d r;
-      if (found.count(g) || std::find(first, first + q, g) != first + q) continue;
-      if (!natural_coordinates(m, e, m.nodes[g], r) || !on_face(r, face)) continue;
-      const Eigen::VectorXd l[3] = {m.basis.values_at(r[0]), m.basis.values_at(r[1]),
-                                    m.basis.values_at(r[2])};
+      if (std::find(own.begin(), own.end(), id) == own.end() &&
+          natural_coordinates(m_, e, positions[id], r) && on_face(r, f))
+        found.emplace_back(id, r);
+    }
+    return found;
+  }
+
+  // The corners hanging on the face (each the cell's trilinear interpolation); whether any.
+  bool hang_corners(int e, const LocalFace& f) {
+    static constexpr int sign[8][3] = {{-1, -1, -1}, {1, -1, -1}, {1, 1, -1}, {-1, 1, -1},
+                                       {-1, -1, 1},  {1, -1, 1},  {1, 1, 1},  {-1, 1, 1}};
+    const auto& own = m_.hex.elements[e];
+    const auto hanging = on_face_not_own(e, f, *corners_, m_.hex.nodes, own);
+    for (const auto& [v, r] : hanging) {
+      if (vertices_.count(v)) continue;
+      HangingNode h{v, {}, {}};
+      for (int a = 0; a < 8; ++a) {
+        const double w =
+            0.125 * (1 + sign[a][0] * r[0]) * (1 + sign[a][1] * r[1]) * (1 + sign[a][2] * r[2]);
+        if (std::abs(w) > 1e-13) h.masters.push_back(own[a]), h.weights.push_back(w);
+      }
+      vertices_.emplace(v, std::move(h));
+    }
+    return !hanging.empty();
+  }
+
+  // The GLL nodes hanging on the coarse face: the element's Lagrange basis at each.
+  void hang_nodes(int e, const LocalFace& f) {
+    const std::span<const int> own(m_.element_nodes.data() + std::size_t(e) * q_, q_);
+    for (const auto& [g, r] : on_face_not_own(e, f, *gll_, m_.nodes, own)) {
+      if (nodes_.count(g)) continue;
+      const Eigen::VectorXd l[3] = {m_.basis.values_at(r[0]), m_.basis.values_at(r[1]),
+                                    m_.basis.values_at(r[2])};
       HangingNode h{g, {}, {}};
-      for (int p = 0; p < q; ++p) {
-        const double w = l[0][p % n] * l[1][p / n % n] * l[2][p / (n * n)];
-        if (std::abs(w) > 1e-13) h.masters.push_back(first[p]), h.weights.push_back(w);
+      for (int p = 0; p < q_; ++p) {
+        const double w = l[0][p % n_] * l[1][p / n_ % n_] * l[2][p / (n_ * n_)];
+        if (std::abs(w) > 1e-13) h.masters.push_back(own[p]), h.weights.push_back(w);
       }
-      found.emplace(g, std::move(h));
+      nodes_.emplace(g, std::move(h));
     }
   }
-  if (vertices)
-    for (auto& [v, h] : found_vertices) vertices->push_back(std::move(h));
-  std::vector<HangingNode> hanging;
-  for (auto& [node, h] : found) hanging.push_back(std::move(h));
-  for (const HangingNode& h : hanging)
-    for (int master : h.masters)
-      if (found.count(master))
-        throw std::logic_error("hanging nodes: a master node hangs itself (two levels at once)");
-  return hanging;
+
+  static std::vector<HangingNode> listed(const std::map<int, HangingNode>& found) {
+    std::vector<HangingNode> out;
+    for (const auto& [id, h] : found) {
+      for (int master : h.masters)
+        if (found.count(master))
+          throw std::logic_error("hanging nodes: a master node hangs itself (two levels at once)");
+      out.push_back(h);
+    }
+    return out;
+  }
+
+  const SpectralMesh& m_;
+  const int n_, q_;
+  std::vector<std::pair<int, int>> open_;  // (element, face)
+  std::optional<PointGrid> corners_, gll_;
+  std::map<int, HangingNode> nodes_, vertices_;
+};
+
+}  // namespace
+
+std::vector<HangingNode> find_hanging_nodes(const SpectralMesh& m,
+                                            std::vector<HangingNode>* vertices) {
+  HangingNodeSearch search(m);
+  search.run();
+  if (vertices) *vertices = search.vertices();
+  return search.nodes();
 }
 
 void fill_hanging(const std::vector<HangingNode>& hanging, CaseMatrix& v) {
+  // Each writes its own rows and reads only masters' (never hanging): any order, any thread.
+#pragma omp parallel for schedule(static)
   for (const HangingNode& h : hanging) {
     v.middleRows<3>(3L * h.node).setZero();
     for (std::size_t i = 0; i < h.masters.size(); ++i)
