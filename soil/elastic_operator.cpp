@@ -136,20 +136,64 @@ LayerState ElasticOperator::start_layer(double dt, int cases) const {
   return s;
 }
 
+namespace {
+
+// Where an element point's share of the forces goes: its node, or a hanging node's masters
+// with their weights.
+class ShareTargets {
+ public:
+  explicit ShareTargets(const SpectralMesh& m) : m_(m), hanging_of_(m.nodes.size(), -1) {
+    for (std::size_t h = 0; h < m.hanging.size(); ++h) hanging_of_[m.hanging[h].node] = int(h);
+  }
+  template <class Visit>
+  void visit(int node, Visit visit) const {
+    if (const int h = hanging_of_[node]; h < 0)
+      visit(node, 1.0);
+    else
+      for (std::size_t i = 0; i < m_.hanging[h].masters.size(); ++i)
+        visit(m_.hanging[h].masters[i], m_.hanging[h].weights[i]);
+  }
+
+ private:
+  const SpectralMesh& m_;
+  std::vector<int> hanging_of_;
+};
+
+// A node's share of one element point: (global element, offset in shares_, weight).
+struct Share {
+  int element, offset;
+  double weight;
+  bool operator<(const Share& o) const {
+    return element != o.element ? element < o.element : offset < o.offset;
+  }
+};
+
+// Node by node, its shares in the elements' order (the same on every process): where each
+// lies in the shares buffer and, with hanging nodes, its weight.
+struct GatherOrder {
+  std::vector<int> start{0}, points;
+  std::vector<double> weights;
+};
+GatherOrder order_gather(std::vector<std::vector<Share>>& shares, bool weighted) {
+  GatherOrder order;
+  for (auto& node : shares) {
+    std::sort(node.begin(), node.end());
+    for (const Share& share : node) {
+      order.points.push_back(share.offset);
+      if (weighted) order.weights.push_back(share.weight);
+    }
+    order.start.push_back(static_cast<int>(order.points.size()));
+  }
+  return order;
+}
+
+}  // namespace
+
 void ElasticOperator::plan_shares(const SpectralMesh& m, const std::vector<int>& owner, int rank) {
   const int all = m.elements(), node_count = static_cast<int>(m.nodes.size());
   auto owner_of = [&](int e) { return owner.empty() ? 0 : owner[e]; };
   auto node_of = [&](int e, int p) { return m.element_nodes[std::size_t(e) * q_ + p]; };
-  // Where a point's share goes: its node, or a hanging node's masters with their weights.
-  std::vector<int> hanging_of(node_count, -1);
-  for (std::size_t h = 0; h < m.hanging.size(); ++h) hanging_of[m.hanging[h].node] = int(h);
-  auto for_targets = [&](int node, auto visit) {
-    if (const int h = hanging_of[node]; h < 0)
-      visit(node, 1.0);
-    else
-      for (std::size_t i = 0; i < m.hanging[h].masters.size(); ++i)
-        visit(m.hanging[h].masters[i], m.hanging[h].weights[i]);
-  };
+  const ShareTargets targets(m);
   // Which processes' shares reach each node; this one's nodes (those, and the hanging nodes
   // its elements read).
   std::vector<std::vector<int>> touching(node_count);
@@ -157,7 +201,7 @@ void ElasticOperator::plan_shares(const SpectralMesh& m, const std::vector<int>&
   for (int e = 0; e < all; ++e)
     for (int p = 0; p < q_; ++p) {
       if (owner_of(e) == rank) reads[node_of(e, p)] = 1;
-      for_targets(node_of(e, p), [&](int t, double) {
+      targets.visit(node_of(e, p), [&](int t, double) {
         auto& who = touching[t];
         if (std::find(who.begin(), who.end(), owner_of(e)) == who.end()) who.push_back(owner_of(e));
       });
@@ -172,7 +216,7 @@ void ElasticOperator::plan_shares(const SpectralMesh& m, const std::vector<int>&
   for (int le = 0; le < elements_; ++le)
     for (int p = 0; p < q_; ++p) {
       std::vector<int> to;
-      for_targets(element_nodes_[std::size_t(le) * q_ + p], [&](int t, double) {
+      targets.visit(element_nodes_[std::size_t(le) * q_ + p], [&](int t, double) {
         for (int other : touching[t])
           if (other != rank && std::find(to.begin(), to.end(), other) == to.end())
             to.push_back(other);
@@ -185,7 +229,7 @@ void ElasticOperator::plan_shares(const SpectralMesh& m, const std::vector<int>&
   // sends them.
   auto reaches_here = [&](int e, int p) {
     bool here = false;
-    for_targets(node_of(e, p), [&](int t, double) { here = here || local[t] >= 0; });
+    targets.visit(node_of(e, p), [&](int t, double) { here = here || local[t] >= 0; });
     return here;
   };
   int received = 3 * elements_ * q_;
@@ -201,38 +245,25 @@ void ElasticOperator::plan_shares(const SpectralMesh& m, const std::vector<int>&
     buffers_.push_back(
         {r, std::vector<double>(3 * n.send.size()), std::vector<double>(3 * receive_count[r])});
   }
-  // Every node's shares, (global element, offset, weight), summed in the elements' order.
-  struct Share {
-    int element, offset;
-    double weight;
-    bool operator<(const Share& o) const {
-      return element != o.element ? element < o.element : offset < o.offset;
-    }
-  };
+  // Every node's shares, summed in the elements' order.
   std::vector<std::vector<Share>> shares(nodes_.size());
   for (int le = 0; le < elements_; ++le)
     for (int p = 0; p < q_; ++p)
-      for_targets(element_nodes_[std::size_t(le) * q_ + p], [&](int t, double w) {
+      targets.visit(element_nodes_[std::size_t(le) * q_ + p], [&](int t, double w) {
         shares[local[t]].push_back({elements_list_[le], 3 * (le * q_ + p), w});
       });
   for (int e = 0; e < all; ++e)
     if (owner_of(e) != rank)
       for (int p = 0; p < q_; ++p)
         if (reaches_here(e, p)) {
-          for_targets(node_of(e, p), [&](int t, double w) {
+          targets.visit(node_of(e, p), [&](int t, double w) {
             if (local[t] >= 0) shares[local[t]].push_back({e, cursor[owner_of(e)], w});
           });
           cursor[owner_of(e)] += 3;
         }
-  gather_start_.assign(nodes_.size() + 1, 0);
-  for (std::size_t i = 0; i < nodes_.size(); ++i) {
-    std::sort(shares[i].begin(), shares[i].end());
-    for (const Share& share : shares[i]) {
-      gather_points_.push_back(share.offset);
-      if (!m.hanging.empty()) gather_weights_.push_back(share.weight);
-    }
-    gather_start_[i + 1] = static_cast<int>(gather_points_.size());
-  }
+  GatherOrder order = order_gather(shares, !m.hanging.empty());
+  gather_start_ = std::move(order.start), gather_points_ = std::move(order.points);
+  gather_weights_ = std::move(order.weights);
   shares_.assign(received, 0.0);
 }
 
