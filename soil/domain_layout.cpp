@@ -82,7 +82,7 @@ DomainLayout plan_domain(const RunDescription& run, const Resolution& resolution
   // step) at no loss measured at 2-16 m (docs/validation.md).
   layout.mesh.core_fraction = run.core_fraction.value_or(0.4);
   layout.mesh.path_split = run.path_split;
-  layout.mesh.coarsening_depth = resolution.coarsening_depth;
+  layout.mesh.coarsening_depths = resolution.coarsening_depths;
   for (const LoadHistory& h : loads)
     for (const auto& band : h.lateral_bands(run.duration)) layout.mesh.path_bands.push_back(band);
   if (run.use_symmetry) {

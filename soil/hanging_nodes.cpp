@@ -82,12 +82,14 @@ namespace {
 
 // The search, step by step: the faces no other cell shares (the boundary's and the
 // non-conforming ones), their corners and GLL nodes in grids, then on each such face that
-// other cells' corners lie on (a coarse face), those corners and GLL nodes that are none of its
-// own: they hang on it.
+// finer cells' corners lie on (a coarse face), those of the finer cells' corners and GLL nodes
+// that are none of its own: they hang on it.
 class HangingNodeSearch {
  public:
   explicit HangingNodeSearch(const SpectralMesh& m)
       : m_(m), n_(m.order() + 1), q_(m.nodes_per_element()) {
+    if (m.hex.levels.empty()) return;  // one size throughout: conforming
+    find_finest_levels();
     find_open_faces();
     if (!open_.empty()) index_open_faces();
   }
@@ -106,6 +108,22 @@ class HangingNodeSearch {
     for (int a = 0; a < 4; ++a) c[a] = m_.hex.elements[e][f.corners[a]];
     std::sort(c.begin(), c.end());
     return c;
+  }
+
+  // The finest level among the cells that hold each vertex and GLL node: only a finer
+  // cell's point hangs on a face (a face may be coarse to the cells on one side of it and fine
+  // to those on another, where levels meet at its edges).
+  void find_finest_levels() {
+    vertex_level_.assign(m_.hex.nodes.size(), 1 << 20),
+        node_level_.assign(m_.nodes.size(), 1 << 20);
+    for (int e = 0; e < m_.elements(); ++e) {
+      const int level = m_.hex.levels[e];
+      for (int v : m_.hex.elements[e]) vertex_level_[v] = std::min(vertex_level_[v], level);
+      for (int p = 0; p < q_; ++p) {
+        int& l = node_level_[m_.element_nodes[std::size_t(e) * q_ + p]];
+        l = std::min(l, level);
+      }
+    }
   }
 
   void find_open_faces() {
@@ -156,7 +174,8 @@ class HangingNodeSearch {
   template <class Own>
   std::vector<std::pair<int, Eigen::Vector3d>> on_face_not_own(
       int e, const LocalFace& f, const PointGrid& grid,
-      const std::vector<Eigen::Vector3d>& positions, const Own& own) const {
+      const std::vector<Eigen::Vector3d>& positions, const Own& own,
+      const std::vector<int>& finest_level) const {
     Eigen::Vector3d lo, hi;
     box(e, f, lo, hi);
     std::vector<int> near;
@@ -165,7 +184,8 @@ class HangingNodeSearch {
     std::vector<std::pair<int, Eigen::Vector3d>> found;
     for (int id : near) {
       Eigen::Vector3d r;
-      if (std::find(own.begin(), own.end(), id) == own.end() &&
+      if (finest_level[id] < m_.hex.levels[e] &&
+          std::find(own.begin(), own.end(), id) == own.end() &&
           natural_coordinates(m_, e, positions[id], r) && on_face(r, f))
         found.emplace_back(id, r);
     }
@@ -177,7 +197,7 @@ class HangingNodeSearch {
     static constexpr int sign[8][3] = {{-1, -1, -1}, {1, -1, -1}, {1, 1, -1}, {-1, 1, -1},
                                        {-1, -1, 1},  {1, -1, 1},  {1, 1, 1},  {-1, 1, 1}};
     const auto& own = m_.hex.elements[e];
-    const auto hanging = on_face_not_own(e, f, *corners_, m_.hex.nodes, own);
+    const auto hanging = on_face_not_own(e, f, *corners_, m_.hex.nodes, own, vertex_level_);
     for (const auto& [v, r] : hanging) {
       if (vertices_.count(v)) continue;
       HangingNode h{v, {}, {}};
@@ -194,7 +214,7 @@ class HangingNodeSearch {
   // The GLL nodes hanging on the coarse face: the element's Lagrange basis at each.
   void hang_nodes(int e, const LocalFace& f) {
     const std::span<const int> own(m_.element_nodes.data() + std::size_t(e) * q_, q_);
-    for (const auto& [g, r] : on_face_not_own(e, f, *gll_, m_.nodes, own)) {
+    for (const auto& [g, r] : on_face_not_own(e, f, *gll_, m_.nodes, own, node_level_)) {
       if (nodes_.count(g)) continue;
       const Eigen::VectorXd l[3] = {m_.basis.values_at(r[0]), m_.basis.values_at(r[1]),
                                     m_.basis.values_at(r[2])};
@@ -223,6 +243,7 @@ class HangingNodeSearch {
   std::vector<std::pair<int, int>> open_;  // (element, face)
   std::optional<PointGrid> corners_, gll_;
   std::map<int, HangingNode> nodes_, vertices_;
+  std::vector<int> vertex_level_, node_level_;  // the finest level holding each
 };
 
 }  // namespace

@@ -68,13 +68,24 @@ std::array<int, 8> positively(std::array<int, 8> e, const std::vector<Eigen::Vec
 
 class OGrid {
  public:
-  explicit OGrid(const MeshSpec& spec) : spec_(spec) {
+  // With at most `levels` coarser levels (fewer when the core has no plane for one).
+  OGrid(const MeshSpec& spec, int levels) : spec_(spec) {
     if (!(spec.radius > 0) || !(spec.element_size > 0))
       throw std::invalid_argument("hemisphere mesh: radius and element size must be positive");
     half_width_ = spec.core_fraction * spec.radius;
     n_ = std::max(2, static_cast<int>(std::ceil(half_width_ / spec.element_size)));
-    coarsen_ = spec.coarsening_depth > 0 && coarse_plane_exists(n_ + n_ % 2);
-    if (coarsen_) n_ += n_ % 2;  // whole coarse cells across the half core
+    // As many levels as the core holds planes for, each of whole cells across the half core
+    // (none found: the lattice as it would be without).
+    for (levels_ = std::min(levels, static_cast<int>(spec.coarsening_depths.size())); levels_ > 0;
+         --levels_) {
+      const int n = round_up(n_, 1 << levels_);
+      std::vector<bool> on_interface;
+      if (!level_planes(core_depths(n, half_width_, spec.interfaces, on_interface), on_interface)
+               .empty()) {
+        n_ = n;
+        break;
+      }
+    }
     blend_radius_ = spec.blend_radius > 0 ? spec.blend_radius : spec.radius;
     if (!(blend_radius_ > half_width_ && blend_radius_ <= spec.radius))
       throw std::invalid_argument(
@@ -101,12 +112,15 @@ class OGrid {
     zs_ = core_depths(n_, a, spec.interfaces, on_interface);
     nx_ = static_cast<int>(xs_.size()) - 1, ny_ = static_cast<int>(ys_.size()) - 1;
     nz_ = static_cast<int>(zs_.size()) - 1;
-    plan_coarsening(base_y, on_interface);
+    plan_levels(base_y, on_interface);
     mesh_.centre = Eigen::Vector3d(spec.centre.x(), spec.centre.y(), 0);
     mesh_.radius = spec.radius;
     mesh_.core_half_width = half_width_;
-    mesh_.coarsened_below = coarse_from_ < nz_ ? zs_[coarse_from_] : 0.0;
+    for (int level = 1; level <= levels_; ++level)
+      mesh_.coarsened_below.push_back(zs_[from_[level]]);
   }
+
+  int levels() const { return levels_; }
 
   // The number of hexahedra build() makes, without making them.
   long element_count() {
@@ -139,46 +153,73 @@ class OGrid {
   using Key = std::array<int, 4>;  // lattice point (i, j, k) and shell layer l
   using P = std::array<int, 3>;
 
-  // The coarse lattice below plane coarse_from_: every other line across, every other plane
-  // down (and each interface's), every other shell layer.
-  void plan_coarsening(const std::vector<int>& base_y, const std::vector<bool>& on_interface) {
-    fine_x_ = counting(0, nx_), fine_y_ = counting(0, ny_), fine_l_ = counting(0, layers_);
-    // The first plane at or below the depth asked for.
-    coarse_from_ = 1;
-    if (coarsen_)
-      while (coarse_from_ < nz_ && zs_[coarse_from_] < spec_.coarsening_depth * (1 - 1e-9))
-        ++coarse_from_;
-    else
-      coarse_from_ = nz_;
-    if (coarse_from_ == nz_) {  // none: the whole lattice fine
-      coarse_x_ = fine_x_, coarse_y_ = fine_y_, coarse_l_ = fine_l_;
-      for (int k = 0; k <= nz_; ++k) coarse_z_.push_back(k);
-      return;
+  static int round_up(int n, int multiple) { return (n + multiple - 1) / multiple * multiple; }
+
+  // Level L's node planes (indices) from plane `from` down: every other of level L-1's,
+  // and each interface's, and the bottom.
+  static std::vector<int> thinned(const std::vector<int>& planes, int from,
+                                  const std::vector<bool>& on_interface) {
+    std::vector<int> out;
+    bool skipped = true;
+    for (std::size_t i = 0; i < planes.size(); ++i) {
+      const int k = planes[i];
+      if (k < from) continue;
+      if (k == from || skipped || on_interface[k] || i + 1 == planes.size())
+        out.push_back(k), skipped = false;
+      else
+        skipped = true;
     }
-    coarse_x_ = every_other(fine_x_), coarse_y_ = every_other(base_y);
-    coarse_l_ = every_other(fine_l_);
-    for (int k = coarse_from_; k < nz_;) {
-      coarse_z_.push_back(k);
-      k += k + 2 <= nz_ && !on_interface[k + 1] ? 2 : 1;
-    }
-    coarse_z_.push_back(nz_);
+    return out;
   }
 
-  // Whether a core of `cells` planes has one at or below the coarsening depth above its bottom
-  // (else nothing is coarsened, and the lattice is left as it would be without).
-  bool coarse_plane_exists(int cells) const {
-    std::vector<bool> on_interface;
-    const std::vector<double> z = core_depths(cells, half_width_, spec_.interfaces, on_interface);
-    for (int k = 1; k < cells; ++k)
-      if (z[k] >= spec_.coarsening_depth * (1 - 1e-9)) return true;
-    return false;
+  // The first plane of each level 1..levels_ (the plane at or below its depth, each deeper
+  // than the last and above the core's bottom), empty when one has none; fills planes_.
+  std::vector<int> level_planes(const std::vector<double>& z,
+                                const std::vector<bool>& on_interface) {
+    const int bottom = static_cast<int>(z.size()) - 1;
+    planes_.assign(1, counting(0, bottom));
+    std::vector<int> from{0};
+    for (int level = 1; level <= levels_; ++level) {
+      const double depth = spec_.coarsening_depths[level - 1];
+      int k = -1;
+      for (int candidate : planes_.back())
+        if (candidate > from.back() && candidate < bottom && z[candidate] >= depth * (1 - 1e-9)) {
+          k = candidate;
+          break;
+        }
+      if (k < 0) return {};
+      from.push_back(k);
+      planes_.push_back(thinned(planes_.back(), k, on_interface));
+    }
+    return from;
+  }
+
+  // Each level's lattice: every other line across and shell layer of the level above, from
+  // its first plane down to the next level's.
+  void plan_levels(const std::vector<int>& base_y, const std::vector<bool>& on_interface) {
+    from_ = level_planes(zs_, on_interface);
+    if (from_.empty()) levels_ = 0, from_ = level_planes(zs_, on_interface);
+    from_.push_back(nz_);
+    x_.assign(1, counting(0, nx_)), y_.assign(1, counting(0, ny_));
+    l_.assign(1, counting(0, layers_));
+    for (int level = 1; level <= levels_; ++level) {
+      x_.push_back(every_other(x_.back()));
+      y_.push_back(every_other(level == 1 ? base_y : y_.back()));
+      l_.push_back(every_other(l_.back()));
+    }
+  }
+
+  // Level L's planes from its first to the next level's.
+  std::vector<int> region(int level) const {
+    std::vector<int> out;
+    for (int k : planes_[level])
+      if (k >= from_[level] && k <= from_[level + 1]) out.push_back(k);
+    return out;
   }
 
   // Every cell (or, counting, their number).
   void build_cells() {
-    const std::vector<int> fine_z = counting(0, std::min(coarse_from_, nz_));
-    const std::vector<int>& cz = coarse_z_;
-    // The core: fine above coarse_from_, coarse below.
+    // The core, level by level.
     auto core = [&](const std::vector<int>& is, const std::vector<int>& js,
                     const std::vector<int>& ks) {
       for (std::size_t c = 0; c + 1 < ks.size(); ++c)
@@ -189,8 +230,7 @@ class OGrid {
                          node(I, j, K), node(I, J, K), node(i, J, K)});
           }
     };
-    core(fine_x_, fine_y_, fine_z);
-    if (coarse_from_ < nz_) core(coarse_x_, coarse_y_, cz);
+    for (level_ = 0; level_ <= levels_; ++level_) core(x_[level_], y_[level_], region(level_));
     // The shell over the core's buried faces.
     auto sides = [&](const std::vector<int>& is, const std::vector<int>& js,
                      const std::vector<int>& ks, const std::vector<int>& ls) {
@@ -208,14 +248,14 @@ class OGrid {
         }
       }
     };
-    sides(fine_x_, fine_y_, fine_z, fine_l_);
-    if (coarse_from_ < nz_) sides(coarse_x_, coarse_y_, cz, coarse_l_);
-    const auto& bx = coarse_from_ < nz_ ? coarse_x_ : fine_x_;
-    const auto& by = coarse_from_ < nz_ ? coarse_y_ : fine_y_;
+    for (level_ = 0; level_ <= levels_; ++level_)
+      sides(x_[level_], y_[level_], region(level_), l_[level_]);
+    level_ = levels_;
+    const auto &bx = x_.back(), &by = y_.back();
     for (std::size_t b = 0; b + 1 < by.size(); ++b)
       for (std::size_t a = 0; a + 1 < bx.size(); ++a)
         extrude({bx[a], by[b], nz_}, {bx[a + 1], by[b], nz_}, {bx[a + 1], by[b + 1], nz_},
-                {bx[a], by[b + 1], nz_}, coarse_l_);
+                {bx[a], by[b + 1], nz_}, l_.back());
   }
 
   // A column of shell cells over a quad of lattice points, through `ls` layers.
@@ -248,17 +288,19 @@ class OGrid {
     return mesh_.centre + ray_point(core_point(p[0], p[1], p[2]) - mesh_.centre, layer);
   }
 
-  // A shell point; on the sheet where fine cells meet coarse ones (from plane coarse_from_
-  // out), one that is no coarse corner lies on the coarse face's bilinear map instead of its
-  // ray (the rays bend it off that face), so fine and coarse faces coincide.
+  // A shell point; on a sheet where a level's cells meet the next coarser level's (from that
+  // level's first plane out), one that is no coarse corner lies on the coarse face's bilinear
+  // map instead of its ray (the rays bend it off that face), so the faces coincide.
   Eigen::Vector3d shell_point(const P& p, int layer) const {
-    if (p[2] != coarse_from_ || layer == 0 || coarse_from_ == nz_) return exact_point(p, layer);
+    const auto sheet = std::find(from_.begin() + 1, from_.end() - 1, p[2]);
+    if (layer == 0 || sheet == from_.end() - 1) return exact_point(p, layer);
+    const auto level = sheet - from_.begin();
     const bool across_y = p[0] == 0 || p[0] == nx_;  // on a face x = +-a: j runs along it
     const int t = across_y ? p[1] : p[0];
-    const std::vector<int>& lines = across_y ? coarse_y_ : coarse_x_;
+    const std::vector<int>& lines = across_y ? y_[level] : x_[level];
     const std::vector<double>& coordinate = across_y ? ys_ : xs_;
     const auto [t0, t1] = bracket(lines, t);
-    const auto [l0, l1] = bracket(coarse_l_, layer);
+    const auto [l0, l1] = bracket(l_[level], layer);
     if (t0 == t1 && l0 == l1) return exact_point(p, layer);
     const double s =
         t0 == t1 ? 0 : (coordinate[t] - coordinate[t0]) / (coordinate[t1] - coordinate[t0]);
@@ -294,6 +336,7 @@ class OGrid {
   void add_element(const std::array<int, 8>& e) {
     if (counting_) return void(++counted_);
     mesh_.elements.push_back(positively(e, mesh_.nodes));
+    mesh_.levels.push_back(level_);
   }
 
   void add_surface(std::array<int, 4> n) {
@@ -315,24 +358,39 @@ class OGrid {
   int n_ = 0, blend_layers_ = 0, layers_ = 0;
   std::vector<double> xs_, ys_, zs_;  // the core's node lines, relative to the centre (z: depth)
   int nx_ = 0, ny_ = 0, nz_ = 0;      // its cells along each
-  // The lattice lines and layers of the fine and the coarse cells (indices).
-  std::vector<int> fine_x_, fine_y_, fine_l_, coarse_x_, coarse_y_, coarse_z_, coarse_l_;
-  int coarse_from_ = 0;  // the plane where the coarse cells begin (nz_: none)
-  bool coarsen_ = false;
+  // Per level (0: the finest), its lattice lines, node planes and shell layers (indices), and
+  // its first plane (from_[levels_ + 1] = nz_).
+  int levels_ = 0;
+  std::vector<std::vector<int>> x_, y_, planes_, l_;
+  std::vector<int> from_;
+  int level_ = 0;  // of the cells being added
   bool counting_ = false;
   long counted_ = 0;
   std::map<Key, int> ids_;
   HemisphereMesh mesh_;
 };
 
+// The number of coarser levels that gives the fewest cells: each level needs the core's cell
+// count a multiple of twice the last's, and rounding it up makes the finest cells smaller.
+int cheapest_levels(const MeshSpec& spec) {
+  int best = 0;
+  long fewest = OGrid(spec, 0).element_count();
+  for (int levels = 1; levels <= static_cast<int>(spec.coarsening_depths.size()); ++levels) {
+    OGrid grid(spec, levels);
+    if (grid.levels() < levels) break;
+    if (const long cells = grid.element_count(); cells < fewest) best = levels, fewest = cells;
+  }
+  return best;
+}
+
 }  // namespace
 
 HemisphereMesh make_hemisphere_mesh(const MeshSpec& spec) {
-  return OGrid(spec).build();
+  return OGrid(spec, cheapest_levels(spec)).build();
 }
 
 long hemisphere_element_count(const MeshSpec& spec) {
-  return OGrid(spec).element_count();
+  return OGrid(spec, cheapest_levels(spec)).element_count();
 }
 
 void move_outer_cells_last(HemisphereMesh& mesh, double radius) {
@@ -342,8 +400,17 @@ void move_outer_cells_last(HemisphereMesh& mesh, double radius) {
       if ((mesh.nodes[v] - mesh.centre).norm() > radius) return true;
     return false;
   };
-  std::stable_partition(mesh.elements.begin(), mesh.elements.end(),
-                        [&](const std::array<int, 8>& cell) { return !outer(cell); });
+  std::vector<int> order(mesh.elements.size());
+  for (std::size_t e = 0; e < order.size(); ++e) order[e] = static_cast<int>(e);
+  std::stable_partition(order.begin(), order.end(),
+                        [&](int e) { return !outer(mesh.elements[e]); });
+  std::vector<std::array<int, 8>> elements;
+  std::vector<int> levels;
+  for (int e : order) {
+    elements.push_back(mesh.elements[e]);
+    if (!mesh.levels.empty()) levels.push_back(mesh.levels[e]);
+  }
+  mesh.elements = std::move(elements), mesh.levels = std::move(levels);
 }
 
 }  // namespace soil

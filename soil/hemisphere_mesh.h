@@ -12,10 +12,10 @@
 // y-range meets a wheel's lateral band is cut `path_split` times along y. The node planes run
 // through the whole core and on through the shell, so the mesh stays conforming; halved, the
 // cells are no thinner than the shell's thinnest, which set the explicit step already.
-// Below `coarsening_depth` (a ground whose slowest wave there is at least twice as fast as
-// above) the cells are twice as large every way: 2 x 2 x 2 of the lattice in the core, two
-// layers by two lattice lines in the shell. Where fine meets coarse the mesh does not conform:
-// the fine cells' corners on a coarse face lie on its map (so the faces match), and their
+// Below each of `coarsening_depths` (a ground whose slowest wave there is at least twice as
+// fast as above) the cells are twice as large again every way: 2 x 2 x 2 of the lattice in the
+// core, two layers by two lattice lines in the shell. Where fine meets coarse the mesh does not
+// conform: the fine cells' corners on a coarse face lie on its map (so the faces match), and their
 // nodes hang on the coarse face's (hanging_nodes.h).
 #include <Eigen/Dense>
 #include <array>
@@ -43,8 +43,9 @@ struct MeshSpec {
   // Finer cells along the load path (none when path_split is 1).
   std::vector<std::array<double, 2>> path_bands;  // [y_min, y_max] the tyres cover [m]
   int path_split = 1;                             // pieces per split cell
-  // Twice as large cells below the core's node plane nearest this depth [m] (0: none).
-  double coarsening_depth = 0;
+  // Cells twice as large again below the core's first node plane at or below each depth [m]
+  // (ascending; none: one size throughout).
+  std::vector<double> coarsening_depths;
 };
 
 struct HemisphereMesh {
@@ -53,10 +54,11 @@ struct HemisphereMesh {
   double core_half_width = 0;
   std::vector<Eigen::Vector3d> nodes;
   std::vector<std::array<int, 8>> elements;  // hex8 node order, see hex8_element.h
+  std::vector<int> levels;                   // each element's coarsening level (0: finest)
   std::vector<SurfaceFace> surface;          // faces on z = 0, counter-clockwise from above
   std::vector<BorderFace> border;            // faces on the sphere
   std::vector<int> symmetry_nodes;           // on the plane y = centre.y (half meshes)
-  double coarsened_below = 0;                // where the coarser cells begin [m] (0: nowhere)
+  std::vector<double> coarsened_below;       // where each coarser level begins [m]
 };
 
 // Throws std::invalid_argument for a radius or size that are not positive.

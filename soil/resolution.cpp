@@ -19,15 +19,30 @@ double slowest_shear_speed_below(const SoilProfile& site, double depth) {
 
 namespace {
 
-// The shallowest interface below which cells of twice the size resolve the ground, one
-// shortest wavelength deeper: the slow layer's surface waves reach into the faster ground
-// below with their own short wavelength, decaying within about one (0: none such).
-double automatic_coarsening(const RunDescription& run, double element_size, double wavelength) {
-  for (double depth : run.site.interface_depths())
-    if (wanted_element_size(run, slowest_shear_speed_below(run.site, depth)) >=
-        2 * element_size * (1 - 1e-12))
-      return depth + wavelength;
-  return 0;
+// Level by level, the shallowest interface below which cells of 2^L the size resolve the
+// ground, a wavelength of the slowest ground above it deeper (the slow layer's surface waves
+// reach into the faster ground with their own short wavelength, decaying within about one),
+// and each level at least a cell of the level above below the last.
+std::vector<double> automatic_coarsening(const RunDescription& run, double element_size) {
+  std::vector<double> depths;
+  const std::vector<double> interfaces = run.site.interface_depths();
+  for (int level = 1; level <= 4; ++level) {
+    double found = 0;
+    for (double depth : interfaces) {
+      const double below = wanted_element_size(run, slowest_shear_speed_below(run.site, depth));
+      if (below < (1 << level) * element_size * (1 - 1e-12)) continue;
+      double above = run.site.half_space().shear_wave_speed, top = 0;
+      for (const Layer& l : run.site.layers())
+        if (top < depth) above = std::min(above, l.material.shear_wave_speed), top += l.thickness;
+      found = depth + above / run.max_frequency;
+      break;
+    }
+    if (found == 0) break;
+    if (!depths.empty())  // a cell of the level above between the two sheets
+      found = std::max(found, depths.back() + (1 << (level - 1)) * element_size);
+    depths.push_back(found);
+  }
+  return depths;
 }
 
 }  // namespace
@@ -43,13 +58,14 @@ Resolution resolve(const RunDescription& run) {
   r.shortest_wavelength = run.site.slowest_shear_speed() / run.max_frequency;
   const double wanted = wanted_element_size(run, run.site.slowest_shear_speed());
   r.element_size = run.element_size.value_or(wanted);
-  r.coarsening_depth = run.coarsening_depth.value_or(
-      automatic_coarsening(run, r.element_size, r.shortest_wavelength));
-  r.coarse_under_resolved =
-      r.coarsening_depth > 0 &&
-      2 * r.element_size >
-          wanted_element_size(run, slowest_shear_speed_below(run.site, r.coarsening_depth)) *
-              (1 + 1e-12);
+  r.coarsening_depths = run.coarsening_depths.value_or(automatic_coarsening(run, r.element_size));
+  r.coarse_under_resolved = false;
+  for (std::size_t i = 0; i < r.coarsening_depths.size(); ++i)
+    r.coarse_under_resolved =
+        r.coarse_under_resolved ||
+        (2 << i) * r.element_size >
+            wanted_element_size(run, slowest_shear_speed_below(run.site, r.coarsening_depths[i])) *
+                (1 + 1e-12);
   r.under_resolved = r.element_size > wanted * (1 + 1e-12);
   // As for cubes of the closest GLL nodes' spacing (x_1 - x_0 of the element): dt <= h /
   // (c_p sqrt(3)), with a safety factor (the mesh's own limit comes once it is built).

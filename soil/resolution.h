@@ -1,6 +1,8 @@
 #pragma once
 // What the physics asks of the mesh and the time step, before anything is built: the element
 // size from the shortest wavelength and an estimate of the explicit scheme's stable step.
+#include <vector>
+
 #include "run_description.h"
 
 namespace soil {
@@ -11,9 +13,9 @@ struct Resolution {
   bool under_resolved;          // fewer elements per wavelength than asked (a given size)
   double explicit_stable_step;  // [s], Courant limit of cubes of the closest GLL spacing
   double time_step;             // the one the run uses (until the mesh is built)
-  // Cells twice element_size below this depth [m] (0: none), and whether those resolve the
-  // ground there as asked (a depth given where it is too slow for them).
-  double coarsening_depth;
+  // Cells 2^L element_size below the L-th of these depths [m] (none: one size), and whether
+  // every level resolves the ground there as asked (depths given where it is too slow).
+  std::vector<double> coarsening_depths;
   bool coarse_under_resolved;
 };
 

@@ -111,6 +111,32 @@ json parse_refusing_duplicates(const std::string& text, const std::string& file)
 
 }  // namespace
 
+namespace {
+
+// resolution.coarsening_depth: a depth (0: none) or ascending depths, each in (0, R/2).
+std::vector<double> coarsening_depths(const Object& res, double radius) {
+  const auto& v = res.at("coarsening_depth");
+  if (!v.is_array()) {
+    const double depth = res.in_range("coarsening_depth", 0, 0.5 * radius,
+                                      "must lie in [0, R/2) (0: no coarser cells)");
+    return depth > 0 ? std::vector<double>{depth} : std::vector<double>{};
+  }
+  std::vector<double> depths;
+  for (const auto& d : v) {
+    if (!d.is_number() || !std::isfinite(d.get<double>()))
+      res.fail("coarsening_depth", "must be a finite number or a list of them");
+    const double depth = d.get<double>();
+    if (!(depth > (depths.empty() ? 0 : depths.back()) && depth < 0.5 * radius))
+      res.fail("coarsening_depth",
+               fmt::format("the depths must rise from above 0 to below R/2 = {} m (got {})",
+                           0.5 * radius, depth));
+    depths.push_back(depth);
+  }
+  return depths;
+}
+
+}  // namespace
+
 RunDescription parse_run_description(const std::string& text, const std::string& file) {
   const json j = parse_refusing_duplicates(text, file);
   RunDescription r;
@@ -179,9 +205,7 @@ RunDescription parse_run_description(const std::string& text, const std::string&
       res.fail("path_split", fmt::format("must be a whole number from 1 to 4 (got {})", split));
     r.path_split = static_cast<int>(split);
   }
-  if (res.has("coarsening_depth"))
-    r.coarsening_depth = res.in_range("coarsening_depth", 0, 0.5 * r.domain_radius,
-                                      "must lie in [0, R/2) (0: no coarser cells)");
+  if (res.has("coarsening_depth")) r.coarsening_depths = coarsening_depths(res, r.domain_radius);
   // Time.
   const Object t = root.object("time", {"duration", "step", "scheme", "hht_alpha"});
   r.duration = t.positive("duration");

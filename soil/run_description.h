@@ -45,10 +45,10 @@ struct RunDescription {
   // Finer cells along the load path: the columns of core cells under the tyres' lateral
   // bands split path_split times across (1: none).
   int path_split = 2;
-  // Cells twice as large below this depth [m] (0: none). Default (unset): below the first
-  // interface under which the ground is at least twice as fast as the slowest, a shortest
-  // wavelength deeper (resolution.h).
-  std::optional<double> coarsening_depth;
+  // Cells twice as large again below each of these depths [m] (empty: none). Default (unset):
+  // below each first interface under which the ground is 2, 4, ... times as fast as the
+  // slowest, a wavelength deeper (resolution.h).
+  std::optional<std::vector<double>> coarsening_depths;
   // Or, when given: elements per shortest wavelength.
   double elements_per_wavelength = 8;
   bool elements_per_wavelength_given = false;

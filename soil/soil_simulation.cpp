@@ -117,14 +117,16 @@ void print_report(const PreparedRun& p) {
   if (p.layout.mesh.path_split > 1 && !p.layout.mesh.path_bands.empty())
     fmt::print("  load path: the core's cells under the tyres' lateral bands split {}x across\n",
                p.layout.mesh.path_split);
-  if (r.coarsening_depth > 0 && m.coarsened_below == 0)
+  if (m.coarsened_below.size() < r.coarsening_depths.size())
     fmt::print(
-        "  no coarser cells: the core (depth {:.2f} m) has no node plane at or below {:.2f} m\n",
-        m.core_half_width, r.coarsening_depth);
-  if (m.coarsened_below > 0)
+        "  coarser levels: {} of the {} the ground allows (the next, below {:.2f} m, lies below "
+        "the core of {:.2f} m or would cost cells: its lattice needs a finer core)\n",
+        m.coarsened_below.size(), r.coarsening_depths.size(),
+        r.coarsening_depths[m.coarsened_below.size()], m.core_half_width);
+  for (std::size_t i = 0; i < m.coarsened_below.size(); ++i)
     fmt::print("  coarser cells ({:.3f} m) below {:.2f} m, where c_s >= {:.0f} m/s{}\n",
-               2 * r.element_size, m.coarsened_below,
-               slowest_shear_speed_below(run.site, m.coarsened_below),
+               (2 << i) * r.element_size, m.coarsened_below[i],
+               slowest_shear_speed_below(run.site, m.coarsened_below[i]),
                r.coarse_under_resolved ? "  WARNING: under-resolved there" : "");
   for (const std::string& w : p.layout.warnings) fmt::print("  WARNING: {}\n", w);
   if (p.layout.absorbing_layer > 0)

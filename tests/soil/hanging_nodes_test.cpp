@@ -17,11 +17,21 @@ namespace {
 
 const Material ground{200, Material::pressure_speed_from(200, 1.0 / 3.0), 1800, 0.02};
 
-SpectralMesh coarsened_mesh(bool half, int order = 4) {
+// One level (R = 12 m, 1.5 m cells, coarser below 2.7 m) or two (R = 20 m, 1 m cells, coarser
+// below 2 m and again below 4 m).
+MeshSpec coarsened_spec(bool half, int levels) {
   MeshSpec s;
-  s.radius = 12, s.element_size = 1.5, s.half = half, s.coarsening_depth = 2.5;
+  s.half = half, s.core_fraction = 0.4;
+  if (levels == 1)
+    s.radius = 12, s.element_size = 1.5, s.coarsening_depths = {2.5}, s.core_fraction = 0.45;
+  else
+    s.radius = 20, s.element_size = 1, s.coarsening_depths = {2, 4};
   s.path_bands = {{0.5, 1.2}}, s.path_split = 2;  // split lines meet the coarse cells too
-  return make_spectral_mesh(make_hemisphere_mesh(s), order);
+  return s;
+}
+
+SpectralMesh coarsened_mesh(bool half, int order = 4, int levels = 1) {
+  return make_spectral_mesh(make_hemisphere_mesh(coarsened_spec(half, levels)), order);
 }
 
 Eigen::VectorXd field(const SpectralMesh& m,
@@ -34,78 +44,84 @@ Eigen::VectorXd field(const SpectralMesh& m,
 }  // namespace
 
 TEST_CASE("coarsened mesh: fewer cells, and each hanging node the coarse face's interpolation") {
-  for (bool half : {false, true})
-    for (int order : {3, 4}) {
-      INFO((half ? "half" : "whole") << " hemisphere, order " << order);
-      const SpectralMesh m = coarsened_mesh(half, order);
-      MeshSpec fine;
-      fine.radius = 12, fine.element_size = 1.5, fine.half = half;
-      CHECK(m.hex.coarsened_below == Approx(2.7));
-      CHECK(m.elements() < 0.8 * hemisphere_element_count(fine));
-      REQUIRE(m.hanging.size() > 100);
-      // Positions are a linear field: each hanging node's interpolation of its masters'
-      // positions is its own (it lies on the coarse face's map), to round-off.
-      double worst = 0, weight_error = 0;
-      for (const HangingNode& h : m.hanging) {
-        Eigen::Vector3d x = Eigen::Vector3d::Zero();
-        double sum = 0;
-        for (std::size_t i = 0; i < h.masters.size(); ++i)
-          x += h.weights[i] * m.nodes[h.masters[i]], sum += h.weights[i];
-        worst = std::max(worst, (x - m.nodes[h.node]).norm());
-        weight_error = std::max(weight_error, std::abs(sum - 1));
+  for (int levels : {1, 2})
+    for (bool half : {false, true})
+      for (int order : {3, 4}) {
+        INFO(levels << " levels, " << (half ? "half" : "whole") << " hemisphere, order " << order);
+        const SpectralMesh m = coarsened_mesh(half, order, levels);
+        MeshSpec fine = coarsened_spec(half, levels);
+        fine.coarsening_depths.clear();
+        REQUIRE(m.hex.coarsened_below.size() == std::size_t(levels));
+        CHECK(m.hex.coarsened_below[0] == Approx(levels == 1 ? 2.7 : 2.0));
+        if (levels == 2) CHECK(m.hex.coarsened_below[1] == Approx(4.0));
+        CHECK(m.elements() < 0.8 * hemisphere_element_count(fine));
+        REQUIRE(m.hanging.size() > 100);
+        // Positions are a linear field: each hanging node's interpolation of its masters'
+        // positions is its own (it lies on the coarse face's map), to round-off.
+        double worst = 0, weight_error = 0;
+        for (const HangingNode& h : m.hanging) {
+          Eigen::Vector3d x = Eigen::Vector3d::Zero();
+          double sum = 0;
+          for (std::size_t i = 0; i < h.masters.size(); ++i)
+            x += h.weights[i] * m.nodes[h.masters[i]], sum += h.weights[i];
+          worst = std::max(worst, (x - m.nodes[h.node]).norm());
+          weight_error = std::max(weight_error, std::abs(sum - 1));
+        }
+        CHECK(worst < 1e-9 * m.hex.radius);
+        CHECK(weight_error < 1e-12);
+        // No surface node hangs (the loads and receivers act there on free nodes).
+        std::vector<char> hanging(m.nodes.size(), 0);
+        for (const HangingNode& h : m.hanging) hanging[h.node] = 1;
+        for (const auto& f : m.surface_nodes)
+          for (int id : f) CHECK(!hanging[id]);
       }
-      CHECK(worst < 1e-9 * m.hex.radius);
-      CHECK(weight_error < 1e-12);
-      // No surface node hangs (the loads and receivers act there on free nodes).
-      std::vector<char> hanging(m.nodes.size(), 0);
-      for (const HangingNode& h : m.hanging) hanging[h.node] = 1;
-      for (const auto& f : m.surface_nodes)
-        for (int id : f) CHECK(!hanging[id]);
-    }
 }
 
 TEST_CASE("coarsened mesh: uniform strain in equilibrium inside, its energy and mass the body's") {
-  const SpectralMesh m = coarsened_mesh(false);
-  const double lambda = ground.lame_lambda(), mu = ground.shear_modulus();
-  const ElasticOperator K(m, [&](const Eigen::Vector3d&) {
-    return PointMaterial{lambda, mu, ground.density, 1};
-  });
-  Eigen::Matrix3d A;
-  A << 1e-3, 2e-4, -3e-4, 5e-4, -2e-3, 1e-4, 0, 7e-4, 1.5e-3;
-  const Eigen::VectorXd u =
-      field(m, [&](const Eigen::Vector3d& x) { return Eigen::Vector3d(A * x); });
-  Eigen::VectorXd y;
-  K.apply(u, y);
-  std::vector<char> outside(m.nodes.size(), 0), hanging(m.nodes.size(), 0);
-  for (const auto& f : m.surface_nodes)
-    for (int id : f) outside[id] = 1;
-  for (const auto& f : m.border_nodes)
-    for (int id : f) outside[id] = 1;
-  for (const HangingNode& h : m.hanging) hanging[h.node] = 1;
-  // Without the hanging nodes' shares passed to their masters, the masters on the coarse faces
-  // would carry the fine side's missing half of the traction: of order mu eps h^2.
-  double interior = 0, on_hanging = 0;
-  for (std::size_t i = 0; i < m.nodes.size(); ++i) {
-    const double f = y.segment<3>(3 * i).cwiseAbs().maxCoeff();
-    if (hanging[i])
-      on_hanging = std::max(on_hanging, f);
-    else if (!outside[i])
-      interior = std::max(interior, f);
+  for (int levels : {1, 2}) {
+    INFO(levels << " levels");
+    const SpectralMesh m = coarsened_mesh(false, 4, levels);
+    const double lambda = ground.lame_lambda(), mu = ground.shear_modulus();
+    const ElasticOperator K(m, [&](const Eigen::Vector3d&) {
+      return PointMaterial{lambda, mu, ground.density, 1};
+    });
+    Eigen::Matrix3d A;
+    A << 1e-3, 2e-4, -3e-4, 5e-4, -2e-3, 1e-4, 0, 7e-4, 1.5e-3;
+    const Eigen::VectorXd u =
+        field(m, [&](const Eigen::Vector3d& x) { return Eigen::Vector3d(A * x); });
+    Eigen::VectorXd y;
+    K.apply(u, y);
+    std::vector<char> outside(m.nodes.size(), 0), hanging(m.nodes.size(), 0);
+    for (const auto& f : m.surface_nodes)
+      for (int id : f) outside[id] = 1;
+    for (const auto& f : m.border_nodes)
+      for (int id : f) outside[id] = 1;
+    for (const HangingNode& h : m.hanging) hanging[h.node] = 1;
+    // Without the hanging nodes' shares passed to their masters, the masters on the coarse faces
+    // would carry the fine side's missing half of the traction: of order mu eps h^2.
+    double interior = 0, on_hanging = 0;
+    for (std::size_t i = 0; i < m.nodes.size(); ++i) {
+      const double f = y.segment<3>(3 * i).cwiseAbs().maxCoeff();
+      if (hanging[i])
+        on_hanging = std::max(on_hanging, f);
+      else if (!outside[i])
+        interior = std::max(interior, f);
+    }
+    const double scale = mu * 1e-3 * 1.5 * 1.5;  // (1 m cells: the bar is stricter)
+    CHECK(interior < 1e-9 * scale);
+    CHECK(on_hanging == 0);
+    const Eigen::Matrix3d eps = 0.5 * (A + A.transpose());
+    const Eigen::Matrix3d sigma = lambda * eps.trace() * Eigen::Matrix3d::Identity() + 2 * mu * eps;
+    double volume = 0;
+    for (const auto& e : m.hex.elements) {
+      ElementNodes x;
+      for (int i = 0; i < 8; ++i) x.row(i) = m.hex.nodes[e[i]];
+      volume += hex8_lumped_mass(x, 1.0).sum();
+    }
+    CHECK(u.dot(y) == Approx((sigma.array() * eps.array()).sum() * volume).epsilon(1e-10));
+    CHECK(K.lumped_mass().sum() / 3 == Approx(ground.density * volume).epsilon(1e-12));
+    for (const HangingNode& h : m.hanging) CHECK(K.lumped_mass()[3 * h.node] == 0);
   }
-  const double scale = mu * 1e-3 * 1.5 * 1.5;
-  CHECK(interior < 1e-9 * scale);
-  CHECK(on_hanging == 0);
-  const Eigen::Matrix3d eps = 0.5 * (A + A.transpose());
-  const Eigen::Matrix3d sigma = lambda * eps.trace() * Eigen::Matrix3d::Identity() + 2 * mu * eps;
-  double volume = 0;
-  for (const auto& e : m.hex.elements) {
-    ElementNodes x;
-    for (int i = 0; i < 8; ++i) x.row(i) = m.hex.nodes[e[i]];
-    volume += hex8_lumped_mass(x, 1.0).sum();
-  }
-  CHECK(u.dot(y) == Approx((sigma.array() * eps.array()).sum() * volume).epsilon(1e-10));
-  CHECK(K.lumped_mass().sum() / 3 == Approx(ground.density * volume).epsilon(1e-12));
-  for (const HangingNode& h : m.hanging) CHECK(K.lumped_mass()[3 * h.node] == 0);
 }
 
 TEST_CASE("coarsened mesh: the constrained stiffness is symmetric") {
@@ -143,7 +159,10 @@ std::vector<double> layered_ppv(int order, const std::string& coarsening) {
     "receivers": {"points": [[4, 0], [8, 0], [11, 0]]}
   })";
   const PreparedRun prepared = prepare(parse_run_description(json, "layered.json"));
-  if (coarsening.empty()) REQUIRE(prepared.mesh.coarsened_below == Approx(7.2));
+  if (coarsening.empty()) {
+    REQUIRE(prepared.mesh.coarsened_below.size() == 1);
+    REQUIRE(prepared.mesh.coarsened_below[0] == Approx(7.2));
+  }
   const Receivers r = simulate(prepared, {.progress = false, .output_directory = ""}).at(0);
   std::vector<double> ppv;
   for (std::size_t i = 0; i < r.size(); ++i) ppv.push_back(r.ppv(i)[3]);
