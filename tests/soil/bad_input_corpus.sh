@@ -32,6 +32,7 @@ cases=(
   "path split 5|s/\"fmax\": 10/\"fmax\": 10, \"path_split\": 5/|-|resolution.path_split: must be a whole number from 1 to 4"
   "coarsening depth negative|s/\"fmax\": 10/\"fmax\": 10, \"coarsening_depth\": -1/|-|resolution.coarsening_depth: must lie in [0, R/2)"
   "coarsening depth a word|s/\"fmax\": 10/\"fmax\": 10, \"coarsening_depth\": \"deep\"/|-|resolution.coarsening_depth: must be a finite number"
+  "coarsening depths falling|s/\"fmax\": 10/\"fmax\": 10, \"coarsening_depth\": [6, 3]/|-|resolution.coarsening_depth: the depths must rise"
   "zero duration|s/\"duration\": 0.2/\"duration\": 0/|-|time.duration: must be positive"
   "run longer than loads|s/\"duration\": 0.2/\"duration\": 0.5/|-|before the run's time.duration = 0.5 s"
   "too large|s/\"fmax\": 10/\"fmax\": 2000/|-|of memory, more than 80 % of this machine's"
