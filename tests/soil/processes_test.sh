@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # soilfe on two MPI processes against one: the FL6's tyre loads (with the static state under
 # the initial loads, the damped ground's memory variables and the border's absorbing layer), and
-# the same on a coarsened mesh (hanging nodes), a test pulse on the whole hemisphere (receivers on both sides of the road, surface
+# the same on a coarsened mesh (hanging nodes), a pulse over two coarser levels, a test pulse on
+# the whole hemisphere (receivers on both sides of the road, surface
 # snapshots). Every receiver's history must be the same to the last digit written (the bar is
 # 1e-10 relative; the sums run in the same order on any number of processes, so they are bit
 # for bit equal); snapshots to 1e-10 of each field's largest value (components that vanish by
@@ -46,6 +47,16 @@ cat >"$work/coarse.json" <<'JSON'
  "time": {"duration": 0.3}, "load": {"file": "loads.csv"},
  "receivers": {"line": {"x": 3, "distances": [2, 4, 8]}}}
 JSON
+# Two coarser levels on the whole hemisphere (order 2, to stay quick).
+cat >"$work/levels.json" <<'JSON'
+{"site": {"layers": [{"thickness": 1, "cs": 100, "nu": 0.3333333333333333, "rho": 1800, "damping": 0.03}],
+          "halfspace": {"cs": 450, "nu": 0.3333333333333333, "rho": 2000, "damping": 0.02}},
+ "domain": {"radius": 20, "symmetry": false},
+ "resolution": {"fmax": 25, "element_size": 1.0, "order": 2, "coarsening_depth": [2, 4]},
+ "time": {"duration": 0.15},
+ "load": {"pulse": {"kind": "ricker", "amplitude": 1000, "frequency": 12, "x": 0.5, "y": 0.3}},
+ "receivers": {"points": [[2, 0], [3, 4], [-5, -1], [0, -6]]}}
+JSON
 cat >"$work/pulse.json" <<'JSON'
 {"site": {"layers": [{"thickness": 2, "cs": 100, "nu": 0.3333333333333333, "rho": 1800, "damping": 0.04}],
           "halfspace": {"cs": 150, "nu": 0.3333333333333333, "rho": 1900, "damping": 0.02}},
@@ -55,11 +66,13 @@ cat >"$work/pulse.json" <<'JSON'
  "receivers": {"points": [[2, 0], [3, 4], [-5, -1], [0, -6]]},
  "outputs": {"snapshots": 0.05}}
 JSON
-for run in truck coarse pulse; do
+for run in truck coarse levels pulse; do
   "$build/soil/soilfe" "$work/$run.json" --out "$work/$run-1" --quiet >"$work/$run-1.log"
   "${mpi[@]}" "$build/soil/soilfe" "$work/$run.json" --out "$work/$run-2" --quiet >"$work/$run-2.log"
   grep -q "on 2 processes" "$work/$run-2.log" || fail "$run: soilfe did not run on 2 processes"
   [ "$run" != coarse ] || grep -q "coarser cells" "$work/$run-1.log" || fail "coarse: no coarser cells"
+  [ "$run" != levels ] || [ "$(grep -c "coarser cells" "$work/$run-1.log")" -eq 2 ] ||
+    fail "levels: not two coarser levels"
   files=(receivers.csv ppv.csv spectra.csv)
   [ "$run" = pulse ] && files+=(snapshots/surface.pvd)
   for f in "${files[@]}"; do
