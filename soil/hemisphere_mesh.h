@@ -12,11 +12,12 @@
 // y-range meets a wheel's lateral band is cut `path_split` times along y. The node planes run
 // through the whole core and on through the shell, so the mesh stays conforming; halved, the
 // cells are no thinner than the shell's thinnest, which set the explicit step already.
-// Below each of `coarsening_depths` (a ground whose slowest wave there is at least twice as
-// fast as above) the cells are twice as large again every way: 2 x 2 x 2 of the lattice in the
-// core, two layers by two lattice lines in the shell. Where fine meets coarse the mesh does not
-// conform: the fine cells' corners on a coarse face lie on its map (so the faces match), and their
-// nodes hang on the coarse face's (hanging_nodes.h).
+// Below each of `coarsening_depths` (ground at least twice as fast as above it) the cells are
+// twice as large again every way: 2 x 2 x 2 of the level above's lattice in the core, two
+// layers by two lines in the shell; as many levels as reduce the cell count (each needs the
+// core's cell count a multiple of 2^L). Where levels meet the mesh does not conform: the fine
+// cells' corners on a coarse face lie on its map (so the faces match), and their nodes hang on
+// the coarse face's (hanging_nodes.h).
 #include <Eigen/Dense>
 #include <array>
 #include <vector>
