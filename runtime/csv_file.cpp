@@ -26,10 +26,14 @@ std::vector<std::string> split(const std::string& line) {
   return fields;
 }
 
-std::string listed(const std::vector<std::string>& names) {
-  std::string out;
-  for (const std::string& n : names) out += (out.empty() ? "" : ", ") + n;
-  return out;
+// The index of column `name` among `names`; throws "PATH: no column 'name' (it has: ...)".
+std::size_t column_of(const std::vector<std::string>& names, std::string_view name,
+                      const std::string& path) {
+  for (std::size_t i = 0; i < names.size(); ++i)
+    if (names[i] == name) return i;
+  std::string listed;
+  for (const std::string& n : names) listed += (listed.empty() ? "" : ", ") + n;
+  throw std::invalid_argument(fmt::format("{}: no column '{}' (it has: {})", path, name, listed));
 }
 
 }  // namespace
@@ -70,10 +74,7 @@ bool CsvReader::next(const std::function<void(const std::string&, int)>& on_comm
 }
 
 std::size_t CsvReader::column(std::string_view name) const {
-  for (std::size_t i = 0; i < names_.size(); ++i)
-    if (names_[i] == name) return i;
-  throw std::invalid_argument(
-      fmt::format("{}: no column '{}' (it has: {})", path_, name, listed(names_)));
+  return column_of(names_, name, path_);
 }
 
 double CsvReader::number(std::size_t column) const {
@@ -92,10 +93,7 @@ void CsvReader::fail(const std::string& message) const {
 }
 
 std::size_t CsvTable::column(std::string_view name) const {
-  for (std::size_t i = 0; i < names.size(); ++i)
-    if (names[i] == name) return i;
-  throw std::invalid_argument(
-      fmt::format("{}: no column '{}' (it has: {})", path, name, listed(names)));
+  return column_of(names, name, path);
 }
 
 double CsvTable::number(std::size_t row, std::size_t c) const {
@@ -114,12 +112,24 @@ std::vector<double> CsvTable::numbers(std::string_view name) const {
   return values;
 }
 
+namespace {
+
+std::string after_hash(const std::string& text) {
+  return text.starts_with(" ") ? text.substr(1) : text;
+}
+
+}  // namespace
+
+std::vector<std::string> read_csv_comments(const std::string& path) {
+  std::vector<std::string> lines;
+  CsvReader(path).next([&](const std::string& text, int) { lines.push_back(after_hash(text)); });
+  return lines;
+}
+
 CsvTable read_csv_table(const std::string& path) {
   CsvReader reader(path);
   CsvTable table{path, {}, {}, {}, {}};
-  auto comment = [&](const std::string& text, int) {
-    table.comments.push_back(text.starts_with(" ") ? text.substr(1) : text);
-  };
+  auto comment = [&](const std::string& text, int) { table.comments.push_back(after_hash(text)); };
   while (reader.next(comment)) {
     table.rows.push_back(reader.fields());
     table.lines.push_back(reader.line());

@@ -61,6 +61,10 @@ struct CsvTable {
 // Throws std::invalid_argument when the file cannot be read or has no rows.
 CsvTable read_csv_table(const std::string& path);
 
+// The comment lines before the first row (a load file's header), each after "# "; reads no
+// further.
+std::vector<std::string> read_csv_comments(const std::string& path);
+
 // A field of a CSV row as a finite number, or false.
 bool parse_finite(const std::string& text, double& value);
 

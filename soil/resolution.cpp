@@ -59,13 +59,6 @@ Resolution resolve(const RunDescription& run) {
   const double wanted = wanted_element_size(run, run.site.slowest_shear_speed());
   r.element_size = run.element_size.value_or(wanted);
   r.coarsening_depths = run.coarsening_depths.value_or(automatic_coarsening(run, r.element_size));
-  r.coarse_under_resolved = false;
-  for (std::size_t i = 0; i < r.coarsening_depths.size(); ++i)
-    r.coarse_under_resolved =
-        r.coarse_under_resolved ||
-        (2 << i) * r.element_size >
-            wanted_element_size(run, slowest_shear_speed_below(run.site, r.coarsening_depths[i])) *
-                (1 + 1e-12);
   r.under_resolved = r.element_size > wanted * (1 + 1e-12);
   // As for cubes of the closest GLL nodes' spacing (x_1 - x_0 of the element): dt <= h /
   // (c_p sqrt(3)), with a safety factor (the mesh's own limit comes once it is built).
@@ -75,6 +68,12 @@ Resolution resolve(const RunDescription& run) {
       0.9 * closest * r.element_size / (run.site.fastest_pressure_speed() * std::sqrt(3.0));
   r.time_step = run.time_step.value_or(r.explicit_stable_step);
   return r;
+}
+
+bool coarse_level_under_resolved(const RunDescription& run, const Resolution& r, int level,
+                                 double depth) {
+  return (1 << level) * r.element_size >
+         wanted_element_size(run, slowest_shear_speed_below(run.site, depth)) * (1 + 1e-12);
 }
 
 }  // namespace soil

@@ -13,10 +13,8 @@ struct Resolution {
   bool under_resolved;          // fewer elements per wavelength than asked (a given size)
   double explicit_stable_step;  // [s], Courant limit of cubes of the closest GLL spacing
   double time_step;             // the one the run uses (until the mesh is built)
-  // Cells 2^L element_size below the L-th of these depths [m] (none: one size), and whether
-  // every level resolves the ground there as asked (depths given where it is too slow).
+  // Cells 2^L element_size below the L-th of these depths [m] (none: one size).
   std::vector<double> coarsening_depths;
-  bool coarse_under_resolved;
 };
 
 // The slowest shear speed at or below `depth` [m/s].
@@ -26,5 +24,10 @@ double slowest_shear_speed_below(const SoilProfile& site, double depth);
 double wanted_element_size(const RunDescription& run, double shear_speed);
 
 Resolution resolve(const RunDescription& run);
+
+// Whether the cells of coarser level `level` (1, 2, ...), from `depth` down, resolve the ground
+// there with fewer points than asked (a depth given where it is too slow for them).
+bool coarse_level_under_resolved(const RunDescription& run, const Resolution& r, int level,
+                                 double depth);
 
 }  // namespace soil

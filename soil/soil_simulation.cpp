@@ -127,7 +127,9 @@ void print_report(const PreparedRun& p) {
     fmt::print("  coarser cells ({:.3f} m) below {:.2f} m, where c_s >= {:.0f} m/s{}\n",
                (2 << i) * r.element_size, m.coarsened_below[i],
                slowest_shear_speed_below(run.site, m.coarsened_below[i]),
-               r.coarse_under_resolved ? "  WARNING: under-resolved there" : "");
+               coarse_level_under_resolved(run, r, static_cast<int>(i) + 1, m.coarsened_below[i])
+                   ? "  WARNING: under-resolved there"
+                   : "");
   for (const std::string& w : p.layout.warnings) fmt::print("  WARNING: {}\n", w);
   if (p.layout.absorbing_layer > 0)
     fmt::print(

@@ -56,11 +56,6 @@ class Table {
   bumpwave::CsvTable csv_;
 };
 
-// A file's comment lines before its first row (the load file's header), after "# ".
-std::vector<std::string> comment_lines(const std::string& path) {
-  return bumpwave::read_csv_table(path).comments;
-}
-
 // The frequency (>= 1 Hz) of the largest amplitude in the receiver's spectrum of the velocity
 // component named (vx, vy, vz).
 double dominant_frequency(const Table& spectra, int receiver, const std::string& component) {
@@ -294,7 +289,7 @@ void write_human_response(std::ostream& out, const std::string& soil) {
 
 void write_assumptions(std::ostream& out, const std::string& loads) {
   std::string changed = "-", model = "fl6_planar", description;
-  for (const std::string& line : comment_lines(loads)) {
+  for (const std::string& line : bumpwave::read_csv_comments(loads)) {
     if (line.starts_with("parameters changed from defaults: "))
       changed = line.substr(std::string("parameters changed from defaults: ").size());
     if (line.starts_with("model: ")) {
@@ -354,7 +349,7 @@ int main(int argc, char** argv) {
     char date[32];
     std::strftime(date, sizeof date, "%Y-%m-%d %H:%M UTC", std::gmtime(&now));
     out << "- report: Bumpwave " BUMPWAVE_VERSION ", " << date << "\n";
-    for (const std::string& line : comment_lines(loads))
+    for (const std::string& line : bumpwave::read_csv_comments(loads))
       if (!line.starts_with("units") && !line.starts_with("bumpwave") &&
           !line.starts_with("written by"))
         out << "- " << line << "\n";
