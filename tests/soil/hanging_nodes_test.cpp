@@ -7,15 +7,14 @@
 #include <functional>
 #include <random>
 
-#include "hex8_element.h"
 #include "soil_simulation.h"
 #include "spectral_model.h"
+#include "spectral_test_fields.h"
 
 using namespace soil;
+using namespace soil::testing;
 
 namespace {
-
-const Material ground{200, Material::pressure_speed_from(200, 1.0 / 3.0), 1800, 0.02};
 
 // One level (R = 12 m, 1.5 m cells, coarser below 2.7 m) or two (R = 20 m, 1 m cells, coarser
 // below 2 m and again below 4 m).
@@ -32,13 +31,6 @@ MeshSpec coarsened_spec(bool half, int levels) {
 
 SpectralMesh coarsened_mesh(bool half, int order = 4, int levels = 1) {
   return make_spectral_mesh(make_hemisphere_mesh(coarsened_spec(half, levels)), order);
-}
-
-Eigen::VectorXd field(const SpectralMesh& m,
-                      const std::function<Eigen::Vector3d(const Eigen::Vector3d&)>& u) {
-  Eigen::VectorXd x(3 * m.nodes.size());
-  for (std::size_t i = 0; i < m.nodes.size(); ++i) x.segment<3>(3 * i) = u(m.nodes[i]);
-  return x;
 }
 
 }  // namespace
@@ -112,12 +104,7 @@ TEST_CASE("coarsened mesh: uniform strain in equilibrium inside, its energy and 
     CHECK(on_hanging == 0);
     const Eigen::Matrix3d eps = 0.5 * (A + A.transpose());
     const Eigen::Matrix3d sigma = lambda * eps.trace() * Eigen::Matrix3d::Identity() + 2 * mu * eps;
-    double volume = 0;
-    for (const auto& e : m.hex.elements) {
-      ElementNodes x;
-      for (int i = 0; i < 8; ++i) x.row(i) = m.hex.nodes[e[i]];
-      volume += hex8_lumped_mass(x, 1.0).sum();
-    }
+    const double volume = cells_volume(m.hex);
     CHECK(u.dot(y) == Approx((sigma.array() * eps.array()).sum() * volume).epsilon(1e-10));
     CHECK(K.lumped_mass().sum() / 3 == Approx(ground.density * volume).epsilon(1e-12));
     for (const HangingNode& h : m.hanging) CHECK(K.lumped_mass()[3 * h.node] == 0);

@@ -7,27 +7,19 @@
 #include <cmath>
 #include <numbers>
 
-#include "hex8_element.h"
 #include "spectral_model.h"
+#include "spectral_test_fields.h"
 #include "surface_load.h"
 
 using namespace soil;
+using namespace soil::testing;
 
 namespace {
-
-const Material ground{200, Material::pressure_speed_from(200, 1.0 / 3.0), 1800, 0.02};
 
 SpectralMesh small_mesh(int order, double radius = 6, double size = 1.5, bool half = false) {
   MeshSpec s;
   s.radius = radius, s.element_size = size, s.half = half;
   return make_spectral_mesh(make_hemisphere_mesh(s), order);
-}
-
-Eigen::VectorXd field(const SpectralMesh& m,
-                      const std::function<Eigen::Vector3d(const Eigen::Vector3d&)>& u) {
-  Eigen::VectorXd x(3 * m.nodes.size());
-  for (std::size_t i = 0; i < m.nodes.size(); ++i) x.segment<3>(3 * i) = u(m.nodes[i]);
-  return x;
 }
 
 }  // namespace
@@ -104,12 +96,7 @@ TEST_CASE("spectral stiffness: rigid motions give no force, linear fields only b
     if (!outside[i]) interior = std::max(interior, y.segment<3>(3 * i).cwiseAbs().maxCoeff());
   const Eigen::Matrix3d eps = 0.5 * (A + A.transpose());
   const Eigen::Matrix3d sigma = lambda * eps.trace() * Eigen::Matrix3d::Identity() + 2 * mu * eps;
-  double volume = 0;
-  for (const auto& e : m.hex.elements) {
-    ElementNodes x;
-    for (int i = 0; i < 8; ++i) x.row(i) = m.hex.nodes[e[i]];
-    volume += hex8_lumped_mass(x, 1.0).sum();
-  }
+  const double volume = cells_volume(m.hex);
   CHECK(interior < 1e-10 * scale * 1e-3);
   CHECK(u.dot(y) == Approx((sigma.array() * eps.array()).sum() * volume).epsilon(1e-10));
   CHECK(K.lumped_mass().sum() / 3 == Approx(ground.density * volume).epsilon(1e-12));
