@@ -2,15 +2,19 @@
 pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac)
 
 add_library(mbsgen_core STATIC
+  body_statements.cpp
   cpp_emitter.cpp
+  element_statements.cpp
   element_validation.cpp
   element_values.cpp
   expression_graph.cpp
   expression_syntax.cpp
   kinematics_derivation.cpp
+  line_cursor.cpp
   model_parser.cpp
   model_validation.cpp
   output_files.cpp
+  parameter_statements.cpp
   reserved_names.cpp
   straight_line_code.cpp
   symbolic_model.cpp)
