@@ -6,25 +6,7 @@ target_include_directories(bumpwave_model_interface INTERFACE
 set_target_properties(bumpwave_model_interface PROPERTIES EXPORT_NAME model_interface)
 target_link_libraries(bumpwave_model_interface INTERFACE Eigen3::Eigen)
 
-# The load file's format, shared by its writer here and its reader in soil/.
-add_library(bumpwave_load_format INTERFACE)
-target_include_directories(bumpwave_load_format INTERFACE
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/bumpwave>)
-set_target_properties(bumpwave_load_format PROPERTIES EXPORT_NAME load_format)
-
-# Output files that appear whole or not at all, for every program (the vehicle solvers,
-# soilfe): one writer.
-add_library(bumpwave_atomic_output STATIC atomic_output_file.cpp)
-target_include_directories(bumpwave_atomic_output PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/bumpwave>)
-set_target_properties(bumpwave_atomic_output PROPERTIES EXPORT_NAME atomic_output)
-bumpwave_warnings(bumpwave_atomic_output)
-
-# The one CSV reader (load files, soilfe's results, the tools' tables): columns by name.
-add_library(bumpwave_csv STATIC csv_file.cpp)
-target_include_directories(bumpwave_csv PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
-target_link_libraries(bumpwave_csv PRIVATE fmt::fmt)
-bumpwave_warnings(bumpwave_csv)
+add_subdirectory(io)
 
 find_package(SUNDIALS 6 REQUIRED)
 
@@ -45,7 +27,7 @@ add_library(bumpwave_runtime STATIC
   road/measured_profile.cpp
   road/profile_shapes.cpp
   road/road_spec.cpp
-  run_policy.cpp
+  run_plan.cpp
   static_preloads.cpp
   statics.cpp
   time_history_file.cpp
@@ -54,7 +36,7 @@ target_include_directories(bumpwave_runtime PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}> $<INSTALL_INTERFACE:include/bumpwave>)
 set_target_properties(bumpwave_runtime PROPERTIES EXPORT_NAME runtime)
 target_link_libraries(bumpwave_runtime
-  PUBLIC bumpwave_model_interface bumpwave_load_format bumpwave_atomic_output fmt::fmt
+  PUBLIC bumpwave_model_interface bumpwave_io fmt::fmt
   PRIVATE SUNDIALS::ida_shared SUNDIALS::nvecserial_shared
           SUNDIALS::sunmatrixdense_shared SUNDIALS::sunlinsoldense_shared)
 bumpwave_warnings(bumpwave_runtime)
@@ -88,8 +70,7 @@ function(bumpwave_add_vehicle)
 endfunction()
 
 # The installed toolkit (find_package(Bumpwave) then bumpwave_add_vehicle: BumpwaveConfig.cmake.in).
-install(TARGETS bumpwave_runtime bumpwave_vehicle_cli bumpwave_model_interface bumpwave_load_format
-  bumpwave_atomic_output
+install(TARGETS bumpwave_runtime bumpwave_vehicle_cli bumpwave_model_interface bumpwave_io
   EXPORT BumpwaveTargets
   ARCHIVE DESTINATION lib)
 install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/ DESTINATION include/bumpwave

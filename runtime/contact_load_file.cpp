@@ -4,7 +4,7 @@
 
 #include <stdexcept>
 
-#include "load_format.h"
+#include "io/load_format.h"
 
 namespace bumpwave {
 

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "atomic_output_file.h"
 #include "elements/tyre_contact.h"
+#include "io/atomic_output_file.h"
 #include "vehicle_model.h"
 
 namespace bumpwave {

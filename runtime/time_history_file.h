@@ -3,7 +3,7 @@
 // acceleration, and every element's force. Complete or absent: see AtomicOutputFile.
 #include <string>
 
-#include "atomic_output_file.h"
+#include "io/atomic_output_file.h"
 #include "vehicle_model.h"
 
 namespace bumpwave {

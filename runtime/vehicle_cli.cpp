@@ -12,9 +12,10 @@
 #include "contact_load_file.h"
 #include "equations_of_motion.h"
 #include "integrator.h"
+#include "io/output_paths.h"
 #include "modes.h"
 #include "parameter_overrides.h"
-#include "run_policy.h"
+#include "run_plan.h"
 #include "statics.h"
 #include "time_history_file.h"
 
@@ -56,19 +57,7 @@ void check_outputs(const Options& o) {
       if (same(outputs[i].second, input))
         throw std::invalid_argument(fmt::format("{} {} would overwrite the parameter file",
                                                 outputs[i].first, outputs[i].second));
-    std::error_code e;
-    if (fs::is_directory(outputs[i].second, e))
-      throw std::invalid_argument(
-          fmt::format("{} {}: is a directory", outputs[i].first, outputs[i].second));
-    const fs::path folder = fs::absolute(outputs[i].second).parent_path();
-    if (!fs::is_directory(folder, e))
-      throw std::invalid_argument(fmt::format("{} {}: the folder {} does not exist",
-                                              outputs[i].first, outputs[i].second,
-                                              folder.string()));
-    if (::access(folder.c_str(), W_OK) != 0)
-      throw std::invalid_argument(fmt::format("{} {}: cannot write in {}: {}", outputs[i].first,
-                                              outputs[i].second, folder.string(),
-                                              std::strerror(errno)));
+    check_output_file(outputs[i].first, outputs[i].second);
   }
 }
 

@@ -1,66 +1,40 @@
-# soilfe, the soil step: a separate executable that reads a run file and a vehicle's load
-# file, builds the hemisphere of finite elements, steps it in time and writes the receivers.
-find_package(nlohmann_json 3 REQUIRED)
+# soilfe, the soil step: reads a run file and a vehicle's load file, builds the hemisphere of
+# spectral elements, steps it in time and writes the receivers. Each room is a library, each
+# depending only on the rooms listed before it (includes are "room/file.h"):
+#   mesh       hexahedra, GLL nodes, hanging nodes of coarser cells
+#   loads      load files, tyre patches on the surface, test pulses
+#   setup      the run description, the site, the resolution, the layout, the estimate
+#   boundary   infinite elements, dashpots and springs, the perfectly matched layer
+#   parallel   processes (MPI) and the elements' partition (METIS)
+#   operator   the matrix-free stiffness, damping, the static preconditioner
+#   stepping   the ground model, its static solve, stable step and explicit stepper
+#   output     receivers and their products, surface snapshots
+#   simulation one run from its description to its receivers and record
 # The spectral kernel shares its element batches and nodes among the cores (OpenMP).
 find_package(OpenMP REQUIRED)
-# Several processes or machines: MPI, METIS to share the elements among them.
 find_package(MPI REQUIRED COMPONENTS CXX)
-find_path(METIS_INCLUDE_DIR metis.h REQUIRED)
-find_library(METIS_LIBRARY metis REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 
-# SuiteSparse 5 in Debian 12 ships neither CMake nor pkg-config files for CHOLMOD.
-find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
-find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
+# bumpwave_soil_room(NAME SOURCES... [DEPENDS targets...]): the library soil_NAME.
+function(bumpwave_soil_room name)
+  cmake_parse_arguments(R "" "" "SOURCES;DEPENDS" ${ARGN})
+  add_library(soil_${name} STATIC ${R_SOURCES})
+  target_include_directories(soil_${name} PUBLIC ${PROJECT_SOURCE_DIR}/soil)
+  target_link_libraries(soil_${name} PUBLIC ${R_DEPENDS} fmt::fmt Eigen3::Eigen PRIVATE OpenMP::OpenMP_CXX)
+  bumpwave_warnings(soil_${name})
+endfunction()
 
-# Spectra and frequency-domain filters of a record: soilfe's receivers and the report's
-# vibration dose share them, without the rest of the soil model.
-add_library(soil_spectra STATIC spectra.cpp)
-target_include_directories(soil_spectra PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-bumpwave_warnings(soil_spectra)
-
-add_library(soil_core STATIC
-  atomic_write.cpp
-  coarse_stiffness.cpp
-  domain_layout.cpp
-  elastic_operator.cpp
-  element_partition.cpp
-  far_field_boundary.cpp
-  gll_basis.cpp
-  hanging_nodes.cpp
-  hemisphere_mesh.cpp
-  hex8_element.cpp
-  infinite_element.cpp
-  load_history.cpp
-  moving_loads.cpp
-  parallel.cpp
-  perfectly_matched_layer.cpp
-  receivers.cpp
-  resolution.cpp
-  run_description.cpp
-  soil_profile.cpp
-  output_staging.cpp
-  run_estimate.cpp
-  soil_simulation.cpp
-  spectral_kernel.cpp
-  spectral_mesh.cpp
-  spectral_model.cpp
-  static_preconditioner.cpp
-  surface_load.cpp
-  surface_snapshots.cpp
-  viscoelastic_damping.cpp)
-target_include_directories(soil_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(soil_core PUBLIC soil_spectra bumpwave_load_format bumpwave_atomic_output bumpwave_csv fmt::fmt Eigen3::Eigen MPI::MPI_CXX PRIVATE OpenMP::OpenMP_CXX
-  nlohmann_json::nlohmann_json ${CHOLMOD_LIBRARY} ${METIS_LIBRARY})
-target_include_directories(soil_core PRIVATE ${CHOLMOD_INCLUDE_DIR} ${METIS_INCLUDE_DIR})
-bumpwave_warnings(soil_core)
-# The spectral elements' kernel is compute-bound: the machine's own vector instructions
-# (AVX2 / AVX-512, FMA) make it about twice as fast; the binaries are built where they run.
-option(BUMPWAVE_NATIVE "Build the soil kernel for this machine's instruction set" ON)
-if(BUMPWAVE_NATIVE)
-  set_source_files_properties(spectral_kernel.cpp PROPERTIES COMPILE_OPTIONS "-march=native")
-endif()
+add_subdirectory(mesh)
+add_subdirectory(loads)
+add_subdirectory(setup)
+add_subdirectory(boundary)
+add_subdirectory(parallel)
+add_subdirectory(operator)
+add_subdirectory(stepping)
+add_subdirectory(output)
+add_subdirectory(simulation)
 
 add_executable(soilfe main.cpp)
-target_link_libraries(soilfe PRIVATE soil_core CLI11::CLI11 MPI::MPI_CXX OpenMP::OpenMP_CXX)
+target_link_libraries(soilfe PRIVATE soil_simulation CLI11::CLI11 MPI::MPI_CXX OpenMP::OpenMP_CXX)
 bumpwave_warnings(soilfe)
 bumpwave_install_program(soilfe)

@@ -14,9 +14,13 @@
 #include <iostream>
 #include <optional>
 
-#include "output_staging.h"
-#include "parallel.h"
-#include "soil_simulation.h"
+#include "io/interruption.h"
+#include "io/output_paths.h"
+#include "io/output_staging.h"
+#include "parallel/parallel.h"
+#include "setup/prepared_run.h"
+#include "setup/run_report.h"
+#include "simulation/simulation.h"
 
 namespace {
 
@@ -34,29 +38,12 @@ void share_cores() {
 
 int run(int argc, char** argv);
 
-// Before any work: the output folder must be one this process can write in (made if missing),
-// so that a run of minutes does not end in "cannot write".
-void check_output_directory(const std::string& dir) {
-  std::error_code error;
-  std::filesystem::create_directories(dir, error);
-  if (error || !std::filesystem::is_directory(dir))
-    throw std::invalid_argument("--out " + dir + ": not a usable folder (" +
-                                (error ? error.message() : std::string("not a directory")) + ")");
-  const std::filesystem::path probe = std::filesystem::path(dir) / ".soilfe-write-test";
-  std::ofstream out(probe);
-  if (!(out << "ok"))
-    throw std::invalid_argument("--out " + dir + ": cannot write there (" + std::strerror(errno) +
-                                ")");
-  out.close();
-  std::filesystem::remove(probe, error);
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
   MPI_Init(&argc, &argv);
   share_cores();
-  soil::catch_interruptions();
+  bumpwave::catch_interruptions();
   const int status = run(argc, argv);
   if (status != 0 && soil::world().size > 1) MPI_Abort(MPI_COMM_WORLD, status);
   MPI_Finalize();
@@ -88,9 +75,9 @@ int run(int argc, char** argv) {
       std::cerr << "soilfe: warning: the element size resolves the shortest wavelength with fewer "
                    "GLL intervals than asked\n";
     if (check) return 0;
-    if (root) check_output_directory(out_dir);
+    if (root) bumpwave::check_output_folder("--out", out_dir);
     // The root writes everything into a staging folder and commits it as a whole at the end.
-    std::optional<soil::OutputStaging> staging;
+    std::optional<bumpwave::OutputStaging> staging;
     if (root) staging.emplace(out_dir);
     const std::string write_to = root ? staging->path().string() : out_dir;
     soil::SimulationSummary summary;
@@ -113,7 +100,7 @@ int run(int argc, char** argv) {
     return 0;
   } catch (const std::exception& e) {
     std::cerr << "soilfe: error: " << e.what() << "\n";
-    return soil::interrupted() ? 128 + soil::interrupted() : 1;
+    return bumpwave::interrupted() ? 128 + bumpwave::interrupted() : 1;
   }
 }
 

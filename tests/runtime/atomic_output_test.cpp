@@ -9,7 +9,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "atomic_output_file.h"
+#include "io/atomic_output_file.h"
 
 using namespace bumpwave;
 namespace fs = std::filesystem;

@@ -7,7 +7,7 @@
 #include "double_pendulum_model.h"
 #include "integrator.h"
 #include "pendulum_model.h"
-#include "run_policy.h"
+#include "run_plan.h"
 #include "spinning_top_model.h"
 #include "vehicle_model.h"
 

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <string>
 
-#include "soil_simulation.h"
+#include "simulation/simulation.h"
 
 using namespace soil;
 

@@ -8,10 +8,10 @@
 #include <map>
 #include <numbers>
 
-#include "hemisphere_mesh.h"
-#include "hex8_element.h"
-#include "receivers.h"
-#include "surface_load.h"
+#include "loads/surface_load.h"
+#include "mesh/hemisphere_mesh.h"
+#include "mesh/hex8_element.h"
+#include "output/receivers.h"
 
 using namespace soil;
 

@@ -7,9 +7,12 @@
 #include <functional>
 #include <random>
 
-#include "soil_simulation.h"
-#include "spectral_model.h"
+#include "simulation/simulation.h"
 #include "spectral_test_fields.h"
+#include "stepping/explicit_stepper.h"
+#include "stepping/ground_model.h"
+#include "stepping/stable_time_step.h"
+#include "stepping/static_solve.h"
 
 using namespace soil;
 using namespace soil::testing;
@@ -29,8 +32,8 @@ MeshSpec coarsened_spec(bool half, int levels) {
   return s;
 }
 
-SpectralMesh coarsened_mesh(bool half, int order = 4, int levels = 1) {
-  return make_spectral_mesh(make_hemisphere_mesh(coarsened_spec(half, levels)), order);
+NodalMesh coarsened_mesh(bool half, int order = 4, int levels = 1) {
+  return make_nodal_mesh(make_hemisphere_mesh(coarsened_spec(half, levels)), order);
 }
 
 }  // namespace
@@ -40,7 +43,7 @@ TEST_CASE("coarsened mesh: fewer cells, and each hanging node the coarse face's 
     for (bool half : {false, true})
       for (int order : {3, 4}) {
         INFO(levels << " levels, " << (half ? "half" : "whole") << " hemisphere, order " << order);
-        const SpectralMesh m = coarsened_mesh(half, order, levels);
+        const NodalMesh m = coarsened_mesh(half, order, levels);
         MeshSpec fine = coarsened_spec(half, levels);
         fine.coarsening_depths.clear();
         REQUIRE(m.hex.coarsened_below.size() == std::size_t(levels));
@@ -72,7 +75,7 @@ TEST_CASE("coarsened mesh: fewer cells, and each hanging node the coarse face's 
 TEST_CASE("coarsened mesh: uniform strain in equilibrium inside, its energy and mass the body's") {
   for (int levels : {1, 2}) {
     INFO(levels << " levels");
-    const SpectralMesh m = coarsened_mesh(false, 4, levels);
+    const NodalMesh m = coarsened_mesh(false, 4, levels);
     const double lambda = ground.lame_lambda(), mu = ground.shear_modulus();
     const ElasticOperator K(m, [&](const Eigen::Vector3d&) {
       return PointMaterial{lambda, mu, ground.density, 1};
@@ -112,7 +115,7 @@ TEST_CASE("coarsened mesh: uniform strain in equilibrium inside, its energy and 
 }
 
 TEST_CASE("coarsened mesh: the constrained stiffness is symmetric") {
-  const SpectralMesh m = coarsened_mesh(true);
+  const NodalMesh m = coarsened_mesh(true);
   const ElasticOperator K(m, [&](const Eigen::Vector3d& p) {
     return PointMaterial{ground.lame_lambda() * (1 - 0.02 * p.z()), ground.shear_modulus(),
                          ground.density, 1};

@@ -1,6 +1,6 @@
 // The hexahedron against closed forms: rigid-body modes, a uniform strain field (patch
 // test), the mass of a distorted element, and the stiffness of a cube in uniaxial strain.
-#include "hex8_element.h"
+#include "mesh/hex8_element.h"
 
 #include <catch2/catch.hpp>
 

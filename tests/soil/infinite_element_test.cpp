@@ -1,13 +1,13 @@
 // The infinite elements on the spherical border against the strain energy of 1/r fields
 // outside a hemisphere in closed form (stepping from the static state they give:
 // spectral_elements_test.cpp).
-#include "infinite_element.h"
+#include "boundary/infinite_element.h"
 
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <numbers>
 
-#include "hemisphere_mesh.h"
+#include "mesh/hemisphere_mesh.h"
 
 using namespace soil;
 

@@ -1,5 +1,5 @@
 // The output commit's recovery after a run killed outright, at each stage of it.
-#include "output_staging.h"
+#include "io/output_staging.h"
 
 #include <catch2/catch.hpp>
 #include <filesystem>
@@ -44,7 +44,7 @@ fs::path folder_with_dead_staging(const std::string& tag, bool complete) {
 
 TEST_CASE("outputs: a dead run's unfinished staging is removed, the earlier set kept") {
   const fs::path dir = folder_with_dead_staging("unmarked", false);
-  soil::recover_outputs(dir);
+  bumpwave::recover_outputs(dir);
   CHECK(slurp(dir / "ppv.csv") == "old");
   CHECK(fs::exists(dir / "snapshots" / "surface_00001.vtu"));
   CHECK_FALSE(fs::exists(dir / ".soilfe-staging-4194305"));
@@ -54,7 +54,7 @@ TEST_CASE("outputs: a dead run's unfinished staging is removed, the earlier set 
 
 TEST_CASE("outputs: a dead run's complete staging is moved in whole, folders replaced") {
   const fs::path dir = folder_with_dead_staging("marked", true);
-  soil::recover_outputs(dir);
+  bumpwave::recover_outputs(dir);
   CHECK(slurp(dir / "ppv.csv") == "new");
   CHECK(slurp(dir / "snapshots" / "surface_00000.vtu") == "new");
   CHECK_FALSE(fs::exists(dir / "snapshots" / "surface_00001.vtu"));  // the old folder's
@@ -68,12 +68,12 @@ TEST_CASE("outputs: a dead run's complete staging is moved in whole, folders rep
 TEST_CASE("outputs: a staging folder is removed unless committed, and commits whole") {
   const fs::path dir = folder_with_dead_staging("live", false);
   {
-    soil::OutputStaging staging(dir);
+    bumpwave::OutputStaging staging(dir);
     std::ofstream(staging.path() / "ppv.csv") << "abandoned";
   }
   CHECK(slurp(dir / "ppv.csv") == "old");
   {
-    soil::OutputStaging staging(dir);
+    bumpwave::OutputStaging staging(dir);
     std::ofstream(staging.path() / "ppv.csv") << "committed";
     staging.commit();
   }

@@ -6,10 +6,10 @@
 #include <fstream>
 #include <functional>
 
-#include "domain_layout.h"
-#include "load_history.h"
-#include "resolution.h"
-#include "run_description.h"
+#include "loads/load_history.h"
+#include "setup/domain_layout.h"
+#include "setup/resolution.h"
+#include "setup/run_description.h"
 
 using namespace soil;
 namespace fs = std::filesystem;

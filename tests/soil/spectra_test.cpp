@@ -1,11 +1,11 @@
 // Spectra against signals whose content is known in closed form.
-#include "spectra.h"
+#include "io/spectra.h"
 
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <numbers>
 
-using namespace soil;
+using namespace bumpwave;
 
 TEST_CASE("a sinusoid's spectrum peaks at its frequency with amplitude A T / 2") {
   const double dt = 1e-3, A = 2e-4, f0 = 12.5;

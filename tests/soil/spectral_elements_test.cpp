@@ -7,19 +7,22 @@
 #include <cmath>
 #include <numbers>
 
-#include "spectral_model.h"
+#include "loads/surface_load.h"
 #include "spectral_test_fields.h"
-#include "surface_load.h"
+#include "stepping/explicit_stepper.h"
+#include "stepping/ground_model.h"
+#include "stepping/stable_time_step.h"
+#include "stepping/static_solve.h"
 
 using namespace soil;
 using namespace soil::testing;
 
 namespace {
 
-SpectralMesh small_mesh(int order, double radius = 6, double size = 1.5, bool half = false) {
+NodalMesh small_mesh(int order, double radius = 6, double size = 1.5, bool half = false) {
   MeshSpec s;
   s.radius = radius, s.element_size = size, s.half = half;
-  return make_spectral_mesh(make_hemisphere_mesh(s), order);
+  return make_nodal_mesh(make_hemisphere_mesh(s), order);
 }
 
 }  // namespace
@@ -53,11 +56,11 @@ TEST_CASE("spectral mesh: one node per vertex, p-1 per edge, (p-1)^2 per face, (
     for (int j = 0; j < 2; ++j)
       for (int i = 0; i < 2; ++i) cube.nodes.emplace_back(i, j, k);
   cube.elements.push_back({0, 1, 3, 2, 4, 5, 7, 6});
-  CHECK(spectral_node_count(cube, 3) == 64);
+  CHECK(gll_node_count(cube, 3) == 64);
   for (int p : {2, 4}) {
-    const SpectralMesh m = small_mesh(p);
+    const NodalMesh m = small_mesh(p);
     // The nodes the coordinates' matching found, against the count from the topology.
-    const std::size_t expected = spectral_node_count(m.hex, p);
+    const std::size_t expected = gll_node_count(m.hex, p);
     CHECK(m.nodes.size() == expected);
     for (std::size_t i = 0; i < m.hex.nodes.size(); ++i) CHECK(m.nodes[i] == m.hex.nodes[i]);
     for (const auto& f : m.surface_nodes)
@@ -66,7 +69,7 @@ TEST_CASE("spectral mesh: one node per vertex, p-1 per edge, (p-1)^2 per face, (
 }
 
 TEST_CASE("spectral stiffness: rigid motions give no force, linear fields only border tractions") {
-  const SpectralMesh m = small_mesh(4);
+  const NodalMesh m = small_mesh(4);
   const double lambda = ground.lame_lambda(), mu = ground.shear_modulus();
   const ElasticOperator K(m, [&](const Eigen::Vector3d&) {
     return PointMaterial{lambda, mu, ground.density, 1};
@@ -103,7 +106,7 @@ TEST_CASE("spectral stiffness: rigid motions give no force, linear fields only b
 }
 
 TEST_CASE("spectral stiffness: symmetric, and its diagonal is e_i' K e_i") {
-  const SpectralMesh m = small_mesh(3, 5, 1.5, true);
+  const NodalMesh m = small_mesh(3, 5, 1.5, true);
   const ElasticOperator K(m, [&](const Eigen::Vector3d& p) {
     return PointMaterial{ground.lame_lambda() * (1 - 0.05 * p.z()),
                          ground.shear_modulus() * (1 - 0.1 * p.z()), ground.density, 1};
@@ -142,9 +145,9 @@ TEST_CASE("spectral elements: static settlement follows Boussinesq within 2 %") 
   // elements carry the ground beyond R = 8 m. Measured (order 4, 1 m cells): -1.9, 0.0, 0.0 %
   // at 1, 2, 3 m; order 2: -9.3, +0.5, -0.2 %; 0.5 m cells, order 4: +0.07, +0.02, +0.01 %.
   const Material elastic{200, Material::pressure_speed_from(200, 1.0 / 3.0), 1800, 0.0};
-  const SpectralModel model(small_mesh(4, 8, 1.0), SoilProfile({}, elastic), 50);
+  const GroundModel model(small_mesh(4, 8, 1.0), SoilProfile({}, elastic), 50);
   SurfaceLoadIntegrator surface(model.mesh().hex.surface);
-  surface.use_spectral_faces(model.mesh().surface_nodes, model.mesh().basis);
+  surface.use_gll_faces(model.mesh().surface_nodes, model.mesh().basis);
   CaseMatrix f = CaseMatrix::Zero(model.dofs(), 1);
   const double P = 10e3;
   surface.add({0, 0, 0.15, 0.15, P, 0, 0}, f.col(0));
@@ -168,10 +171,10 @@ namespace {
 
 // A damped half hemisphere (R = 6 m, 1.5 m cells, order 4) and a patch load on its surface.
 struct HalfModel {
-  SpectralModel model{small_mesh(4, 6, 1.5, true), SoilProfile({}, ground), 50};
+  GroundModel model{small_mesh(4, 6, 1.5, true), SoilProfile({}, ground), 50};
   CaseMatrix load(double half_size, double force) const {
     SurfaceLoadIntegrator surface(model.mesh().hex.surface, 8, 0.0);
-    surface.use_spectral_faces(model.mesh().surface_nodes, model.mesh().basis);
+    surface.use_gll_faces(model.mesh().surface_nodes, model.mesh().basis);
     CaseMatrix f = CaseMatrix::Zero(model.dofs(), 1);
     surface.add({0, 0, half_size, half_size, force, 0, 0}, f.col(0));
     return f;
@@ -183,14 +186,14 @@ struct HalfModel {
 TEST_CASE("spectral elements: from the static state under a steady load, no shock") {
   // With the damped ground's memory variables at rest and the border's reaction held.
   const HalfModel half;
-  const SpectralModel& model = half.model;
+  const GroundModel& model = half.model;
   const CaseMatrix f = half.load(0.2, 50e3);
   const CaseMatrix u0 = solve_static(model, f, 1e-10);
   const CaseMatrix held = held_border_forces(model, u0);
   const double dt = stable_time_step(model);
   auto peak_speed = [&](bool hold) {
     double peak = 0;
-    run_spectral_explicit(
+    step_central_differences(
         model, dt, 300 * dt,
         [&](double, CaseMatrix& forces) {
           forces += f;
@@ -208,11 +211,11 @@ TEST_CASE("spectral elements: from the static state under a steady load, no shoc
 
 TEST_CASE("spectral elements: load cases stepped together are independent and linear") {
   const HalfModel half;
-  const SpectralModel& model = half.model;
+  const GroundModel& model = half.model;
   const CaseMatrix pulse = half.load(0.25, 1000);
   const double T = 0.03;
   CaseMatrix first, second;
-  run_spectral_explicit(
+  step_central_differences(
       model, stable_time_step(model), 0.05,
       [&](double t, CaseMatrix& f) {
         if (t >= T) return;

@@ -9,9 +9,9 @@
 #include <cmath>
 #include <string>
 
+#include "io/spectra.h"
 #include "lamb_closed_form.h"
-#include "soil_simulation.h"
-#include "spectra.h"
+#include "simulation/simulation.h"
 
 using namespace soil;
 
@@ -59,8 +59,9 @@ std::vector<double> lamb_errors(const LambRun& c) {
     const double r = distances[k];
     std::vector<double> uz;
     for (const auto& m : rec.motion(k)) uz.push_back(m[2]);
-    const auto computed = low_pass(uz, dt, fmax);
-    const auto exact = low_pass(lamb::hann_response(c.nu, cs, rho * cs * cs, P, T, r, t), dt, fmax);
+    const auto computed = bumpwave::low_pass(uz, dt, fmax);
+    const auto exact =
+        bumpwave::low_pass(lamb::hann_response(c.nu, cs, rho * cs * cs, P, T, r, t), dt, fmax);
     double misfit = 0, norm = 0;
     for (std::size_t i = 0; i < t.size(); ++i)
       if (t[i] <= r / cr + 1.5 * T)

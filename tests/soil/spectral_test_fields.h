@@ -5,14 +5,15 @@
 #include <Eigen/Dense>
 #include <functional>
 
-#include "hex8_element.h"
-#include "spectral_mesh.h"
+#include "mesh/hex8_element.h"
+#include "mesh/nodal_mesh.h"
+#include "setup/soil_profile.h"
 
 namespace soil::testing {
 
 inline const Material ground{200, Material::pressure_speed_from(200, 1.0 / 3.0), 1800, 0.02};
 
-inline Eigen::VectorXd field(const SpectralMesh& m,
+inline Eigen::VectorXd field(const NodalMesh& m,
                              const std::function<Eigen::Vector3d(const Eigen::Vector3d&)>& u) {
   Eigen::VectorXd x(3 * m.nodes.size());
   for (std::size_t i = 0; i < m.nodes.size(); ++i) x.segment<3>(3 * i) = u(m.nodes[i]);

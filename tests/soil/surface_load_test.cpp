@@ -1,6 +1,6 @@
 // Moving patch loads onto a surface mesh: the resultant and its centre are exact, the nodal
 // forces follow the patch smoothly across face boundaries, and a patch off the mesh is refused.
-#include "surface_load.h"
+#include "loads/surface_load.h"
 
 #include <catch2/catch.hpp>
 

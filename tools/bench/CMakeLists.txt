@@ -8,5 +8,5 @@ bumpwave_warnings(bench_stream_triad)
 
 find_package(OpenMP REQUIRED)
 add_executable(bench_spectral_kernel spectral_kernel.cpp)
-target_link_libraries(bench_spectral_kernel PRIVATE soil_core OpenMP::OpenMP_CXX)
+target_link_libraries(bench_spectral_kernel PRIVATE soil_simulation OpenMP::OpenMP_CXX)
 bumpwave_warnings(bench_spectral_kernel)

@@ -6,14 +6,15 @@
 
 #include <chrono>
 
-#include "soil_simulation.h"
-#include "spectral_model.h"
+#include "simulation/simulation.h"
+#include "stepping/ground_model.h"
+#include "stepping/stable_time_step.h"
 
 using namespace soil;
 
 namespace {
 
-double seconds_per_apply(const SpectralModel& model, int threads) {
+double seconds_per_apply(const GroundModel& model, int threads) {
   omp_set_num_threads(threads);
   CaseMatrix x = CaseMatrix::Random(model.dofs(), 1), y;
   model.internal_forces(x, nullptr, y);  // warm up
@@ -45,7 +46,7 @@ int main() {
       "receivers": {{"points": [[8, 0]]}}}})",
                                          order);
     const PreparedRun p = prepare(parse_run_description(json, "bench.json"));
-    const SpectralModel model(make_spectral_mesh(p.mesh, order), p.run.site, p.run.max_frequency);
+    const GroundModel model(make_nodal_mesh(p.mesh, order), p.run.site, p.run.max_frequency);
     const double one = seconds_per_apply(model, 1), all = seconds_per_apply(model, threads);
     fmt::print("| {} | {} | {} | {:.3g} | {:.2f} | {:.2f} | {:.2f} | {:.1f} |\n", order,
                model.mesh().elements(), model.dofs(), stable_time_step(model), 1e3 * one, 1e3 * all,

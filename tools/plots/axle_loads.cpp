@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "csv_file.h"
-#include "spectra.h"
+#include "io/csv_file.h"
+#include "io/spectra.h"
 
 int main(int argc, char** argv) {
   if (argc == 2 && std::string(argv[1]) == "--version")
@@ -74,7 +74,7 @@ int main(int argc, char** argv) {
   for (const auto& [name, loads] : axles) {
     std::vector<double> dynamic(loads.size());
     for (std::size_t i = 0; i < loads.size(); ++i) dynamic[i] = loads[i] - loads[0];
-    spectra[name] = soil::amplitude_spectrum(dynamic, dt, frequencies);
+    spectra[name] = bumpwave::amplitude_spectrum(dynamic, dt, frequencies);
   }
   spectrum << "f_Hz";
   for (const auto& [name, loads] : axles) spectrum << "," << name << "_N_s";

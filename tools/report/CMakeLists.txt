@@ -1,12 +1,10 @@
 # The prediction's report: guide values for ground vibration and the Markdown report.
 add_library(vibration_criteria STATIC vibration_criteria.cpp vibration_dose.cpp)
 target_include_directories(vibration_criteria PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(vibration_criteria PRIVATE soil_spectra)
+target_link_libraries(vibration_criteria PRIVATE bumpwave_io)
 bumpwave_warnings(vibration_criteria)
 
 add_executable(prediction_report prediction_report.cpp html_page.cpp)
-target_link_libraries(prediction_report PRIVATE vibration_criteria bumpwave_runtime bumpwave_csv fmt::fmt
+target_link_libraries(prediction_report PRIVATE vibration_criteria bumpwave_io fmt::fmt
   CLI11::CLI11)
-# soil/file_checksum.h: the checksum soilfe records of its load file.
-target_include_directories(prediction_report PRIVATE ${PROJECT_SOURCE_DIR}/soil)
 bumpwave_warnings(prediction_report)

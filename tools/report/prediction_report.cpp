@@ -21,10 +21,10 @@
 #include <stdexcept>
 #include <vector>
 
-#include "atomic_output_file.h"
-#include "csv_file.h"
-#include "file_checksum.h"
 #include "html_page.h"
+#include "io/atomic_output_file.h"
+#include "io/csv_file.h"
+#include "io/file_checksum.h"
 #include "vibration_criteria.h"
 #include "vibration_dose.h"
 
@@ -231,7 +231,7 @@ void check_same_run(const std::string& loads, const std::string& soil) {
   if (!in) throw std::invalid_argument(soil + "/soilfe.log: missing (the soil run's report)");
   const std::string log((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   // A study's soil run holds several load cases: one of them must be this file.
-  const std::string key = "file checksum ", actual = soil::file_checksum(loads);
+  const std::string key = "file checksum ", actual = bumpwave::file_checksum(loads);
   std::string recorded;
   for (auto at = log.find(key); at != std::string::npos; at = log.find(key, at + 1)) {
     const std::string sum = log.substr(at + key.size(), 16);

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "spectra.h"
+#include "io/spectra.h"
 
 namespace report {
 namespace {
@@ -44,7 +44,7 @@ double weighting(Weighting w, double frequency) {
   return std::abs(transfer(parameters_of(w), frequency));
 }
 
-// The acceleration i omega V weighted in the frequency domain (soil::filtered), up to Nyquist.
+// The acceleration i omega V weighted in the frequency domain (bumpwave::filtered), up to Nyquist.
 double vibration_dose(const std::vector<double>& velocity, double dt, Weighting w) {
   if (velocity.empty() || !(dt > 0)) return 0;
   const Parameters p = parameters_of(w);
@@ -52,7 +52,7 @@ double vibration_dose(const std::vector<double>& velocity, double dt, Weighting 
     return f > 0 ? Complex(0, 2 * std::numbers::pi * f) * transfer(p, f) : Complex(0);
   };
   double dose = 0;
-  for (double a : soil::filtered(velocity, dt, weighted_acceleration, 1e300))
+  for (double a : bumpwave::filtered(velocity, dt, weighted_acceleration, 1e300))
     dose += a * a * a * a * dt;
   return std::pow(dose, 0.25);
 }

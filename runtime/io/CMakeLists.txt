@@ -1,0 +1,20 @@
+# The I/O every program shares, and nothing of the vehicle's or the ground's models: CSV with
+# units in the headers (columns by name), the load file's format, checksums, spectra and
+# filters of records, outputs committed whole (files, sets of files, folders) with one signal
+# handler, and JSON objects checked field by field. Included as "io/NAME.h".
+find_package(nlohmann_json 3 REQUIRED)
+
+add_library(bumpwave_io STATIC
+  atomic_output_file.cpp
+  atomic_write.cpp
+  csv_file.cpp
+  interruption.cpp
+  json_object.cpp
+  output_paths.cpp
+  output_staging.cpp
+  spectra.cpp)
+target_include_directories(bumpwave_io PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/runtime> $<INSTALL_INTERFACE:include/bumpwave>)
+target_link_libraries(bumpwave_io PUBLIC nlohmann_json::nlohmann_json PRIVATE fmt::fmt)
+set_target_properties(bumpwave_io PROPERTIES EXPORT_NAME io)
+bumpwave_warnings(bumpwave_io)

@@ -1,0 +1,79 @@
+#include "io/spectra.h"
+
+#include <cmath>
+#include <complex>
+#include <numbers>
+#include <stdexcept>
+
+namespace bumpwave {
+
+std::vector<double> amplitude_spectrum(const std::vector<double>& signal, double dt,
+                                       const std::vector<double>& frequencies) {
+  std::vector<double> amplitude;
+  for (double f : frequencies) {
+    // A rotating phasor, renormalised now and then, instead of a sine and cosine per sample.
+    const std::complex<double> step = std::polar(1.0, -2 * std::numbers::pi * f * dt);
+    std::complex<double> phase = 1, sum = 0;
+    for (std::size_t i = 0; i < signal.size(); ++i) {
+      sum += signal[i] * phase;
+      phase *= step;
+      if (i % 256 == 255) phase /= std::abs(phase);
+    }
+    amplitude.push_back(std::abs(sum) * dt);
+  }
+  return amplitude;
+}
+
+std::vector<Band> third_octave_bands(const std::vector<double>& signal, double dt, double f_low,
+                                     double f_high) {
+  if (signal.size() < 2 || !(dt > 0))
+    throw std::invalid_argument("third-octave bands: need a sampled signal");
+  const double duration = dt * static_cast<double>(signal.size());
+  const double df = 1 / duration;  // DFT bin spacing
+  std::vector<Band> bands;
+  for (int k = static_cast<int>(std::lround(10 * std::log10(f_low)));
+       std::pow(10.0, (k - 0.5) / 10.0) <= f_high; ++k) {
+    const double centre = std::pow(10.0, k / 10.0);
+    Band b{centre, centre * std::pow(10.0, -0.05), centre * std::pow(10.0, 0.05), 0};
+    // Parseval: mean square = (2 / T^2) sum over positive bins of |V(f)|^2, with |V| in m.
+    std::vector<double> bins;
+    for (double f = std::ceil(b.lower / df) * df; f < b.upper; f += df) bins.push_back(f);
+    double energy = 0;
+    for (double a : amplitude_spectrum(signal, dt, bins))
+      energy += 2 * a * a / (duration * duration);
+    b.rms = std::sqrt(energy);
+    bands.push_back(b);
+  }
+  return bands;
+}
+
+std::vector<double> filtered(const std::vector<double>& x, double dt,
+                             const std::function<std::complex<double>(double)>& response,
+                             double f_stop) {
+  const std::size_t n = 2 * x.size();
+  const double pi = std::numbers::pi;
+  std::vector<double> y(x.size(), 0.0);
+  std::vector<std::complex<double>> turn(n);  // exp(2 pi i k / n)
+  for (std::size_t k = 0; k < n; ++k) turn[k] = std::polar(1.0, 2 * pi * k / n);
+  for (std::size_t m = 0; m <= n / 2; ++m) {
+    const double f = m / (n * dt);
+    if (f >= f_stop) break;
+    std::complex<double> X = 0;
+    for (std::size_t i = 0; i < x.size(); ++i) X += x[i] * std::conj(turn[(m * i) % n]);
+    X *= response(f);
+    const double weight = (m == 0 || 2 * m == n ? 1.0 : 2.0) / n;
+    for (std::size_t i = 0; i < x.size(); ++i) y[i] += weight * std::real(X * turn[(m * i) % n]);
+  }
+  return y;
+}
+
+std::vector<double> low_pass(const std::vector<double>& x, double dt, double cutoff) {
+  const double pi = std::numbers::pi;
+  auto taper = [&](double f) {
+    return std::complex<double>(
+        f <= 0.8 * cutoff ? 1.0 : 0.5 + 0.5 * std::cos(pi * (f - 0.8 * cutoff) / (0.2 * cutoff)));
+  };
+  return filtered(x, dt, taper, cutoff);
+}
+
+}  // namespace bumpwave

@@ -1,0 +1,17 @@
+#pragma once
+// Which process steps which element: METIS's partition of the graph of the kernel's batches
+// (8 consecutive elements, neighbours in the O-grid; batches adjacent when they share
+// vertices), so that each process holds a compact, equal part and exchanges little. Every
+// process computes the same partition from the same mesh (METIS is deterministic for a given
+// seed), so none needs to be told the others' parts.
+#include <vector>
+
+#include "mesh/hemisphere_mesh.h"
+
+namespace soil {
+
+// The owner of each element among `parts` processes (all 0 for one), whole batches of
+// `batch_width` consecutive elements (the kernel's lanes) to each.
+std::vector<int> partition_elements(const HemisphereMesh& mesh, int parts, int batch_width);
+
+}  // namespace soil

@@ -1,0 +1,111 @@
+#include "setup/domain_layout.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace soil {
+namespace {
+
+Eigen::Vector2d default_centre(const RunDescription& run, const std::vector<LoadHistory>& loads) {
+  if (run.domain_centre) return {(*run.domain_centre)[0], (*run.domain_centre)[1]};
+  if (run.pulse) return {run.pulse->x, run.pulse->y};
+  double lo = 1e300, hi = -1e300;
+  for (const LoadHistory& h : loads) {
+    const auto [x0, x1] = h.x_range(run.duration);
+    lo = std::min(lo, x0), hi = std::max(hi, x1);
+  }
+  return {0.5 * (lo + hi), 0.0};
+}
+
+// Loads must stay clear of the border, receivers inside it.
+void check_inside(const RunDescription& run, const Eigen::Vector2d& c, double clearance,
+                  double layer, const std::vector<LoadHistory>& loads) {
+  const double R = run.domain_radius - layer;
+  const std::string where =
+      layer > 0 ? fmt::format(
+                      "domain of radius {} m around ({}, {}) inside its absorbing layer "
+                      "of {} m",
+                      run.domain_radius, c.x(), c.y(), layer)
+                : fmt::format("domain of radius {} m around ({}, {})", R, c.x(), c.y());
+  for (std::size_t i = 0; i < loads.size(); ++i) {
+    const double reach = loads[i].reach_from(c.x(), c.y(), run.duration);
+    if (reach > R - clearance)
+      throw std::invalid_argument(fmt::format(
+          "{}: load: the tyres of {} reach {:.2f} m from the centre, outside the {} (set "
+          "domain.radius to at least {:.1f} m or move domain.centre)",
+          run.file, run.load_cases[i].file, reach, where,
+          // The default layer is at most R/4 of the radius asked for.
+          reach + clearance + (run.absorbing_layer ? layer : (reach + clearance) / 3)));
+  }
+  if (run.pulse &&
+      std::hypot(run.pulse->x - c.x(), run.pulse->y - c.y()) + run.pulse->half_size > R - clearance)
+    throw std::invalid_argument(
+        fmt::format("{}: load.pulse: the load lies outside the {}", run.file, where));
+  for (const auto& [x, y] : run.receivers)
+    if (std::hypot(x - c.x(), y - c.y()) >= R)
+      throw std::invalid_argument(fmt::format(
+          "{}: receivers: receiver ({}, {}) lies outside the {}", run.file, x, y, where));
+}
+
+// Empty when half a hemisphere will do; else the reason it will not.
+std::string symmetry_obstacle(const RunDescription& run, const Eigen::Vector2d& c,
+                              const std::vector<LoadHistory>& loads) {
+  for (std::size_t i = 0; i < loads.size(); ++i)
+    if (!loads[i].symmetric_about(c.y()))
+      return "the tyre loads of " + run.load_cases[i].file +
+             " are not mirror images about the centre line";
+  if (run.pulse && std::abs(run.pulse->y - c.y()) > 1e-12) return "the test load is off the plane";
+  for (const auto& r : run.receivers)
+    if (r[1] < c.y() - 1e-12) return "receivers lie on both sides of the plane";
+  return "";
+}
+
+}  // namespace
+
+DomainLayout plan_domain(const RunDescription& run, const Resolution& resolution,
+                         const std::vector<LoadHistory>& loads) {
+  DomainLayout layout;
+  const Eigen::Vector2d c = default_centre(run, loads);
+  layout.absorbing_layer = run.absorbing_layer.value_or(
+      default_absorbing_layer(run.domain_radius, resolution.element_size));
+  // Loads a node spacing (p per element) clear of the border or the absorbing layer,
+  // receivers inside them.
+  check_inside(run, c, resolution.element_size / run.order, layout.absorbing_layer, loads);
+  layout.mesh.centre = c;
+  layout.mesh.radius = run.domain_radius;
+  layout.mesh.element_size = resolution.element_size;
+  layout.mesh.interfaces = run.site.interface_depths();
+  // A core of 0.4 R (0.45 R before) leaves the shell's corner cells thicker (a 1.35x longer
+  // step) at no loss measured at 2-16 m (docs/validation.md).
+  layout.mesh.core_fraction = run.core_fraction.value_or(0.4);
+  layout.mesh.path_split = run.path_split;
+  layout.mesh.coarsening_depths = resolution.coarsening_depths;
+  for (const LoadHistory& h : loads)
+    for (const auto& band : h.lateral_bands(run.duration)) layout.mesh.path_bands.push_back(band);
+  if (run.use_symmetry) {
+    layout.symmetry_note = symmetry_obstacle(run, c, loads);
+    layout.mesh.half = layout.symmetry_note.empty();
+  }
+  if (layout.absorbing_layer > 0 && layout.absorbing_layer < 2 * resolution.element_size * 0.999)
+    layout.warnings.push_back(fmt::format(
+        "the absorbing layer ({:.2f} m) is thinner than two elements ({:.2f} m): its echo grows "
+        "(measured 0.3 % at two elements, 1.4 % at one; docs/soil-run-format.md)",
+        layout.absorbing_layer, 2 * resolution.element_size));
+  // (A receiver a few per cent of R off the line through the centre counts as within.)
+  const double half_radius = 0.5 * run.domain_radius;
+  for (const auto& [x, y] : run.receivers)
+    if (const double d = std::hypot(x - c.x(), y - c.y()); d > 1.02 * half_radius)
+      layout.warnings.push_back(fmt::format(
+          "receiver ({}, {}) lies {:.1f} m from the centre, beyond R/2 = {:.1f} m: {} "
+          "(docs/soil-run-format.md)",
+          x, y, d, half_radius,
+          layout.absorbing_layer > 0
+              ? "the border's echo was measured within R/2 only (0.3 % of the direct wave)"
+              : "the border's echo there can exceed 5 % of the direct wave"));
+  return layout;
+}
+
+}  // namespace soil

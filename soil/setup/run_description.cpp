@@ -1,0 +1,219 @@
+#include "setup/run_description.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include "io/json_object.h"
+
+namespace soil {
+namespace {
+
+using nlohmann::json;
+using Object = bumpwave::JsonObject;
+
+Material material(const Object& o) {
+  Material m{};
+  m.shear_wave_speed = o.positive("cs");
+  if (o.has("cp") == o.has("nu")) o.fail("", "give either cp or nu");
+  if (o.has("nu")) {
+    m.pressure_wave_speed = Material::pressure_speed_from(
+        m.shear_wave_speed, o.in_range("nu", 0, 0.5, "must be in [0, 0.5)"));
+  } else {
+    m.pressure_wave_speed = o.positive("cp");
+    if (!(m.pressure_wave_speed > m.shear_wave_speed * std::sqrt(2.0)))
+      o.fail("cp", "must exceed sqrt(2) cs (Poisson's ratio >= 0)");
+  }
+  m.density = o.positive("rho");
+  m.damping_ratio = o.in_range("damping", 0, 0.5, "must be in [0, 0.5)");
+  return m;
+}
+
+}  // namespace
+
+namespace {
+
+// resolution.coarsening_depth: a depth (0: none) or ascending depths, each in (0, R/2).
+std::vector<double> coarsening_depths(const Object& res, double radius) {
+  const auto& v = res.at("coarsening_depth");
+  if (!v.is_array()) {
+    const double depth = res.in_range("coarsening_depth", 0, 0.5 * radius,
+                                      "must lie in [0, R/2) (0: no coarser cells)");
+    return depth > 0 ? std::vector<double>{depth} : std::vector<double>{};
+  }
+  std::vector<double> depths;
+  for (const auto& d : v) {
+    if (!d.is_number() || !std::isfinite(d.get<double>()))
+      res.fail("coarsening_depth", "must be a finite number or a list of them");
+    const double depth = d.get<double>();
+    if (!(depth > (depths.empty() ? 0 : depths.back()) && depth < 0.5 * radius))
+      res.fail("coarsening_depth",
+               fmt::format("the depths must rise from above 0 to below R/2 = {} m (got {})",
+                           0.5 * radius, depth));
+    depths.push_back(depth);
+  }
+  return depths;
+}
+
+}  // namespace
+
+RunDescription parse_run_description(const std::string& text, const std::string& file) {
+  const json j = bumpwave::parse_json_refusing_duplicates(text, file);
+  RunDescription r;
+  r.file = file;
+  const Object root(j, "", file,
+                    {"site", "domain", "resolution", "time", "load", "receivers", "outputs"});
+  // Site: layers over a half-space.
+  const Object s = root.object("site", {"layers", "halfspace"});
+  std::vector<Layer> layers;
+  if (s.has("layers")) {
+    if (!s.at("layers").is_array()) s.fail("layers", "must be an array");
+    for (std::size_t i = 0; i < s.at("layers").size(); ++i) {
+      const Object l(s.at("layers")[i], fmt::format("site.layers[{}]", i), file,
+                     {"thickness", "cs", "cp", "nu", "rho", "damping"});
+      layers.push_back({l.positive("thickness"), material(l)});
+    }
+  }
+  r.site = SoilProfile(std::move(layers),
+                       material(s.object("halfspace", {"cs", "cp", "nu", "rho", "damping"})));
+  // Domain and resolution.
+  const Object d = root.object("domain", {"radius", "centre", "symmetry", "core_fraction",
+                                          "absorbing_layer", "layer_reflection"});
+  r.domain_radius = d.positive("radius");
+  if (d.has("absorbing_layer"))
+    r.absorbing_layer = d.in_range("absorbing_layer", 0, 0.5 * r.domain_radius,
+                                   "must lie in [0, R/2) (0: no layer)");
+  if (d.has("layer_reflection"))
+    r.layer_reflection = d.in_range("layer_reflection", 1e-6, 0.5, "must lie in [1e-6, 0.5)");
+  if (d.has("core_fraction"))
+    r.core_fraction = d.in_range("core_fraction", 0.1, 0.55, "must lie in [0.1, 0.55)");
+  if (d.has("centre")) {
+    const auto& c = d.at("centre");
+    if (!c.is_array() || c.size() != 2 || !c[0].is_number() || !c[1].is_number())
+      d.fail("centre", "must be [x, y]");
+    r.domain_centre = std::array<double, 2>{c[0].get<double>(), c[1].get<double>()};
+  }
+  if (d.has("symmetry")) {
+    if (!d.at("symmetry").is_boolean()) d.fail("symmetry", "must be true or false");
+    r.use_symmetry = d.at("symmetry").get<bool>();
+  }
+  const Object res = root.object(
+      "resolution", {"fmax", "order", "points_per_wavelength", "elements_per_wavelength",
+                     "element_size", "path_split", "path_depth", "coarsening_depth"});
+  r.max_frequency = res.positive("fmax");
+  if (res.has("order")) {
+    const double order = res.number("order");
+    if (order == 1)
+      res.fail("order",
+               "1, the trilinear hexahedra, was removed in version 0.7: every validation "
+               "test passes on the spectral elements (orders 2 to 8, default 4)");
+    if (!(order >= 2 && order <= 8 && order == std::floor(order)))
+      res.fail("order", fmt::format("must be a whole number from 2 to 8 (got {})", order));
+    r.order = static_cast<int>(order);
+  }
+  if (res.has("points_per_wavelength")) {
+    r.points_per_wavelength = res.positive("points_per_wavelength");
+  }
+  if (res.has("elements_per_wavelength")) {
+    r.elements_per_wavelength = res.positive("elements_per_wavelength");
+    r.elements_per_wavelength_given = true;
+  }
+  if (res.has("element_size")) r.element_size = res.positive("element_size");
+  if (res.has("path_split")) {
+    const double split = res.number("path_split");
+    if (!(split >= 1 && split <= 4 && split == std::floor(split)))
+      res.fail("path_split", fmt::format("must be a whole number from 1 to 4 (got {})", split));
+    r.path_split = static_cast<int>(split);
+  }
+  if (res.has("coarsening_depth")) r.coarsening_depths = coarsening_depths(res, r.domain_radius);
+  // Time.
+  const Object t = root.object("time", {"duration", "step", "scheme", "hht_alpha"});
+  r.duration = t.positive("duration");
+  if (t.has("step")) r.time_step = t.positive("step");
+  // Earlier run files name the scheme; explicit is the only one (Newmark went with the
+  // trilinear hexahedra in 0.7).
+  if (t.has("scheme") && t.text("scheme") != "explicit")
+    t.fail("scheme", "must be explicit (newmark was the trilinear hexahedra's, removed in 0.7)");
+  if (t.has("hht_alpha")) t.fail("hht_alpha", "applied to the newmark scheme, removed in 0.7");
+  // Load: a vehicle's load file or a test pulse.
+  const Object l = root.object("load", {"file", "cases", "pulse"});
+  if (l.has("file") + l.has("cases") + l.has("pulse") != 1)
+    l.fail("", "give one of file, cases or pulse");
+  auto resolved = [&](const std::string& name) {
+    return (std::filesystem::path(file).parent_path() / name).lexically_normal().string();
+  };
+  if (l.has("file")) {
+    r.load_cases.push_back({"", resolved(l.text("file"))});
+  } else if (l.has("cases")) {
+    if (!l.at("cases").is_array() || l.at("cases").empty())
+      l.fail("cases", "must be a non-empty array of {\"name\", \"file\"}");
+    for (std::size_t i = 0; i < l.at("cases").size(); ++i) {
+      const Object c(l.at("cases")[i], fmt::format("load.cases[{}]", i), file, {"name", "file"});
+      const std::string name = c.text("name");
+      if (name.empty() || name.find('/') != std::string::npos || name.starts_with("."))
+        c.fail("name", "must be a plain directory name");
+      for (const LoadCase& other : r.load_cases)
+        if (other.name == name) c.fail("name", "appears twice");
+      r.load_cases.push_back({name, resolved(c.text("file"))});
+    }
+  } else {
+    const Object p =
+        l.object("pulse", {"kind", "amplitude", "duration", "frequency", "x", "y", "half_size"});
+    TestPulse pulse;
+    const std::string kind = p.text("kind");
+    if (kind == "hann")
+      pulse.kind = PulseKind::hann, pulse.duration = p.positive("duration");
+    else if (kind == "ricker")
+      pulse.kind = PulseKind::ricker, pulse.frequency = p.positive("frequency");
+    else if (kind == "step")
+      pulse.kind = PulseKind::smoothed_step, pulse.duration = p.positive("duration");
+    else
+      p.fail("kind", "must be hann, ricker or step");
+    pulse.amplitude = p.number("amplitude");
+    if (p.has("x")) pulse.x = p.number("x");
+    if (p.has("y")) pulse.y = p.number("y");
+    if (p.has("half_size")) pulse.half_size = p.positive("half_size");
+    r.pulse = pulse;
+  }
+  // Receivers: points, or a line across the road at given distances.
+  const Object rc = root.object("receivers", {"points", "line"});
+  if (rc.has("points")) {
+    if (!rc.at("points").is_array()) rc.fail("points", "must be a list of [x, y]");
+    for (const auto& point : rc.at("points")) {
+      if (!point.is_array() || point.size() != 2 || !point[0].is_number() || !point[1].is_number())
+        rc.fail("points", "each point must be [x, y]");
+      r.receivers.push_back({point[0].get<double>(), point[1].get<double>()});
+    }
+  }
+  if (rc.has("line")) {
+    const Object line = rc.object("line", {"x", "distances"});
+    const double x = line.has("x") ? line.number("x") : 0.0;
+    if (!line.at("distances").is_array()) line.fail("distances", "must be a list of numbers");
+    for (const auto& distance : line.at("distances")) {
+      if (!distance.is_number() || !(distance.get<double>() >= 0))
+        line.fail("distances", "must be non-negative numbers");
+      r.receivers.push_back({x, distance.get<double>()});
+    }
+  }
+  if (r.receivers.empty()) rc.fail("", "give points or a line");
+  if (root.has("outputs")) {
+    const Object o = root.object("outputs", {"snapshots"});
+    if (o.has("snapshots")) r.snapshot_interval = o.positive("snapshots");
+  }
+  return r;
+}
+
+RunDescription read_run_description(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::invalid_argument(path + ": cannot open run file");
+  std::stringstream text;
+  text << in.rdbuf();
+  return parse_run_description(text.str(), path);
+}
+
+}  // namespace soil

@@ -1,0 +1,61 @@
+#pragma once
+// A soilfe run, read from a JSON run file (docs/soil-run-format.md). Every problem names the
+// file and the offending field, e.g. "run.json: site.layers[1].thickness: must be positive".
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "loads/test_pulse.h"
+#include "setup/soil_profile.h"
+
+namespace soil {
+
+struct LoadCase {
+  std::string name;  // the output subdirectory
+  std::string file;
+};
+
+struct RunDescription {
+  std::string file;  // where it was read from
+  SoilProfile site{{}, {}};
+  double domain_radius = 0;
+  std::optional<std::array<double, 2>> domain_centre;  // default: the middle of the load path
+  bool use_symmetry = true;             // the vehicle's centre line y = 0 as a plane of symmetry
+  std::optional<double> core_fraction;  // the core box's half-width over R (mesh default)
+  // A perfectly matched layer of this thickness [m] in the outer shell,
+  // ending on the dashpots (perfectly_matched_layer.h); 0: the dashpots and springs alone.
+  // Default (unset): a fraction of the radius (domain_layout.h).
+  std::optional<double> absorbing_layer;
+  double layer_reflection = 0.01;  // its design reflection (no credit for the dashpots)
+  double max_frequency = 0;
+  // Spectral elements of this order, 2 to 8 (GLL nodes, matrix-free).
+  int order = 4;
+  // GLL intervals per shortest wavelength (element size p c_s,min / (n f_max)).
+  double points_per_wavelength = 5;
+  // Finer cells along the load path: the columns of core cells under the tyres' lateral
+  // bands split path_split times across (1: none).
+  int path_split = 2;
+  // Cells twice as large again below each of these depths [m] (empty: none). Default (unset):
+  // below each first interface under which the ground is 2, 4, ... times as fast as the
+  // slowest, a wavelength deeper (resolution.h).
+  std::optional<std::vector<double>> coarsening_depths;
+  // Or, when given: elements per shortest wavelength.
+  double elements_per_wavelength = 8;
+  bool elements_per_wavelength_given = false;
+  std::optional<double> element_size;
+  double duration = 0;
+  std::optional<double> time_step;
+  // Vehicles' load files (resolved against the run file), stepped together on one mesh; a
+  // single `load.file` is one case with an empty name (its outputs go straight into DIR).
+  std::vector<LoadCase> load_cases;
+  std::optional<TestPulse> pulse;                // or a test load
+  std::vector<std::array<double, 2>> receivers;  // surface points (x, y)
+  std::optional<double> snapshot_interval;       // surface VTU snapshots every so often [s]
+};
+
+// Throws std::invalid_argument with "file: field: message".
+RunDescription read_run_description(const std::string& path);
+RunDescription parse_run_description(const std::string& json_text, const std::string& file);
+
+}  // namespace soil

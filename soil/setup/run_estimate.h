@@ -1,0 +1,25 @@
+#pragma once
+// What a run will cost, from its description alone (nothing built): hexahedra, DOFs, steps,
+// memory and stepping time, and whether that fits this machine and sane bounds. soilfe
+// refuses a run that does not, before building anything, unless told to go ahead.
+#include <string>
+
+#include "setup/domain_layout.h"
+#include "setup/resolution.h"
+#include "setup/run_description.h"
+
+namespace soil {
+
+struct RunEstimate {
+  long hexahedra = 0;
+  long dofs = 0;
+  double steps = 0;
+  double memory_mb = 0;         // peak, roughly
+  double stepping_seconds = 0;  // on two cores
+  std::string excess;           // empty when the run fits; else what exceeds which bound
+};
+
+RunEstimate estimate_run(const RunDescription& run, const Resolution& resolution,
+                         const DomainLayout& layout);
+
+}  // namespace soil

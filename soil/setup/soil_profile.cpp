@@ -1,0 +1,83 @@
+#include "setup/soil_profile.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace soil {
+
+double Material::poisson_ratio() const {
+  const double r =
+      (pressure_wave_speed / shear_wave_speed) * (pressure_wave_speed / shear_wave_speed);
+  return (r - 2) / (2 * (r - 1));
+}
+
+double Material::lame_lambda() const {
+  return density *
+         (pressure_wave_speed * pressure_wave_speed - 2 * shear_wave_speed * shear_wave_speed);
+}
+
+double Material::pressure_speed_from(double cs, double nu) {
+  if (!(nu >= 0 && nu < 0.5)) throw std::invalid_argument("Poisson's ratio must be in [0, 0.5)");
+  return cs * std::sqrt((2 - 2 * nu) / (1 - 2 * nu));
+}
+
+double Material::rayleigh_wave_speed() const {
+  // (2 - x)^2 = 4 sqrt(1 - x) sqrt(1 - x k), x = (c_R / c_s)^2, k = (c_s / c_p)^2: bisection
+  // on (0, 1), where the Rayleigh root is the only one.
+  const double k = std::pow(shear_wave_speed / pressure_wave_speed, 2);
+  auto f = [&](double x) {
+    return std::pow(2 - x, 2) - 4 * std::sqrt(1 - x) * std::sqrt(1 - x * k);
+  };
+  double lo = 1e-6, hi = 1 - 1e-12;
+  for (int i = 0; i < 200; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (f(lo) * f(mid) <= 0 ? hi : lo) = mid;
+  }
+  return shear_wave_speed * std::sqrt(0.5 * (lo + hi));
+}
+
+SoilProfile::SoilProfile(std::vector<Layer> layers, Material half_space)
+    : layers_(std::move(layers)), half_space_(half_space) {}
+
+const Material& SoilProfile::at_depth(double depth) const {
+  double top = 0;
+  for (const Layer& l : layers_) {
+    if (depth < top + l.thickness) return l.material;
+    top += l.thickness;
+  }
+  return half_space_;
+}
+
+double SoilProfile::slowest_shear_speed() const {
+  double c = half_space_.shear_wave_speed;
+  for (const Layer& l : layers_) c = std::min(c, l.material.shear_wave_speed);
+  return c;
+}
+
+double SoilProfile::largest_damping_ratio() const {
+  double xi = half_space_.damping_ratio;
+  for (const Layer& l : layers_) xi = std::max(xi, l.material.damping_ratio);
+  return xi;
+}
+
+bool SoilProfile::uniform_damping() const {
+  return std::all_of(layers_.begin(), layers_.end(), [&](const Layer& l) {
+    return l.material.damping_ratio == half_space_.damping_ratio;
+  });
+}
+
+double SoilProfile::fastest_pressure_speed() const {
+  double c = half_space_.pressure_wave_speed;
+  for (const Layer& l : layers_) c = std::max(c, l.material.pressure_wave_speed);
+  return c;
+}
+
+std::vector<double> SoilProfile::interface_depths() const {
+  std::vector<double> depths;
+  double top = 0;
+  for (const Layer& l : layers_) depths.push_back(top += l.thickness);
+  return depths;
+}
+
+}  // namespace soil

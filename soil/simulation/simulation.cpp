@@ -1,0 +1,203 @@
+#include "simulation/simulation.h"
+
+#include <fmt/format.h>
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <optional>
+
+#include "operator/element_kernel.h"
+#include "parallel/element_partition.h"
+#include "parallel/parallel.h"
+#include "simulation/case_outputs.h"
+#include "stepping/explicit_stepper.h"
+#include "stepping/ground_model.h"
+#include "stepping/stable_time_step.h"
+#include "stepping/static_solve.h"
+
+namespace soil {
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+std::optional<double> symmetry_plane(const PreparedRun& p) {
+  return p.layout.mesh.half ? std::optional<double>(p.mesh.centre.y()) : std::nullopt;
+}
+
+// The initial loads' static state, when they are large enough to matter: a load of less than
+// 1e-6 of the case's peak (a pulse's start) starts from rest.
+CaseMatrix initial_state(const GroundModel& model, const CaseMatrix& f0,
+                         const std::vector<double>& peaks, int* iterations) {
+  CaseMatrix u0 = CaseMatrix::Zero(f0.rows(), f0.cols());
+  std::vector<Eigen::Index> loaded;
+  for (Eigen::Index j = 0; j < f0.cols(); ++j)
+    if (f0.col(j).cwiseAbs().sum() > 1e-6 * peaks[j]) loaded.push_back(j);
+  *iterations = 0;
+  if (loaded.empty()) return u0;
+  CaseMatrix f(f0.rows(), static_cast<Eigen::Index>(loaded.size()));
+  for (std::size_t i = 0; i < loaded.size(); ++i) f.col(i) = f0.col(loaded[i]);
+  // To 1e-6 of the load: the start then shakes with a millionth of the static response.
+  const CaseMatrix u = solve_static(model, f, 1e-6, iterations);
+  for (std::size_t i = 0; i < loaded.size(); ++i) u0.col(loaded[i]) = u.col(i);
+  return u0;
+}
+
+// The largest total vertical load each case applies (for the static state's threshold).
+std::vector<double> peak_loads(const PreparedRun& p) {
+  std::vector<double> peaks;
+  if (p.run.pulse) peaks.push_back(std::abs(p.run.pulse->amplitude));
+  for (const LoadHistory& h : p.loads) {
+    double peak = 0;
+    for (std::size_t i = 0; i < h.times.size(); ++i) {
+      double sum = 0;
+      for (const TyreHistory& t : h.tyres) sum += std::abs(t.samples[i].fz);
+      peak = std::max(peak, sum);
+    }
+    peaks.push_back(peak);
+  }
+  return peaks;
+}
+
+// Each receiver's history from the lowest process that holds every node it reads, on the
+// root (the others' records of it are of nodes they do not step).
+void gather_receivers(std::vector<Receivers>& receivers, const std::vector<int>& local_nodes,
+                      std::size_t node_count) {
+  if (world().size == 1) return;
+  std::vector<char> local(node_count, 0);
+  for (int node : local_nodes) local[node] = 1;
+  for (Receivers& set : receivers)
+    for (std::size_t r = 0; r < set.size(); ++r) {
+      bool mine = true;
+      for (int node : set.nodes(r)) mine = mine && local[node];
+      const int owner = lowest_rank_where(mine);
+      std::vector<double> values = set.history(r);
+      send_to_root(values, owner);
+      if (world().root()) set.set_history(r, values);
+    }
+}
+
+// The border's perfectly matched layer for the run (none: inactive).
+PerfectlyMatchedLayer absorbing_layer(const PreparedRun& p) {
+  const double thickness = p.layout.absorbing_layer;
+  if (thickness <= 0) return {};
+  return PerfectlyMatchedLayer::design(p.mesh.centre, p.mesh.radius, thickness,
+                                       p.run.site.fastest_pressure_speed(), p.run.layer_reflection);
+}
+
+std::vector<Receivers> simulate_cases(const PreparedRun& p, const SimulationOptions& options,
+                                      SimulationSummary* summary) {
+  const auto start = std::chrono::steady_clock::now();
+  const RunDescription& run = p.run;
+  const Processes processes = world();
+  // The whole model on every process for the static state and the step (the same on all, so
+  // they agree bit for bit); with several processes, each then steps its own part.
+  const PerfectlyMatchedLayer layer = absorbing_layer(p);
+  auto whole = std::make_unique<GroundModel>(make_nodal_mesh(p.mesh, run.order), run.site,
+                                             run.max_frequency, std::vector<int>{}, 0, layer);
+  SurfaceLoadIntegrator surface(p.mesh.surface, 8, symmetry_plane(p));
+  surface.use_gll_faces(whole->mesh().surface_nodes, whole->mesh().basis);
+  CaseOutputs outputs(p, surface, p.mesh, options);
+  const double limit = stable_time_step(*whole);
+  const double dt = std::min(run.time_step.value_or(limit), limit);
+  const long steps = std::lround(std::ceil(run.duration / dt));
+  if (processes.root()) {
+    fmt::print(
+        "spectral elements of order {}: {} DOFs ({:.1f} s); time step {:.3g} s (stable limit "
+        "{:.3g} s), {} steps{}\n",
+        run.order, whole->dofs(), seconds_since(start), dt, limit, steps,
+        processes.size > 1 ? fmt::format(", on {} processes", processes.size) : "");
+    if (layer.active())
+      fmt::print(
+          "absorbing layer: {:.2f} m to the border ({:.2f} m to {:.2f} m), d0 = {:.4g} 1/s; {} of "
+          "{} element batches step its memory\n",
+          layer.thickness, layer.inner_radius, p.mesh.radius, layer.peak_damping,
+          whole->stiffness().layer_batches(), whole->stiffness().batches());
+    if (whole->damping().active()) {
+      std::string ratios;
+      for (double f : {1.0, 2.0, 5.0, 10.0, 20.0, 50.0, 100.0})
+        if (f <= run.max_frequency + 1e-9)
+          ratios += fmt::format(" {:.3g}% at {:g} Hz,", 100 * whole->damping().ratio_at(f), f);
+      fmt::print("viscoelastic damping ({} mechanisms, speeds as given at {:.3g} Hz):{}\n",
+                 whole->damping().weights.size(), whole->damping().reference_frequency,
+                 ratios.substr(0, ratios.size() - 1));
+    }
+    std::fflush(stdout);
+  }
+  CaseMatrix f0 = CaseMatrix::Zero(whole->dofs(), outputs.cases());
+  outputs.add_forces(0.0, f0);
+  int iterations = 0;
+  const CaseMatrix u0 = initial_state(*whole, f0, peak_loads(p), &iterations);
+  // What stepping adds to the loads, row by row. With the layer it steps from rest on the
+  // loads' change (spectral_model.h): less the initial loads, on their few rows. Without, from
+  // the static state: the border's held reaction, on the border's DOFs only.
+  std::vector<long> offset_rows;
+  CaseMatrix offset;
+  if (layer.active()) {
+    offset = -f0;
+    for (long d = 0; d < f0.rows(); ++d)
+      if (!f0.row(d).isZero()) offset_rows.push_back(d);
+  } else {
+    offset = held_border_forces(*whole, u0);
+  }
+  std::unique_ptr<GroundModel> part;
+  if (processes.size > 1)
+    part = std::make_unique<GroundModel>(
+        make_nodal_mesh(p.mesh, run.order), run.site, run.max_frequency,
+        partition_elements(p.mesh, processes.size, kernel_lanes), processes.rank, layer);
+  const GroundModel& model = part ? *part : *whole;
+  if (part) whole.reset();
+  outputs.use_processes(model.stiffness().nodes(), model.mesh().nodes.size());
+  if (!layer.active())
+    for (const BorderNode& b : model.border())
+      for (int c = 0; c < 3; ++c) offset_rows.push_back(3L * b.node + c);
+  const double setup = seconds_since(start);
+  if (processes.root()) {
+    fmt::print("static equilibrium under the initial loads: {} ({:.1f} s set-up)\n",
+               iterations ? fmt::format("{} CG iterations", iterations)
+                          : std::string("not needed (at rest)"),
+               setup);
+    std::fflush(stdout);
+  }
+  outputs.start_stepping(dt);
+  if (layer.active()) outputs.add_static_state(u0);
+  step_central_differences(
+      model, dt, run.duration,
+      [&](double t, CaseMatrix& f) {
+        outputs.add_forces(t, f);
+        for (long d : offset_rows) f.row(d) += offset.row(d);
+      },
+      [&](const SteppingState& s) { outputs.sample(s); },
+      layer.active() ? CaseMatrix::Zero(model.dofs(), outputs.cases()) : u0);
+  if (summary) {
+    summary->steps = steps, summary->time_step = dt, summary->dofs = model.dofs();
+    summary->stable_time_step = limit, summary->static_iterations = iterations;
+    summary->seconds_setup = setup, summary->seconds_stepping = outputs.seconds_stepping();
+  }
+  std::vector<Receivers> receivers = outputs.finish();
+  gather_receivers(receivers, model.stiffness().nodes(), model.mesh().nodes.size());
+  return receivers;
+}
+
+}  // namespace
+
+std::vector<Receivers> simulate(const PreparedRun& p, const SimulationOptions& options,
+                                SimulationSummary* summary) {
+  std::vector<Receivers> receivers = simulate_cases(p, options, summary);
+  if (options.limit_band)
+    for (Receivers& r : receivers) r.limit_band(p.run.max_frequency);
+  return receivers;
+}
+
+double peak_memory_mb() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_maxrss / 1024.0;
+}
+
+}  // namespace soil

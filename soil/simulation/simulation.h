@@ -1,0 +1,26 @@
+#pragma once
+// One soilfe run stepped: the ground model of the prepared run (setup/prepared_run.h), its
+// static state, its stable step, the time stepping of every load case together with their
+// receivers, shared among the processes.
+#include <vector>
+
+#include "output/receivers.h"
+#include "setup/prepared_run.h"
+#include "simulation/simulation_options.h"
+
+namespace soil {
+
+struct SimulationSummary {
+  long steps = 0;
+  double time_step = 0, stable_time_step = 0, seconds_setup = 0, seconds_stepping = 0;
+  int dofs = 0, static_iterations = 0;
+};
+
+// Steps the prepared run's load cases together and returns their receivers, one per case
+// (write them with Receivers::write).
+std::vector<Receivers> simulate(const PreparedRun& prepared, const SimulationOptions& options,
+                                SimulationSummary* summary = nullptr);
+
+double peak_memory_mb();  // of this process so far
+
+}  // namespace soil

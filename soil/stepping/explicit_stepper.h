@@ -1,0 +1,14 @@
+#pragma once
+// The time stepping: central differences on the ground model, every load case at once.
+#include "stepping/ground_model.h"
+#include "stepping/stepping_state.h"
+
+namespace soil {
+
+// Central differences from rest at `initial`, memory variables by the trapezoidal rule,
+// dashpots node by node implicitly (they do not limit the step).
+void step_central_differences(const GroundModel& model, double dt, double duration,
+                              const CaseForces& forces, const StateSampler& sample,
+                              const CaseMatrix& initial);
+
+}  // namespace soil

@@ -1,0 +1,107 @@
+#include "stepping/ground_model.h"
+
+#include <algorithm>
+
+#include "boundary/infinite_element.h"
+
+namespace soil {
+
+namespace {
+
+ViscoelasticDamping damping_for(const SoilProfile& site, double max_frequency) {
+  return fit_constant_q(site.largest_damping_ratio(), 1.0, std::max(max_frequency, 2.0));
+}
+
+MaterialAt unrelaxed(const SoilProfile& site, const ViscoelasticDamping& damping) {
+  const double largest = site.largest_damping_ratio();
+  return [&site, &damping, largest](const Eigen::Vector3d& p) {
+    const Material& m = site.at_depth(-p.z());
+    const double scale = largest > 0 ? m.damping_ratio / largest : 0.0;
+    const double factor = damping.active() ? damping.unrelaxed_factor(scale) : 1.0;
+    return PointMaterial{factor * m.lame_lambda(), factor * m.shear_modulus(), m.density, scale};
+  };
+}
+
+}  // namespace
+
+GroundModel::GroundModel(NodalMesh mesh, const SoilProfile& site, double max_frequency,
+                         const std::vector<int>& owner, int rank,
+                         const PerfectlyMatchedLayer& layer)
+    : mesh_(std::move(mesh)),
+      site_(site),
+      damping_(damping_for(site, max_frequency)),
+      stiffness_(mesh_, unrelaxed(site, damping_), owner, rank, layer),
+      border_(border_nodes(mesh_, site)),
+      layer_(layer) {
+  std::vector<char> hanging(mesh_.nodes.size(), 0);
+  for (const HangingNode& h : mesh_.hanging) hanging[h.node] = 1;
+  if (layer_.active())
+    for (int node : stiffness_.nodes())
+      if (const auto p = layer_.at(mesh_.nodes[node]); p.d > 0 && !hanging[node])
+        layer_nodes_.push_back({node, p.d + 2 * p.a, 2 * p.a * p.d + p.a * p.a, p.a * p.a * p.d});
+  // Hanging nodes follow their masters (fill_hanging): no unknowns of their own.
+  for (int node : mesh_.symmetry_nodes)
+    if (!hanging[node]) constrained_dofs_.push_back(3 * node + 1);
+  for (const HangingNode& h : mesh_.hanging)
+    for (int c = 0; c < 3; ++c) constrained_dofs_.push_back(3 * h.node + c);
+  std::sort(constrained_dofs_.begin(), constrained_dofs_.end());
+  if (!owner.empty()) {  // this process's border nodes only
+    std::vector<char> local(mesh_.nodes.size(), 0);
+    for (int node : stiffness_.nodes()) local[node] = 1;
+    std::erase_if(border_, [&](const BorderNode& b) { return !local[b.node]; });
+  }
+  std::vector<Eigen::Triplet<double>> springs;
+  for (const BorderNode& b : border_) {
+    const Eigen::Matrix3d k = b.stiffness();
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) springs.emplace_back(3 * b.node + i, 3 * b.node + j, k(i, j));
+  }
+  Eigen::SparseMatrix<double> spring_matrix(dofs(), dofs());
+  spring_matrix.setFromTriplets(springs.begin(), springs.end());
+  if (mesh_.hanging.empty()) {
+    far_field_static_ = infinite_elements(mesh_, site) - spring_matrix;
+  } else {
+    const Eigen::SparseMatrix<double> C =
+        constraint_matrix(mesh_.hanging, static_cast<int>(mesh_.nodes.size()));
+    far_field_static_ =
+        Eigen::SparseMatrix<double>(C.transpose() * infinite_elements(mesh_, site) * C) -
+        spring_matrix;
+  }
+  far_field_static_.makeCompressed();
+  for (const BorderNode& b : border_)
+    for (int c = 0; c < 3; ++c) border_dofs_.push_back(3L * b.node + c);
+}
+
+void GroundModel::add_far_field(const CaseMatrix& x, CaseMatrix& y) const {
+  const long rows = static_cast<long>(border_dofs_.size()), k = x.cols();
+  const int* start = far_field_static_.outerIndexPtr();
+  const int* column = far_field_static_.innerIndexPtr();
+  const double* value = far_field_static_.valuePtr();
+#pragma omp parallel for schedule(static)
+  for (long i = 0; i < rows; ++i) {
+    const long row = border_dofs_[i];
+    for (long j = 0; j < k; ++j) {
+      double sum = 0;
+      for (int s = start[row]; s < start[row + 1]; ++s)
+        sum += value[s] * x.data()[column[s] * k + j];
+      y.data()[row * k + j] += sum;
+    }
+  }
+}
+
+void GroundModel::internal_forces(const CaseMatrix& x, const CaseMatrix* z, CaseMatrix& y,
+                                  LayerState* layer) const {
+  const long k = x.cols();
+  y.resize(x.rows(), k);
+  for (long j = 0; j < k; ++j)
+    if (layer)
+      stiffness_.apply(x.data() + j, z ? z->data() + j : nullptr, y.data() + j, k, *layer,
+                       static_cast<int>(j));
+    else
+      stiffness_.apply(x.data() + j, z ? z->data() + j : nullptr, y.data() + j, k);
+#pragma omp parallel for schedule(static)
+  for (const BorderNode& b : border_)
+    y.middleRows<3>(3 * b.node) += b.stiffness() * x.middleRows<3>(3 * b.node);
+}
+
+}  // namespace soil
