@@ -8,6 +8,8 @@
 #include <cstring>
 #include <filesystem>
 #include <iostream>
+#include <nlohmann/json.hpp>
+#include <optional>
 
 #include "contact_load_file.h"
 #include "equations_of_motion.h"
@@ -26,7 +28,7 @@ struct Options {
   std::vector<std::string> parameter_files, assignments, initial;
   double duration = 5, rate = 1000, rtol = 1e-5, atol = 1e-8;
   long max_steps = 500000;
-  std::string out, loads, pressures, bump, bump_left, bump_right, tyre;
+  std::string out, loads, pressures, record, bump, bump_left, bump_right, tyre;
   double speed_kmh = 0;
   bool speed_given = false, duration_given = false;
   std::vector<std::string> given_empty;  // options given with an empty value
@@ -41,8 +43,10 @@ constexpr double max_output_rows = 5e6;  // about 0.5 GB of load file for a two-
 void check_outputs(const Options& o) {
   namespace fs = std::filesystem;
   std::vector<std::pair<std::string, std::string>> outputs;  // option, path
-  for (const auto& [option, path] :
-       {std::pair{"--out", o.out}, {"--loads", o.loads}, {"--pressures", o.pressures}})
+  for (const auto& [option, path] : {std::pair{"--out", o.out},
+                                     {"--loads", o.loads},
+                                     {"--pressures", o.pressures},
+                                     {"--record", o.record}})
     if (!path.empty()) outputs.emplace_back(option, path);
   auto same = [](const std::string& a, const std::string& b) {
     std::error_code e;
@@ -185,8 +189,26 @@ VehicleSetup setup_from(const Options& o, const ModelDefinition& def) {
   return setup;
 }
 
+// The run's record (--record): what the driver and the report read of the run, instead of
+// the load file's comments (docs/load-format.md).
+nlohmann::json record_of(const std::string& program, const RunPlan& plan, const Options& o) {
+  nlohmann::json road = {{"left", plan.roads.left.text}, {"right", plan.roads.right.text}};
+  if (plan.roads.start() < plan.roads.end())
+    road["placed_from_m"] = plan.roads.start(), road["placed_to_m"] = plan.roads.end();
+  return {{"program", program},
+          {"version", BUMPWAVE_VERSION},
+          {"vehicle", plan.model.definition->name},
+          {"speed_m_s", plan.speed},
+          {"duration_s", plan.duration},
+          {"rate_hz", o.rate},
+          {"tyre_model", tyre_model_text(*plan.model.definition, o.tyre)},
+          {"road", road},
+          {"outputs", {{"history", o.out}, {"loads", o.loads}, {"pressures", o.pressures}}}};
+}
+
 void simulate(const Options& o, const VehicleModel& model, Workspace& ws, const Eigen::VectorXd& q,
-              const Eigen::VectorXd& v, double duration, const LoadFileHeader& header) {
+              const Eigen::VectorXd& v, double duration, const LoadFileHeader& header,
+              nlohmann::json record) {
   IntegrationOptions options;
   options.duration = duration, options.output_rate = o.rate;
   options.relative_tolerance = o.rtol, options.absolute_tolerance = o.atol;
@@ -210,8 +232,17 @@ void simulate(const Options& o, const VehicleModel& model, Workspace& ws, const 
         if (history) history->write(t, w);
         if (loads) loads->write(t, w);
       });
+  std::optional<AtomicOutputFile> record_file;
+  if (!o.record.empty()) {
+    record["integration"] = {{"steps", stats.steps},
+                             {"residual_evaluations", stats.residual_evaluations},
+                             {"wall_seconds", stats.wall_seconds}};
+    record_file.emplace(o.record);
+    record_file->stream() << record.dump(2) << "\n";
+  }
   // All outputs as one unit: none replaced unless every one is complete.
   std::vector<AtomicOutputFile*> outputs;
+  if (record_file) outputs.push_back(&*record_file);
   if (history) outputs.push_back(&history->file());
   if (loads)
     for (AtomicOutputFile* f : loads->files()) outputs.push_back(f);
@@ -225,7 +256,7 @@ void simulate(const Options& o, const VehicleModel& model, Workspace& ws, const 
         stats.error_test_failures);
 }
 
-int run(const Options& o, const VehicleDescription& vehicle) {
+int run(const std::string& program, const Options& o, const VehicleDescription& vehicle) {
   for (const std::string& option : o.given_empty)
     throw std::invalid_argument(option +
                                 ": empty value (a road is e.g. trapezoid:height=0.054,...)");
@@ -250,7 +281,7 @@ int run(const Options& o, const VehicleDescription& vehicle) {
   }
   if (o.modes) return print_modes(plan.model, modes(linearise(plan.model, ws, 0.0, plan.q))), 0;
   simulate(o, plan.model, ws, plan.q, plan.v, plan.duration,
-           header_of(plan.model, o, plan.roads, plan.speed));
+           header_of(plan.model, o, plan.roads, plan.speed), record_of(program, plan, o));
   return 0;
 }
 
@@ -280,6 +311,8 @@ int run_vehicle_cli(int argc, char** argv, const VehicleDescription& vehicle) {
                  "tyre model of every tyre: fromm or point (default: as the model declares)");
   app.add_option("--loads", o.loads, "load file for soilfe (docs/load-format.md)");
   app.add_option("--pressures", o.pressures, "companion file: contact pressure along each patch");
+  app.add_option("--record", o.record,
+                 "the run's record (JSON): vehicle, speed, roads and where they were placed");
   app.add_option("--rate", o.rate, "output rate [Hz]")->check(CLI::PositiveNumber);
   app.add_option("--out", o.out,
                  "time history CSV: t, coordinates with rates and accelerations, element forces");
@@ -304,10 +337,11 @@ int run_vehicle_cli(int argc, char** argv, const VehicleDescription& vehicle) {
                                       {"--bump-right", o.bump_right},
                                       {"--out", o.out},
                                       {"--loads", o.loads},
-                                      {"--pressures", o.pressures}})
+                                      {"--pressures", o.pressures},
+                                      {"--record", o.record}})
     if (app.count(option) > 0 && value.empty()) o.given_empty.push_back(option);
   try {
-    return run(o, vehicle);
+    return run(program, o, vehicle);
   } catch (const std::exception& e) {
     std::cerr << program << ": error: " << e.what() << "\n";
     return 1;
