@@ -14,12 +14,14 @@
 #include <iostream>
 #include <optional>
 
+#include "io/atomic_write.h"
 #include "io/interruption.h"
 #include "io/output_paths.h"
 #include "io/output_staging.h"
 #include "parallel/parallel.h"
 #include "setup/prepared_run.h"
 #include "setup/run_report.h"
+#include "simulation/run_record.h"
 #include "simulation/simulation.h"
 
 namespace {
@@ -84,17 +86,23 @@ int run(int argc, char** argv) {
     const auto receivers =
         soil::simulate(prepared, {.progress = !quiet, .output_directory = write_to}, &summary);
     if (!root) return 0;
+    // The record beside the results, and in each load case's folder (a study moves those).
+    const std::string record = soil::run_record(prepared, summary).dump(2) + "\n";
+    bumpwave::write_atomically(std::filesystem::path(write_to) / "run_record.json", record);
     std::string written;
     for (std::size_t i = 0; i < receivers.size(); ++i) {
-      receivers[i].write(soil::case_directory(prepared.run, write_to, i),
-                         prepared.run.max_frequency);
+      const std::string case_dir = soil::case_directory(prepared.run, write_to, i);
+      receivers[i].write(case_dir, prepared.run.max_frequency);
+      if (case_dir != write_to)
+        bumpwave::write_atomically(std::filesystem::path(case_dir) / "run_record.json", record);
       const std::string dir = soil::case_directory(prepared.run, out_dir, i);
       written += (written.empty() ? "" : ", ") + dir;
     }
     staging->commit();
     fmt::print(
         "{} steps of {:.3g} s: setup {:.1f} s, stepping {:.1f} s ({:.3g} s per step), peak "
-        "memory {:.0f} MB\nwrote receivers.csv, ppv.csv, spectra.csv, third_octaves.csv to {}\n",
+        "memory {:.0f} MB\nwrote receivers.csv, ppv.csv, spectra.csv, third_octaves.csv, "
+        "run_record.json to {}\n",
         summary.steps, summary.time_step, summary.seconds_setup, summary.seconds_stepping,
         summary.seconds_stepping / summary.steps, soil::peak_memory_mb(), written);
     return 0;

@@ -44,9 +44,12 @@ void print_report(const PreparedRun& p) {
                p.loads[i].tyres.size(), p.loads[i].times.size(), p.loads[i].times.front(),
                p.loads[i].times.back(), bumpwave::file_checksum(run.load_cases[i].file));
   print_site(run);
-  fmt::print("damping: constant Q over 1-{:.0f} Hz (3 viscoelastic mechanisms){}\n",
-             run.max_frequency,
-             run.site.uniform_damping() ? "" : ", each layer's weights scaled by its xi");
+  if (run.site.largest_damping_ratio() > 0)
+    fmt::print("damping: constant Q over 1-{:.0f} Hz (3 viscoelastic mechanisms){}\n",
+               run.max_frequency,
+               run.site.uniform_damping() ? "" : ", each layer's weights scaled by its xi");
+  else
+    fmt::print("damping: none (an undamped ground)\n");
   fmt::print("element size {:.3f} m ({:.1f} GLL intervals per shortest wavelength {:.2f} m){}\n",
              r.element_size, run.order * r.shortest_wavelength / r.element_size,
              r.shortest_wavelength, r.under_resolved ? "  WARNING: under-resolved" : "");

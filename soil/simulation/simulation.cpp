@@ -177,6 +177,8 @@ std::vector<Receivers> simulate_cases(const PreparedRun& p, const SimulationOpti
   if (summary) {
     summary->steps = steps, summary->time_step = dt, summary->dofs = model.dofs();
     summary->stable_time_step = limit, summary->static_iterations = iterations;
+    summary->processes = processes.size, summary->damping = model.damping();
+    summary->absorbing_layer = layer.active() ? layer.thickness : 0.0;
     summary->seconds_setup = setup, summary->seconds_stepping = outputs.seconds_stepping();
   }
   std::vector<Receivers> receivers = outputs.finish();

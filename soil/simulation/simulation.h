@@ -4,6 +4,7 @@
 // receivers, shared among the processes.
 #include <vector>
 
+#include "operator/viscoelastic_damping.h"
 #include "output/receivers.h"
 #include "setup/prepared_run.h"
 #include "simulation/simulation_options.h"
@@ -13,7 +14,9 @@ namespace soil {
 struct SimulationSummary {
   long steps = 0;
   double time_step = 0, stable_time_step = 0, seconds_setup = 0, seconds_stepping = 0;
-  int dofs = 0, static_iterations = 0;
+  int dofs = 0, static_iterations = 0, processes = 1;
+  ViscoelasticDamping damping;  // as fitted to the site (inactive: undamped)
+  double absorbing_layer = 0;   // the border's perfectly matched layer [m] (0: none)
 };
 
 // Steps the prepared run's load cases together and returns their receivers, one per case

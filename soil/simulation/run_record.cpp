@@ -1,0 +1,125 @@
+#include "simulation/run_record.h"
+
+#include "io/file_checksum.h"
+#include "mesh/nodal_mesh.h"
+#include "setup/resolution.h"
+
+namespace soil {
+namespace {
+
+using nlohmann::json;
+
+json material(const Material& m) {
+  return {{"cs_m_s", m.shear_wave_speed},
+          {"cp_m_s", m.pressure_wave_speed},
+          {"rho_kg_m3", m.density},
+          {"nu", m.poisson_ratio()},
+          {"damping", m.damping_ratio}};
+}
+
+json site(const SoilProfile& profile) {
+  json layers = json::array();
+  for (const auto& l : profile.layers()) {
+    json layer = material(l.material);
+    layer["thickness_m"] = l.thickness;
+    layers.push_back(layer);
+  }
+  return {{"layers", layers}, {"halfspace", material(profile.half_space())}};
+}
+
+json load_cases(const PreparedRun& p) {
+  json cases = json::array();
+  for (std::size_t i = 0; i < p.loads.size(); ++i)
+    cases.push_back({{"name", p.run.load_cases[i].name},
+                     {"file", p.run.load_cases[i].file},
+                     {"checksum", bumpwave::file_checksum(p.run.load_cases[i].file)},
+                     {"tyres", p.loads[i].tyres.size()},
+                     {"samples", p.loads[i].times.size()},
+                     {"from_s", p.loads[i].times.front()},
+                     {"to_s", p.loads[i].times.back()}});
+  return cases;
+}
+
+json damping(const PreparedRun& p, const ViscoelasticDamping& d) {
+  if (!d.active()) return {{"model", "none"}};
+  json ratios = json::array();
+  for (double f : {1.0, 2.0, 5.0, 10.0, 20.0, 50.0, 100.0})
+    if (f <= p.run.max_frequency + 1e-9) ratios.push_back({{"f_hz", f}, {"xi", d.ratio_at(f)}});
+  return {{"model", "constant Q"},
+          {"mechanisms", d.weights.size()},
+          {"band_hz", {1.0, std::max(p.run.max_frequency, 2.0)}},
+          {"fitted_xi", d.damping_ratio},
+          {"reference_frequency_hz", d.reference_frequency},
+          {"each_layer_scaled", !p.run.site.uniform_damping()},
+          {"achieved", ratios}};
+}
+
+json resolution(const PreparedRun& p) {
+  const Resolution& r = p.resolution;
+  json levels = json::array();
+  for (std::size_t i = 0; i < p.mesh.coarsened_below.size(); ++i)
+    levels.push_back({{"below_m", p.mesh.coarsened_below[i]},
+                      {"cell_size_m", (2 << i) * r.element_size},
+                      {"under_resolved", coarse_level_under_resolved(p.run, r, int(i) + 1,
+                                                                     p.mesh.coarsened_below[i])}});
+  return {{"fmax_hz", p.run.max_frequency},
+          {"order", p.run.order},
+          {"element_size_m", r.element_size},
+          {"shortest_wavelength_m", r.shortest_wavelength},
+          {"gll_intervals_per_wavelength", p.run.order * r.shortest_wavelength / r.element_size},
+          {"under_resolved", r.under_resolved},
+          {"coarser_levels", levels}};
+}
+
+json mesh(const PreparedRun& p, const SimulationSummary& s) {
+  const HemisphereMesh& m = p.mesh;
+  return {{"kind", p.layout.mesh.half ? "half hemisphere" : "hemisphere"},
+          {"radius_m", m.radius},
+          {"centre_m", {m.centre.x(), m.centre.y()}},
+          {"core_half_width_m", m.core_half_width},
+          {"hexahedra", m.elements.size()},
+          {"vertices", m.nodes.size()},
+          {"gll_nodes", gll_node_count(m, p.run.order)},
+          {"dofs", s.dofs},
+          {"path_split", p.layout.mesh.path_split}};
+}
+
+json border(const PreparedRun& p, const SimulationSummary& s) {
+  json b = {{"static", "infinite elements (1/r decay)"}, {"faces", p.mesh.border.size()}};
+  if (s.absorbing_layer > 0) {
+    b["stepping"] = "perfectly matched layer ending on dashpots";
+    b["absorbing_layer_m"] = s.absorbing_layer;
+  } else {
+    b["stepping"] = "dashpots and springs, the infinite elements' reaction held";
+  }
+  return b;
+}
+
+}  // namespace
+
+json run_record(const PreparedRun& p, const SimulationSummary& s) {
+  json record = {{"program", "soilfe"},
+                 {"version", BUMPWAVE_VERSION},
+                 {"run_file", p.run.file},
+                 {"load_cases", load_cases(p)},
+                 {"site", site(p.run.site)},
+                 {"damping", damping(p, s.damping)},
+                 {"resolution", resolution(p)},
+                 {"mesh", mesh(p, s)},
+                 {"border", border(p, s)},
+                 {"time",
+                  {{"duration_s", p.run.duration},
+                   {"time_step_s", s.time_step},
+                   {"stable_time_step_s", s.stable_time_step},
+                   {"steps", s.steps}}},
+                 {"static_state", {{"cg_iterations", s.static_iterations}}},
+                 {"processes", s.processes},
+                 {"timings",
+                  {{"setup_s", s.seconds_setup},
+                   {"stepping_s", s.seconds_stepping},
+                   {"peak_memory_mb", peak_memory_mb()}}}};
+  if (p.run.pulse) record["pulse"] = {{"amplitude_n", p.run.pulse->amplitude}};
+  return record;
+}
+
+}  // namespace soil
