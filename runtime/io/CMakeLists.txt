@@ -1,7 +1,7 @@
 # The I/O every program shares, and nothing of the vehicle's or the ground's models: CSV with
 # units in the headers (columns by name), the load file's format, checksums, spectra and
-# filters of records, outputs committed whole (files, sets of files, folders) with one signal
-# handler, and JSON objects checked field by field. Included as "io/NAME.h".
+# filters of records, outputs committed whole (files, sets of files, folders merged or swapped
+# in) with one signal handler, and JSON objects checked field by field. Included as "io/NAME.h".
 find_package(nlohmann_json 3 REQUIRED)
 
 add_library(bumpwave_io STATIC
@@ -12,7 +12,8 @@ add_library(bumpwave_io STATIC
   json_object.cpp
   output_paths.cpp
   output_staging.cpp
-  spectra.cpp)
+  spectra.cpp
+  staged_folder.cpp)
 target_include_directories(bumpwave_io PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/runtime> $<INSTALL_INTERFACE:include/bumpwave>)
 target_link_libraries(bumpwave_io PUBLIC nlohmann_json::nlohmann_json PRIVATE fmt::fmt)

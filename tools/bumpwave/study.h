@@ -1,0 +1,25 @@
+#pragma once
+// A sensitivity study in the manner of the reference study's section 5: every combination of
+// bump shape, height and speed, the vehicles in parallel (--jobs), then one soil model for up
+// to 8 of them (the ground is linear: the scenarios are load cases on one mesh, stepped
+// together), then their reports; their PPV against distance gathered in OUT/ppv.csv,
+// OUT/summary.md and OUT/ppv_distance.png (study_summary.h).
+#include <string>
+
+#include "prediction_options.h"
+#include "programs.h"
+
+namespace bumpwave::driver {
+
+struct StudyOptions {
+  std::string out = "results/study", shapes = "trapezoid halfsine", speeds = "30 60",
+              heights = "0.054", jobs;  // jobs: default the cores
+  bool resume = false;                  // keep the scenarios an earlier run completed
+  PredictOptions base;                  // the scenario file's and the options every case takes
+};
+
+// Throws std::invalid_argument on bad options (before anything is written), CommandFailed
+// when a program fails.
+void study(const StudyOptions& options, const Programs& programs);
+
+}  // namespace bumpwave::driver
