@@ -18,6 +18,7 @@
 #include "io/interruption.h"
 #include "io/output_paths.h"
 #include "io/output_staging.h"
+#include "output/receiver_files.h"
 #include "parallel/parallel.h"
 #include "setup/prepared_run.h"
 #include "setup/run_report.h"
@@ -92,7 +93,7 @@ int run(int argc, char** argv) {
     std::string written;
     for (std::size_t i = 0; i < receivers.size(); ++i) {
       const std::string case_dir = soil::case_directory(prepared.run, write_to, i);
-      receivers[i].write(case_dir, prepared.run.max_frequency);
+      soil::write_receiver_files(receivers[i], case_dir, prepared.run.max_frequency);
       if (case_dir != write_to)
         bumpwave::write_atomically(std::filesystem::path(case_dir) / "run_record.json", record);
       const std::string dir = soil::case_directory(prepared.run, out_dir, i);

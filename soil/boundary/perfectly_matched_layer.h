@@ -8,7 +8,7 @@
 // inner face in the continuum. In the time domain (derived in docs/soil-engine.md) the mass
 // term becomes  rho (u'' + (d + 2a) u' + (2ad + a^2) u + a^2 d int u)  node by node, and the
 // stress term div(sigma~ (s_t^2 P + s_r s_t Q)) with sigma~ = C : sym(grad u (P/s_r + Q/s_t)):
-// memory variables per quadrature point (the kernel's layer variant, spectral_kernel.h).
+// memory variables per quadrature point (the kernel's layer variant, operator/element_kernel.h).
 // The layer ends on the border's dashpots, which take what little is left.
 #include <Eigen/Dense>
 
@@ -29,7 +29,6 @@ struct PerfectlyMatchedLayer {
     Eigen::Vector3d direction;  // n, outward
     double d = 0, a = 0;        // [1/s]
   };
-  bool contains(const Eigen::Vector3d& x) const { return (x - centre).norm() > inner_radius; }
   Point at(const Eigen::Vector3d& x) const;  // d = a = 0 inside R0
   bool active() const { return thickness > 0; }
 };

@@ -30,11 +30,6 @@ double MovingLoads::pulse_shape(double t) const {
   return 0;
 }
 
-void MovingLoads::at(double t, Eigen::VectorXd& forces) const {
-  forces.setZero();
-  add(t, forces);
-}
-
 void MovingLoads::add(double t, NodalForces forces) const {
   if (pulse_) {
     const double h = pulse_->half_size;

@@ -13,9 +13,8 @@ class MovingLoads {
  public:
   MovingLoads(const SurfaceLoadIntegrator& surface, std::optional<TestPulse> pulse,
               LoadHistory history);
-  // Sets `forces` (3 per node) to the nodal forces at time t.
-  void at(double t, Eigen::VectorXd& forces) const;
-  // Adds them (to the few nodes under the patches: no pass over the others).
+  // Adds the nodal forces at time t (3 per node) to `forces`, on the few nodes under the
+  // patches: no pass over the others.
   void add(double t, NodalForces forces) const;
 
  private:

@@ -6,65 +6,10 @@
 #include <stdexcept>
 
 #include "mesh/hex8_element.h"
+#include "mesh/lattice_lines.h"
 
 namespace soil {
 namespace {
-
-// The core's node planes below the surface: uniform, each interface within the core moved
-// onto its nearest plane (so elements there are cut by no interface); `on_interface` marks
-// those planes.
-std::vector<double> core_depths(int cells, double depth, const std::vector<double>& interfaces,
-                                std::vector<bool>& on_interface) {
-  std::vector<double> z(cells + 1);
-  std::vector<bool> snapped(cells + 1);
-  on_interface.assign(cells + 1, false);
-  for (int k = 0; k <= cells; ++k) z[k] = depth * k / cells;
-  snapped[0] = snapped[cells] = true;
-  for (double d : interfaces) {
-    const int k = static_cast<int>(std::lround(d / (depth / cells)));
-    if (d > 0 && d < depth && !snapped[k]) z[k] = d, snapped[k] = on_interface[k] = true;
-  }
-  return z;
-}
-
-// Node lines with every cell for which `split_here(lo, hi)` holds cut into `pieces`; `base`
-// lists the indices of the original lines among them.
-template <class Predicate>
-std::vector<double> split_cells(const std::vector<double>& lines, int pieces, Predicate split_here,
-                                std::vector<int>& base) {
-  std::vector<double> out{lines.front()};
-  base.assign(1, 0);
-  for (std::size_t c = 0; c + 1 < lines.size(); ++c) {
-    const double lo = lines[c], hi = lines[c + 1];
-    const int n = pieces > 1 && split_here(lo, hi) ? pieces : 1;
-    for (int m = 1; m <= n; ++m) out.push_back(m == n ? hi : lo + (hi - lo) * m / n);
-    base.push_back(static_cast<int>(out.size()) - 1);
-  }
-  return out;
-}
-
-// Every other entry of `lines` from the first, and the last (a single step there if odd).
-std::vector<int> every_other(const std::vector<int>& lines) {
-  std::vector<int> out;
-  for (std::size_t i = 0; i < lines.size(); i += 2) out.push_back(lines[i]);
-  if (out.back() != lines.back()) out.push_back(lines.back());
-  return out;
-}
-
-std::vector<int> counting(int first, int last) {
-  std::vector<int> out;
-  for (int i = first; i <= last; ++i) out.push_back(i);
-  return out;
-}
-
-// Orders a hexahedron's nodes so that det J > 0 (bottom and top faces swapped if not).
-std::array<int, 8> positively(std::array<int, 8> e, const std::vector<Eigen::Vector3d>& nodes) {
-  ElementNodes x;
-  for (int i = 0; i < 8; ++i) x.row(i) = nodes[e[i]];
-  const Eigen::Vector3d a = x.row(1) - x.row(0), b = x.row(3) - x.row(0), c = x.row(4) - x.row(0);
-  if (a.cross(b).dot(c) < 0) std::swap(e[1], e[3]), std::swap(e[5], e[7]);
-  return e;
-}
 
 class OGrid {
  public:

@@ -66,8 +66,7 @@ struct HemisphereMesh {
 HemisphereMesh make_hemisphere_mesh(const MeshSpec& spec);
 // Moves the cells reaching beyond `radius` from the centre (the absorbing layer's) after the
 // others, each group in its order: the kernel's batches of consecutive cells then hold either
-// only the layer's cells or none (354 of 832 cells in the reference case touched 84 of 104
-// batches before, 45 after).
+// only the layer's cells or none (docs/soil-engine.md has the count).
 void move_outer_cells_last(HemisphereMesh& mesh, double radius);
 // How many hexahedra it would have (cheap: for estimates before building).
 long hemisphere_element_count(const MeshSpec& spec);

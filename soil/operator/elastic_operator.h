@@ -6,14 +6,10 @@
 // diagonal. Each element writes its forces into a buffer of its own and every node sums its
 // elements' shares in the order of the elements' numbers, so results are bit-identical for
 // any number of threads and of processes.
-//
-// Shared among processes (element_partition.h), each holds its own elements and computes the
-// nodes they touch; shares on nodes that other processes touch too are exchanged (the other
-// processes' elements' shares in, its own out), so every process has the whole sum there.
-//
-// A hanging node's shares go to its masters, weighted (hanging_nodes.h): the product is
-// C^T K C on a field whose hanging nodes hold their interpolation (the callers keep them so);
-// the hanging nodes' own rows come out zero, and so does their mass.
+// How the shares are summed, exchanged among processes and given to a hanging node's masters:
+// share_plan.h. The product is C^T K C on a field whose hanging nodes hold their
+// interpolation (the callers keep them so); their own rows come out zero, and so does their
+// mass.
 //
 // Memory variables of the viscoelastic ground act through a second field z: the stress is that
 // of x less s(point) times that of z, s being each point's damping over the reference damping
@@ -25,7 +21,7 @@
 #include "boundary/perfectly_matched_layer.h"
 #include "mesh/nodal_mesh.h"
 #include "operator/element_kernel.h"
-#include "parallel/parallel.h"
+#include "operator/share_plan.h"
 
 namespace soil {
 
@@ -69,9 +65,9 @@ class ElasticOperator {
     return static_cast<int>(layer_points_.size() / (3 * std::size_t(q_) * kernel_lanes));
   }
 
-  const Eigen::VectorXd& lumped_mass() const { return mass_; }  // per DOF (this one's nodes)
-  Eigen::VectorXd diagonal() const;                             // of K, per DOF (one process)
-  const std::vector<int>& nodes() const { return nodes_; }      // this process's, ascending
+  const Eigen::VectorXd& lumped_mass() const { return mass_; }     // per DOF (this one's nodes)
+  Eigen::VectorXd diagonal() const;                                // of K, per DOF (one process)
+  const std::vector<int>& nodes() const { return plan_.nodes(); }  // this process's, ascending
   int dofs() const { return static_cast<int>(mass_.size()); }
   // Multiply-adds of one product, for reports and benchmarks.
   double operations_per_apply() const;
@@ -83,11 +79,6 @@ class ElasticOperator {
                   int column) const;
   // The geometry and moduli per point; returns each point's mass.
   std::vector<double> store_geometry(const NodalMesh& mesh, const MaterialAt& material);
-  // This process's nodes, their shares' order, and what goes to and comes from neighbours.
-  void plan_shares(const NodalMesh& mesh, const std::vector<int>& owner, int rank);
-  // Sums every node's shares (3 values each at the offsets of gather_points_) into y.
-  void gather(double* y, long stride) const;
-  void exchange_shares() const;
 
   int n_ = 0, q_ = 0, elements_ = 0, batches_ = 0;
   std::vector<int> elements_list_;  // this process's elements, ascending
@@ -95,7 +86,7 @@ class ElasticOperator {
   std::vector<int> batch_nodes_;    // per batch of kernel_lanes elements, lane after lane
   std::vector<double> derivative_;  // D(i, m) at [i n + m]
   // Per batch, 11 arrays of q_ points x lanes: B(k, j) = w det J dxi_k/dx_j at [3 k + j], then
-  // lambda / (w det J) and mu / (w det J) (spectral_kernel.h).
+  // lambda / (w det J) and mu / (w det J) (operator/element_kernel.h).
   std::vector<double> geometry_;
   std::vector<double> scale_;  // per GLL point and lane, when the damping scale varies
   // The layer: per batch its slot among the layer's batches (-1: none), and per slot its
@@ -105,20 +96,7 @@ class ElasticOperator {
   std::vector<double> layer_rates_;   // per slot, 2 arrays (d, a) x points x lanes
   double uniform_scale_ = 1;
   Eigen::VectorXd mass_;
-  std::vector<int> nodes_;  // touched by this process's elements
-  // Node by node (of nodes_), where its elements' shares lie in shares_ (3 values each), in
-  // the order of the elements' global numbers.
-  std::vector<int> gather_start_, gather_points_;
-  std::vector<double> gather_weights_;  // per entry of gather_points_ (with hanging nodes)
-  // Shares: this process's elements' ((element, point) x 3), then those received.
-  mutable std::vector<double> shares_;
-  struct Neighbour {
-    int rank;
-    std::vector<int> send;  // offsets of this process's shares it needs
-    int receive_at;         // where its shares go in shares_
-  };
-  std::vector<Neighbour> neighbours_;
-  mutable std::vector<Exchange> buffers_;
+  SharePlan plan_;  // how the elements' shares become this process's nodal sums
 
   double& geometry(int e, int a, int p) {
     return geometry_[((static_cast<std::size_t>(e / kernel_lanes) * 11 + a) * q_ + p) *

@@ -15,8 +15,8 @@ namespace {
 
 // CHOLMOD's supernodal factor and solve run in BLAS, whose threads split sums differently for
 // each count: on one thread the static state is the same bit for bit whatever the number of
-// processes and threads (measured: 263 CG iterations on two threads, 260 on one, on a
-// coarsened mesh). BLAS is not used elsewhere; OpenMP's own count is kept.
+// processes and threads (docs/soil-engine.md). BLAS is not used elsewhere; OpenMP's own count
+// is kept.
 void single_threaded_blas() {
   if (!openblas_set_num_threads) return;
   const int threads = omp_get_max_threads();

@@ -1,2 +1,2 @@
-bumpwave_soil_room(output SOURCES receivers.cpp surface_snapshots.cpp
-  DEPENDS soil_loads soil_mesh bumpwave_io)
+bumpwave_soil_room(output SOURCES receiver_files.cpp receivers.cpp surface_snapshots.cpp DEPENDS
+                       soil_loads soil_mesh bumpwave_io)

@@ -1,7 +1,7 @@
 #pragma once
 // Surface receivers: motion interpolated from the face under each point, recorded over
 // time, and the peak particle velocity of each (the seed's Eq. 5, per component and of the
-// vector).
+// vector). Their files: receiver_files.h.
 #include <Eigen/Dense>
 #include <array>
 #include <string>
@@ -24,11 +24,9 @@ class Receivers {
   // resolves the ground's motion up to f_max only, and PPV is a peak, which content above that
   // (the mesh's own, not the ground's) would set.
   void limit_band(double max_frequency);
-  // receivers.csv (t, receiver, x, y, ux, uy, uz, vx, vy, vz), ppv.csv, spectra.csv (amplitude
-  // spectra of the velocity up to f_max) and third_octaves.csv; each complete or absent.
-  void write(const std::string& directory, double max_frequency) const;
   Eigen::Vector4d ppv(std::size_t receiver) const;  // x, y, z, vector
   std::size_t size() const { return points_.size(); }
+  const std::array<double, 2>& point(std::size_t receiver) const { return points_[receiver].at; }
   const std::vector<double>& times() const { return times_; }
   // The nodes receiver r reads (of the face under it).
   const std::vector<int>& nodes(std::size_t receiver) const { return points_[receiver].nodes; }

@@ -134,8 +134,8 @@ std::vector<Receivers> simulate_cases(const PreparedRun& p, const SimulationOpti
   int iterations = 0;
   const CaseMatrix u0 = initial_state(*whole, f0, peak_loads(p), &iterations);
   // What stepping adds to the loads, row by row. With the layer it steps from rest on the
-  // loads' change (spectral_model.h): less the initial loads, on their few rows. Without, from
-  // the static state: the border's held reaction, on the border's DOFs only.
+  // loads' change (stepping/ground_model.h): less the initial loads, on their few rows. Without,
+  // from the static state: the border's held reaction, on the border's DOFs only.
   std::vector<long> offset_rows;
   CaseMatrix offset;
   if (layer.active()) {

@@ -20,7 +20,7 @@ struct SimulationSummary {
 };
 
 // Steps the prepared run's load cases together and returns their receivers, one per case
-// (write them with Receivers::write).
+// (write them with write_receiver_files, output/receiver_files.h).
 std::vector<Receivers> simulate(const PreparedRun& prepared, const SimulationOptions& options,
                                 SimulationSummary* summary = nullptr);
 

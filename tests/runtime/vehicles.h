@@ -41,7 +41,7 @@ struct RunOver {
   double output_rate = 500, relative_tolerance = 1e-6;
 };
 
-// The vehicle a model file declares, over `road` by the solvers' run policy (run_policy.h),
+// The vehicle a model file declares, over `road` by the solvers' run plan (run_plan.h),
 // each output sample to `sink`. Its tyres' outputs follow its force elements'.
 inline void run_over(const ModelDefinition& def, const std::string& road, const RunOver& how,
                      const SampleSink& sink) {

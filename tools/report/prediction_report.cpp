@@ -26,6 +26,7 @@
 #include "io/atomic_output_file.h"
 #include "io/csv_file.h"
 #include "io/file_checksum.h"
+#include "soil_record.h"
 #include "vibration_criteria.h"
 #include "vibration_dose.h"
 
@@ -104,67 +105,6 @@ std::vector<double> wheel_tracks(const std::string& loads) {
     if (std::find(ys.begin(), ys.end(), r[y]) == ys.end()) ys.push_back(r[y]);
   }
   return ys;
-}
-
-// soilfe's record of the soil run (run_record.json beside its results): every statement the
-// report makes of the soil model comes from it.
-nlohmann::json read_soil_record(const std::string& soil) {
-  const std::string path = soil + "/run_record.json";
-  std::ifstream in(path);
-  if (!in) throw std::invalid_argument(path + ": missing (the soil run's record)");
-  try {
-    return nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception& e) {
-    throw std::invalid_argument(path + ": not a soil run record: " + e.what());
-  }
-}
-
-std::string damping_text(const nlohmann::json& d, double fmax) {
-  if (d.at("model") == "none") return "none (an undamped ground)";
-  return fmt::format(
-      "constant Q over {:g}-{:.0f} Hz ({} viscoelastic mechanisms), the speeds as "
-      "given at {:.3g} Hz{}",
-      d.at("band_hz")[0].get<double>(), fmax, d.at("mechanisms").get<int>(),
-      d.at("reference_frequency_hz").get<double>(),
-      d.at("each_layer_scaled").get<bool>() ? ", each layer's weights scaled by its xi" : "");
-}
-
-std::string border_text(const nlohmann::json& b) {
-  if (b.contains("absorbing_layer_m"))
-    return fmt::format(
-        "{} for the static state; while stepping, a perfectly matched layer of "
-        "{:.2f} m ending on dashpots",
-        b.at("static").get<std::string>(), b.at("absorbing_layer_m").get<double>());
-  return b.at("static").get<std::string>() + " for the static state; while stepping, " +
-         b.at("stepping").get<std::string>();
-}
-
-// The soil model in a few lines, from the run's record.
-void write_soil_model(std::ostream& out, const nlohmann::json& record, const std::string& site) {
-  const auto& r = record.at("resolution");
-  const auto& m = record.at("mesh");
-  const auto& t = record.at("time");
-  const auto& timing = record.at("timings");
-  const double steps = t.at("steps").get<double>();
-  out << "## Soil model\n\n| | |\n|---|---|\n"
-      << "| site | " << site << " |\n"
-      << "| damping | " << damping_text(record.at("damping"), r.at("fmax_hz").get<double>())
-      << " |\n"
-      << fmt::format(
-             "| mesh | {:.3f} m cells, {:.2f} m core half-width; {}th-order spectral "
-             "elements, {} DOFs |\n",
-             r.at("element_size_m").get<double>(), m.at("core_half_width_m").get<double>(),
-             r.at("order").get<int>(), 3 * m.at("gll_nodes").get<long>())
-      << fmt::format("| domain | {} of radius {:.1f} m around the bump; {} |\n",
-                     m.at("kind").get<std::string>(), m.at("radius_m").get<double>(),
-                     border_text(record.at("border")))
-      << fmt::format(
-             "| time | {:.0f} steps of {:.3g} s: setup {:.1f} s, stepping {:.1f} s "
-             "({:.3g} s per step), peak memory {:.0f} MB |\n\n",
-             steps, t.at("time_step_s").get<double>(), timing.at("setup_s").get<double>(),
-             timing.at("stepping_s").get<double>(), timing.at("stepping_s").get<double>() / steps,
-             timing.at("peak_memory_mb").get<double>())
-      << "soilfe's record: `soil/run_record.json`; its full report: `soil/soilfe.log`.\n\n";
 }
 
 // Per receiver: the PPV each standard uses, with its dominant frequency. DIN 4150-3 and
@@ -251,23 +191,6 @@ void write_assessment(std::ostream& out, const std::vector<Assessed>& assessed) 
                       : "ABOVE the guide value for sensitive buildings at some receivers");
 }
 
-// The soil results must come from these loads: soilfe's record names each load file's checksum
-// (a study's soil run holds several load cases: one of them must be this file).
-void check_same_run(const std::string& loads, const std::string& soil,
-                    const nlohmann::json& record) {
-  const std::string actual = bumpwave::file_checksum(loads);
-  std::string recorded;
-  for (const auto& c : record.at("load_cases")) {
-    const std::string sum = c.at("checksum").get<std::string>();
-    if (sum == actual) return;
-    recorded += (recorded.empty() ? "" : ", ") + sum;
-  }
-  throw std::invalid_argument(
-      fmt::format("{}: the soil results were computed from another load file (checksum {}; {} "
-                  "has {}): run the soil stage again before the report",
-                  soil, recorded.empty() ? "none recorded" : recorded, loads, actual));
-}
-
 // BS 6472-1: the vibration dose of one passage per receiver, the governing axis (W_b vertical,
 // W_d horizontal), and how many passages a day or night reach the lower bound of "low
 // probability of adverse comment" in residential buildings.
@@ -311,33 +234,6 @@ void write_human_response(std::ostream& out, const std::string& soil) {
   out << "\n";
 }
 
-// The border's echo, as measured for the border the run used (docs/validation.md).
-std::string border_assumption(const nlohmann::json& border) {
-  if (border.contains("absorbing_layer_m"))
-    return "- **The border**: a perfectly matched layer ending on dashpots; its echo was measured "
-           "at 0.3 % of the direct peak at receivers within half the radius (docs/validation.md), "
-           "not beyond; the farthest receiver should stay within R/2.\n";
-  return "- **The border**: dashpots and springs alone; their echo can reach about 6 % of the "
-         "direct peak at receivers within half the radius (docs/validation.md), more beyond; the "
-         "farthest receiver should stay within R/2.\n";
-}
-
-// What the convergence checks showed, for the kind of site the run is on.
-std::string resolution_assumption(const nlohmann::json& record) {
-  const bool layered = !record.at("site").at("layers").empty();
-  if (!layered)
-    return "- **Resolution**: ground motion up to the run's f_max; on the homogeneous reference "
-           "site the PPV at 2-16 m is within 2 % of one order higher (docs/validation.md).\n\n";
-  return "- **Resolution**: ground motion up to the run's f_max; on a layered site the "
-         "convergence of the PPV with the order has not been shown (on the homogeneous "
-         "reference site it is within 2 % of one order higher, docs/validation.md).\n\n";
-}
-
-std::string damping_assumption(const nlohmann::json& damping) {
-  if (damping.at("model") == "none") return "- **Linear, undamped ground**, layered as given; ";
-  return "- **Linear, damped ground** (constant Q over 1 Hz-f_max), layered as given; ";
-}
-
 void write_assumptions(std::ostream& out, const std::string& loads, const nlohmann::json& record) {
   std::string changed = "-", model = "fl6_planar", description;
   for (const std::string& line : bumpwave::read_csv_comments(loads)) {
@@ -365,11 +261,11 @@ void write_assumptions(std::ostream& out, const std::string& loads, const nlohma
                    "road under its own track and lateral position.\n")
       << "- **Loads straight on the soil**: the tyre pressures act on the ground's surface; "
          "the pavement's layers and stiffness are not modelled.\n"
-      << damping_assumption(record.at("damping")) << "free field, no buildings.\n"
+      << report::damping_assumption(record.at("damping")) << "free field, no buildings.\n"
       << "- **The window**: the soil model steps the time span of its run file (by default until "
          "every tyre's load has settled after the road, at least 1.5 s); motion after it is "
          "not in the PPV.\n"
-      << border_assumption(record.at("border")) << resolution_assumption(record);
+      << report::border_assumption(record.at("border")) << report::resolution_assumption(record);
 }
 
 }  // namespace
@@ -388,8 +284,8 @@ int main(int argc, char** argv) {
       ->required();
   CLI11_PARSE(app, argc, argv);
   try {
-    const nlohmann::json record = read_soil_record(soil);
-    check_same_run(loads, soil, record);
+    const nlohmann::json record = report::read_soil_record(soil);
+    report::check_same_run(loads, soil, record);
     std::ostringstream out;
     out << "# Bumpwave prediction\n\n## Run\n\n";
     const std::time_t now = std::time(nullptr);
@@ -402,7 +298,7 @@ int main(int argc, char** argv) {
         out << "- " << line << "\n";
     out << "- site: " << site << "\n\n";
     write_axles(out, axles);
-    write_soil_model(out, record, site);
+    report::write_soil_model(out, record, site);
     const auto assessed = write_ppv(out, soil, wheel_tracks(loads));
     write_assessment(out, assessed);
     write_human_response(out, soil);
