@@ -6,6 +6,7 @@
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -126,7 +127,13 @@ IntegrationStatistics integrate(const VehicleModel& model, Workspace& ws, const 
         "IDASStolerances");
   check(IDASetUserData(ida.memory, &problem), "IDASetUserData");
   check(IDASetErrFile(ida.memory, nullptr), "IDASetErrFile");  // failures are reported by us
-  check(IDASetMaxNumSteps(ida.memory, options.max_steps), "IDASetMaxNumSteps");
+  // A stall: more steps within one output interval than any vehicle motion needs (steps of
+  // under 0.2 us on average), e.g. a tyre against a road higher than it can roll over. Such a
+  // run would crawl for hours; it is ended with the reason instead.
+  const double interval = 1 / options.output_rate;
+  const long stall_steps = std::max(5000L, std::lround(std::ceil(interval / 2e-7)));
+  check(IDASetMaxNumSteps(ida.memory, std::min(stall_steps, options.max_steps)),
+        "IDASetMaxNumSteps");
   ida.A = SUNDenseMatrix(2 * n, 2 * n, ida.context);
   ida.solver = SUNLinSol_Dense(ida.y, ida.A, ida.context);
   check(IDASetLinearSolver(ida.memory, ida.solver, ida.A), "IDASetLinearSolver");
@@ -145,6 +152,18 @@ IntegrationStatistics integrate(const VehicleModel& model, Workspace& ws, const 
     const double tout = t0 + static_cast<double>(i) / options.output_rate;
     realtype tret = 0;
     const int flag = IDASolve(ida.memory, std::min(tout, t_end), &tret, ida.y, ida.yp, IDA_NORMAL);
+    long steps = 0;
+    IDAGetNumSteps(ida.memory, &steps);
+    if (flag == IDA_TOO_MUCH_WORK && steps < options.max_steps)
+      throw std::runtime_error(fmt::format(
+          "integration stalled at t = {:.6g} s: more than {} steps within {:.3g} s of simulated "
+          "time, more than any vehicle motion needs; the road there is likely beyond what the "
+          "tyres can roll over (a step or bump of a large part of the tyre's radius)",
+          tret, stall_steps, interval));
+    if (flag == IDA_TOO_MUCH_WORK || steps > options.max_steps)
+      throw std::runtime_error(
+          fmt::format("integration gave up at t = {:.6g} s after {} steps (--max-steps {})", tret,
+                      steps, options.max_steps));
     if (flag < 0)
       throw std::runtime_error(
           fmt::format("integration failed at t = {:.6g} s: {}", tret,

@@ -320,7 +320,8 @@ int run_vehicle_cli(int argc, char** argv, const VehicleDescription& vehicle) {
       ->check(CLI::PositiveNumber);
   app.add_option("--atol", o.atol, "absolute tolerance of the integrator")
       ->check(CLI::PositiveNumber);
-  app.add_option("--max-steps", o.max_steps, "integrator steps allowed before giving up")
+  app.add_option("--max-steps", o.max_steps,
+                 "integrator steps allowed over the whole run before giving up")
       ->check(CLI::PositiveNumber);
   app.add_flag("--statics", o.statics,
                "print the static equilibrium and element forces, then stop");

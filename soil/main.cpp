@@ -77,15 +77,17 @@ int run(int argc, char** argv) {
     if (root && prepared.resolution.under_resolved)
       std::cerr << "soilfe: warning: the element size resolves the shortest wavelength with fewer "
                    "GLL intervals than asked\n";
-    if (check) return 0;
+    // A check tells scripts whether the run would go: 3 when soilfe would refuse it.
+    if (check) return prepared.estimate.excess.empty() || allow_large ? 0 : 3;
     if (root) bumpwave::check_output_folder("--out", out_dir);
     // The root writes everything into a staging folder and commits it as a whole at the end.
     std::optional<bumpwave::OutputStaging> staging;
     if (root) staging.emplace(out_dir);
     const std::string write_to = root ? staging->path().string() : out_dir;
     soil::SimulationSummary summary;
-    const auto receivers =
-        soil::simulate(prepared, {.progress = !quiet, .output_directory = write_to}, &summary);
+    const auto receivers = soil::simulate(
+        prepared, {.progress = !quiet, .output_directory = write_to, .allow_large = allow_large},
+        &summary);
     if (!root) return 0;
     // The record beside the results, and in each load case's folder (a study moves those).
     const std::string record = soil::run_record(prepared, summary).dump(2) + "\n";

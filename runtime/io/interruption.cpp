@@ -5,6 +5,7 @@
 
 #include <csignal>
 #include <cstring>
+#include <stdexcept>
 
 namespace bumpwave {
 namespace {
@@ -47,6 +48,12 @@ void catch_interruptions() {
 
 int interrupted() {
   return received;
+}
+
+void stop_if_interrupted(const char* what) {
+  if (received)
+    throw std::runtime_error(std::string("interrupted (signal ") + std::to_string(received) +
+                             ") during " + what + "; the earlier outputs are kept");
 }
 
 int register_temporary(const std::string& path) {

@@ -9,6 +9,9 @@ namespace bumpwave {
 
 void catch_interruptions();
 int interrupted();  // the signal received after catch_interruptions(), or 0
+// Throws std::runtime_error ("interrupted (signal N) during WHAT; ...") once one arrived: long
+// loops call it, so that a run ends within a second of the signal whatever it is doing.
+void stop_if_interrupted(const char* what);
 
 // A temporary to remove on SIGINT or SIGTERM: its slot, or -1 when none is free (the next
 // run's sweep removes it then). release_temporary(slot) once it is renamed or removed.

@@ -4,6 +4,8 @@
 
 #include <stdexcept>
 
+#include "io/interruption.h"
+
 namespace soil {
 
 std::string case_directory(const RunDescription& run, const std::string& out, std::size_t i) {
@@ -28,7 +30,9 @@ PreparedRun prepare(const RunDescription& run, const PrepareOptions& options) {
         run.file, p.estimate.excess, p.estimate.hexahedra, p.estimate.dofs, p.estimate.steps,
         p.estimate.stepping_seconds));
   }
+  bumpwave::stop_if_interrupted("the run's estimate");
   p.mesh = make_hemisphere_mesh(p.layout.mesh);
+  bumpwave::stop_if_interrupted("the mesh's construction");
   if (p.layout.absorbing_layer > 0)
     move_outer_cells_last(p.mesh, p.mesh.radius - p.layout.absorbing_layer);
   return p;

@@ -13,7 +13,16 @@ double physical_memory_mb() {
          static_cast<double>(sysconf(_SC_PAGE_SIZE)) / 1e6;
 }
 
-constexpr double max_steps = 2e7;  // a day of stepping on the reference mesh
+// Beyond this many cells (by the domain's volume) counting them would itself take long, and
+// no machine here holds them: the volume's figure is the estimate.
+constexpr double max_counted_cells = 2e7;
+
+// The hexahedra of the hemisphere, roughly: its volume over the core's cell (the shell's are
+// larger, so this bounds the count from above).
+double cells_by_volume(const MeshSpec& mesh) {
+  const double volume = 2.0 / 3.0 * 3.14159265358979 * std::pow(mesh.radius, 3);
+  return (mesh.half ? 0.5 : 1.0) * volume / std::pow(mesh.element_size, 3);
+}
 
 }  // namespace
 
@@ -24,13 +33,18 @@ constexpr double max_steps = 2e7;  // a day of stepping on the reference mesh
 RunEstimate estimate_run(const RunDescription& run, const Resolution& resolution,
                          const DomainLayout& layout) {
   RunEstimate e;
-  e.hexahedra = hemisphere_element_count(layout.mesh);
+  const double rough = cells_by_volume(layout.mesh);
+  e.hexahedra = rough > max_counted_cells ? static_cast<long>(std::min(rough, 9e18))
+                                          : hemisphere_element_count(layout.mesh);
   const double p = run.order, cases = run.load_cases.size() + (run.pulse ? 1 : 0);
   const double nodes = 1.05 * e.hexahedra * p * p * p;
   e.dofs = static_cast<long>(3 * nodes);
   const double points = e.hexahedra * (p + 1) * (p + 1) * (p + 1);
   const bool layer = layout.absorbing_layer > 0;
-  e.steps = std::ceil(run.duration / (0.47 * resolution.explicit_stable_step));
+  // The step the run will take: the mesh's stable one, or a smaller one the run file gives.
+  const double step = std::min(0.47 * resolution.explicit_stable_step,
+                               run.time_step.value_or(resolution.explicit_stable_step));
+  e.steps = std::ceil(run.duration / step);
   e.memory_mb = 2.5 * ((14 + (layer ? 6 * cases : 0)) * points + 15 * e.dofs * cases) * 8 / 1e6 +
                 30;  // + solvers, mesh
   e.stepping_seconds = e.steps * e.dofs * cases * (layer ? 22e-9 : 15e-9);
@@ -38,8 +52,8 @@ RunEstimate estimate_run(const RunDescription& run, const Resolution& resolution
   if (e.memory_mb > available)
     e.excess = fmt::format("about {:.0f} MB of memory, more than 80 % of this machine's {:.0f} MB",
                            e.memory_mb, available / 0.8);
-  else if (e.steps > max_steps)
-    e.excess = fmt::format("{:.3g} time steps, more than {:.0e}", e.steps, max_steps);
+  else if (e.steps > max_run_steps)
+    e.excess = fmt::format("{:.3g} time steps, more than {:.0e}", e.steps, max_run_steps);
   return e;
 }
 

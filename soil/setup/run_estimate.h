@@ -10,6 +10,9 @@
 
 namespace soil {
 
+// The most time steps soilfe takes unless told to go ahead (a day on the reference mesh).
+inline constexpr double max_run_steps = 2e7;
+
 struct RunEstimate {
   long hexahedra = 0;
   long dofs = 0;

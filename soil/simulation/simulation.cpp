@@ -13,6 +13,7 @@
 #include "operator/element_kernel.h"
 #include "parallel/element_partition.h"
 #include "parallel/parallel.h"
+#include "setup/run_estimate.h"
 #include "simulation/case_outputs.h"
 #include "stepping/explicit_stepper.h"
 #include "stepping/ground_model.h"
@@ -106,6 +107,14 @@ std::vector<Receivers> simulate_cases(const PreparedRun& p, const SimulationOpti
   const double limit = stable_time_step(*whole);
   const double dt = std::min(run.time_step.value_or(limit), limit);
   const long steps = std::lround(std::ceil(run.duration / dt));
+  // The estimate's bound, on the step the mesh allows (a finer mesh than estimated, or a
+  // smaller step given, must not step for days).
+  if (steps > max_run_steps && !options.allow_large)
+    throw std::invalid_argument(fmt::format(
+        "{}: the run would take {} time steps of {:.3g} s (more than {:.0e}): lower "
+        "resolution.fmax or time.duration, give a larger time.step, or run it all the same with "
+        "--allow-large",
+        run.file, steps, dt, max_run_steps));
   if (processes.root()) {
     fmt::print(
         "spectral elements of order {}: {} DOFs ({:.1f} s); time step {:.3g} s (stable limit "

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "io/interruption.h"
+
 namespace soil {
 
 double stable_time_step(const GroundModel& model) {
@@ -19,6 +21,7 @@ double stable_time_step(const GroundModel& model) {
   model.constrain(x);
   double lambda = 0;
   for (int it = 0; it < 80; ++it) {
+    bumpwave::stop_if_interrupted("the stable step's power iteration");
     x /= x.norm();
     CaseMatrix scaled = s.asDiagonal() * x;
     model.fill_hanging(scaled);

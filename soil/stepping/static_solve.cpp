@@ -4,6 +4,7 @@
 
 #include <stdexcept>
 
+#include "io/interruption.h"
 #include "operator/static_preconditioner.h"
 
 namespace soil {
@@ -48,6 +49,7 @@ CaseMatrix solve_static(const GroundModel& model, const CaseMatrix& f, double to
   const Eigen::ArrayXd target = tolerance * b.colwise().norm().transpose().array();
   int it = 0;
   for (; it < 50000; ++it) {
+    bumpwave::stop_if_interrupted("the static solve");
     if ((r.colwise().norm().transpose().array() <= target).all()) break;
     apply(p, q);
     const Eigen::ArrayXd pq = p.cwiseProduct(q).colwise().sum().transpose();

@@ -36,6 +36,7 @@ cases=(
   "zero duration|s/\"duration\": 0.2/\"duration\": 0/|-|time.duration: must be positive"
   "run longer than loads|s/\"duration\": 0.2/\"duration\": 0.5/|-|before the run's time.duration = 0.5 s"
   "too large|s/\"fmax\": 10/\"fmax\": 2000/|-|of memory, more than 80 % of this machine's"
+  "explicit step 1e-9|s/\"duration\": 0.2}/\"duration\": 0.2, \"step\": 1e-9}/|-|2e+08 time steps, more than 2e+07"
   "not JSON|s/}}$/}/|-|not valid JSON"
   "pulling tyre|-|s/0.1,front,0.8,1,20000/0.1,front,0.8,1,-5/|fz = -5 N: must not be negative"
   "huge force|-|s/0.1,front,0.8,1,20000/0.1,front,0.8,1,1e300/|beyond 1e+07 N"
