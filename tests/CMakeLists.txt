@@ -73,7 +73,8 @@ add_executable(runtime_tests
   runtime/axial_element_test.cpp
   runtime/truck3d_test.cpp
   runtime/fleet_test.cpp
-  runtime/atomic_output_test.cpp)
+  runtime/atomic_output_test.cpp
+  runtime/staged_folder_test.cpp)
 target_link_libraries(runtime_tests PRIVATE bumpwave_test_main bumpwave_runtime
   vehicle_quarter_car vehicle_fl6 model_truck3d model_tandem_truck model_city_bus
   model_passenger_car model_pendulum model_spinning_top
@@ -120,7 +121,8 @@ add_test(NAME "tools: --help without side effects, --version on every program"
   COMMAND ${PROJECT_SOURCE_DIR}/tests/pipeline/help_version_test.sh ${PROJECT_SOURCE_DIR}
           ${CMAKE_BINARY_DIR} ${PROJECT_VERSION})
 add_test(NAME "tools: predict and study refuse bad options themselves, before writing anything"
-  COMMAND ${PROJECT_SOURCE_DIR}/tests/pipeline/tool_options_test.sh ${PROJECT_SOURCE_DIR})
+  COMMAND ${PROJECT_SOURCE_DIR}/tests/pipeline/tool_options_test.sh ${PROJECT_SOURCE_DIR}
+          ${CMAKE_BINARY_DIR})
 add_test(NAME "runtime: fl6-sim's outputs survive SIGTERM and SIGINT; a killed run's temporaries are swept"
   COMMAND ${PROJECT_SOURCE_DIR}/tests/runtime/vehicle_signal_test.sh ${CMAKE_BINARY_DIR})
 add_test(NAME "soil: a corpus of bad run and load files, each refused with its field and nothing written"

@@ -23,7 +23,7 @@ done
 [ "$(ls -A "$work" | sort | tr '\n' ' ')" = "err out tree " ] || fail "--help wrote files"
 [ ! -e "$work/tree/build" ] || fail "--help built"
 for program in generator/mbsgen models/fl6-sim models/quarter_car-sim soil/soilfe \
-  tools/report/prediction_report tools/plots/axle_loads; do
+  tools/report/prediction_report tools/plots/axle_loads tools/bumpwave/bumpwave; do
   "$build/$program" --version >"$work/out" || fail "$program --version: exit $?"
   grep -q "(Bumpwave $version)" "$work/out" || fail "$program --version: $(cat "$work/out")"
 done

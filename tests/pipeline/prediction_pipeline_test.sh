@@ -69,10 +69,10 @@ JSON
 "$here/tools/predict" "$work/mine.json" --out "$work/mine" --build-dir "$build" >/dev/null
 [ "$(awk -F, 'NR > 1 {printf "%s ", $4 + 0}' "$work/mine/soil/ppv.csv")" = "3 6 12 " ] ||
   fail "the scenario's receivers are not at 3, 6, 12 m"
-grep -q '"thickness":2' "$work/mine/soil/run.json" || fail "the scenario's site did not reach soilfe"
+grep -q '"thickness": 2' "$work/mine/soil/run.json" || fail "the scenario's site did not reach soilfe"
 grep -q "2 m of c_s 140 m/s" "$work/mine/report.md" || fail "the report does not name the scenario's site"
 # The same scenario as a study over its own axes: its site and receivers in every case.
-jq '. + {"study": {"shapes": ["halfsine"], "heights": [0.03, 0.06], "speeds": [35]}}' \
+sed 's/^ "soil"/ "study": {"shapes": ["halfsine"], "heights": [0.03, 0.06], "speeds": [35]},\n&/' \
   "$work/mine.json" >"$work/mine-study.json"
 "$here/tools/study" "$work/mine-study.json" --out "$work/mine-study" --build-dir "$build" >/dev/null
 for h in 0.03 0.06; do
@@ -99,14 +99,14 @@ grep -q "Three-axle 26 t rigid truck" "$work/tandem/report.md" || fail "the repo
 grep -q "symmetry not used" "$work/bus/soil/soilfe.log" || fail "soilfe used symmetry under a one-sided cushion"
 grep -q '"line": {"x": 4.5,' "$work/bus/soil/run.json" || fail "the receivers' line is not at the 3 m cushion's middle"
 awk -F, 'NR > 1 && !($8 > 0) {exit 1}' "$work/bus/soil/ppv.csv" || fail "the bus's PPV"
-if "$here/tools/predict" --vehicle bicycle --out "$work/none" 2>"$work/none.err"; then fail "an unknown vehicle ran"; fi
+if "$here/tools/predict" --vehicle bicycle --out "$work/none" --build-dir "$build" 2>"$work/none.err"; then fail "an unknown vehicle ran"; fi
 grep -q "must be one of: quarter_car, fl6, truck3d" "$work/none.err" || fail "unknown vehicle: $(cat "$work/none.err")"
 # Every shipped scenario reads and passes predict's checks.
 for shipped in "$here"/tools/scenarios/*.json; do
-  "$here/tools/predict" "$shipped" --stage check || fail "$(basename "$shipped") does not pass the checks"
+  "$here/tools/predict" "$shipped" --stage check --build-dir "$build" || fail "$(basename "$shipped") does not pass the checks"
 done
 echo '{"speed_kmh": 35, "sight": {}}' >"$work/bad.json"
-if "$here/tools/predict" "$work/bad.json" --out "$work/bad" 2>"$work/bad.err"; then fail "a bad scenario ran"; fi
-grep -q "unknown field 'sight'" "$work/bad.err" || fail "bad scenario: $(cat "$work/bad.err")"
+if "$here/tools/predict" "$work/bad.json" --out "$work/bad" --build-dir "$build" 2>"$work/bad.err"; then fail "a bad scenario ran"; fi
+grep -q "bad.json: sight: unknown field" "$work/bad.err" || fail "bad scenario: $(cat "$work/bad.err")"
 [ ! -e "$work/bad" ] || fail "a bad scenario wrote output"
 echo "pipeline: PPV ${low[*]} (40 mm) and ${high[*]} (80 mm) m/s at 2, 4, 8 m"

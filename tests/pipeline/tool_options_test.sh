@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # tools/predict and tools/study refuse bad options themselves, before any program runs: each
 # case exits 2 with a message naming the option and its valid range, and writes nothing.
-# Usage: tool_options_test.sh SOURCE_DIR
+# Usage: tool_options_test.sh SOURCE_DIR BUILD_DIR
 set -euo pipefail
-here=${1:?usage: tool_options_test.sh SOURCE_DIR}
+here=${1:?usage: tool_options_test.sh SOURCE_DIR BUILD_DIR}
+build=${2:?usage: tool_options_test.sh SOURCE_DIR BUILD_DIR}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 fail() { echo "FAIL: $*" >&2; exit 1; }
@@ -21,7 +22,7 @@ cases=(
   "option without a value|predict|--speed|--speed needs a value"
   "unknown option|predict|--sped 30|unknown option --sped"
   "unknown vehicle|predict|--vehicle lorry|--vehicle must be one of"
-  "scenario's unknown field|predict|$work/unknown-field.json|soil: unknown field 'depth'"
+  "scenario's unknown field|predict|$work/unknown-field.json|unknown-field.json: soil.depth: unknown field"
   "scenario's word for a number|predict|$work/word.json|soil.coarsening_depth: must be a number"
   "study: coarsening beyond R/2|study|--coarsening-depth 20 --speeds 30|--coarsening-depth must be a number in [0, R/2) m"
   "study: unknown shape|study|--shapes triangle --speeds 30|--shape must be trapezoid, halfsine, arc or cleat"
@@ -33,8 +34,8 @@ for c in "${cases[@]}"; do
   read -ra args <<<"$arguments"
   status=0
   # --out before the options (a scenario file stays first), so a missing value stays missing.
-  if [[ ${args[0]} == *.json ]]; then args=("${args[0]}" --out "$work/out" "${args[@]:1}"); else
-    args=(--out "$work/out" "${args[@]}"); fi
+  if [[ ${args[0]} == *.json ]]; then args=("${args[0]}" --build-dir "$build" --out "$work/out" "${args[@]:1}"); else
+    args=(--build-dir "$build" --out "$work/out" "${args[@]}"); fi
   "$here/tools/$tool" "${args[@]}" >"$work/stdout" 2>"$work/stderr" || status=$?
   [ "$status" -eq 2 ] || fail "$name: exit $status, expected 2: $(cat "$work/stderr")"
   grep -qF -- "$expected" "$work/stderr" || fail "$name: expected '$expected', got: $(cat "$work/stderr")"
