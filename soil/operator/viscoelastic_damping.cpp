@@ -29,6 +29,11 @@ double ViscoelasticDamping::unrelaxed_factor(double scale) const {
   return re * re;
 }
 
+double ViscoelasticDamping::speed_ratio(double frequency, double scale) const {
+  return std::sqrt(unrelaxed_factor(scale)) /
+         std::real(std::pow(modulus_ratio(frequency, scale), -0.5));
+}
+
 double ViscoelasticDamping::weight_sum() const {
   double s = 0;
   for (double y : weights) s += y;

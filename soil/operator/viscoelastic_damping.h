@@ -27,6 +27,8 @@ struct ViscoelasticDamping {
   // M_U over the modulus of the given speed at the reference frequency (>= 1).
   double unrelaxed_factor(double scale = 1) const;
   double weight_sum() const;  // sum of Y_l: the relaxed modulus is M_U (1 - this)
+  // The phase speed at f over the given speed (1 at the reference frequency).
+  double speed_ratio(double frequency, double scale = 1) const;
 };
 
 // Throws std::invalid_argument unless 0 <= xi < 0.5 and 0 < f1 < f2. xi = 0 gives none.

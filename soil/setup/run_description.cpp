@@ -69,7 +69,7 @@ RunDescription parse_run_description(const std::string& text, const std::string&
   const Object root(j, "", file,
                     {"site", "domain", "resolution", "time", "load", "receivers", "outputs"});
   // Site: layers over a half-space.
-  const Object s = root.object("site", {"layers", "halfspace"});
+  const Object s = root.object("site", {"layers", "halfspace", "reference_frequency"});
   std::vector<Layer> layers;
   if (s.has("layers")) {
     if (!s.at("layers").is_array()) s.fail("layers", "must be an array");
@@ -106,6 +106,13 @@ RunDescription parse_run_description(const std::string& text, const std::string&
       "resolution", {"fmax", "order", "points_per_wavelength", "elements_per_wavelength",
                      "element_size", "path_split", "path_depth", "coarsening_depth"});
   r.max_frequency = res.positive("fmax");
+  // Within the band the damping is fitted over, where the model is constant-Q.
+  if (s.has("reference_frequency"))
+    r.site.set_reference_frequency(
+        s.in_range("reference_frequency", 1.0, std::max(r.max_frequency, 2.0) * (1 + 1e-12),
+                   fmt::format("must lie in the damping's band [1, {:g}] Hz (resolution.fmax)",
+                               std::max(r.max_frequency, 2.0))
+                       .c_str()));
   if (res.has("order")) {
     const double order = res.number("order");
     if (order == 1)

@@ -1,6 +1,7 @@
 #pragma once
 // The ground: horizontal layers over a half-space, each linear elastic with hysteretic
 // damping ratio xi. Depth is measured downwards from the surface (z = 0, z up).
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -37,10 +38,15 @@ class SoilProfile {
   double largest_damping_ratio() const;
   bool uniform_damping() const;                  // one xi in every layer and the half-space
   std::vector<double> interface_depths() const;  // tops of layers 2.. and of the half-space
+  // Where the given wave speeds hold [Hz] (site.reference_frequency; the viscoelastic ground
+  // is dispersive): unset, the damping's own default (operator/viscoelastic_damping.h).
+  std::optional<double> reference_frequency() const { return reference_frequency_; }
+  void set_reference_frequency(double f) { reference_frequency_ = f; }
 
  private:
   std::vector<Layer> layers_;
   Material half_space_;
+  std::optional<double> reference_frequency_;
 };
 
 }  // namespace soil

@@ -44,7 +44,8 @@ json damping(const PreparedRun& p, const ViscoelasticDamping& d) {
   if (!d.active()) return {{"model", "none"}};
   json ratios = json::array();
   for (double f : {1.0, 2.0, 5.0, 10.0, 20.0, 50.0, 100.0})
-    if (f <= p.run.max_frequency + 1e-9) ratios.push_back({{"f_hz", f}, {"xi", d.ratio_at(f)}});
+    if (f <= p.run.max_frequency + 1e-9)
+      ratios.push_back({{"f_hz", f}, {"xi", d.ratio_at(f)}, {"speed_ratio", d.speed_ratio(f)}});
   return {{"model", "constant Q"},
           {"mechanisms", d.weights.size()},
           {"band_hz", {1.0, std::max(p.run.max_frequency, 2.0)}},

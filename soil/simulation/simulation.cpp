@@ -27,6 +27,22 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
+// The damping as fitted: xi(f) and the phase speed c(f) over the given one, across the band
+// (the viscoelastic ground is dispersive: the given speeds hold at the reference frequency).
+void print_damping(const ViscoelasticDamping& d, double max_frequency) {
+  std::string ratios, speeds;
+  for (double f : {1.0, 2.0, 5.0, 10.0, 20.0, 50.0, 100.0})
+    if (f <= max_frequency + 1e-9) {
+      ratios += fmt::format(" {:.3g}% at {:g} Hz,", 100 * d.ratio_at(f), f);
+      speeds += fmt::format(" {:.4f} at {:g} Hz,", d.speed_ratio(f), f);
+    }
+  fmt::print(
+      "viscoelastic damping ({} mechanisms, speeds as given at {:.3g} Hz):{}\n  phase speed over "
+      "the given one:{}\n",
+      d.weights.size(), d.reference_frequency, ratios.substr(0, ratios.size() - 1),
+      speeds.substr(0, speeds.size() - 1));
+}
+
 std::optional<double> symmetry_plane(const PreparedRun& p) {
   return p.layout.mesh.half ? std::optional<double>(p.mesh.centre.y()) : std::nullopt;
 }
@@ -127,15 +143,7 @@ std::vector<Receivers> simulate_cases(const PreparedRun& p, const SimulationOpti
           "{} element batches step its memory\n",
           layer.thickness, layer.inner_radius, p.mesh.radius, layer.peak_damping,
           whole->stiffness().layer_batches(), whole->stiffness().batches());
-    if (whole->damping().active()) {
-      std::string ratios;
-      for (double f : {1.0, 2.0, 5.0, 10.0, 20.0, 50.0, 100.0})
-        if (f <= run.max_frequency + 1e-9)
-          ratios += fmt::format(" {:.3g}% at {:g} Hz,", 100 * whole->damping().ratio_at(f), f);
-      fmt::print("viscoelastic damping ({} mechanisms, speeds as given at {:.3g} Hz):{}\n",
-                 whole->damping().weights.size(), whole->damping().reference_frequency,
-                 ratios.substr(0, ratios.size() - 1));
-    }
+    if (whole->damping().active()) print_damping(whole->damping(), run.max_frequency);
     std::fflush(stdout);
   }
   CaseMatrix f0 = CaseMatrix::Zero(whole->dofs(), outputs.cases());

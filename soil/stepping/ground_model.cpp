@@ -9,7 +9,10 @@ namespace soil {
 namespace {
 
 ViscoelasticDamping damping_for(const SoilProfile& site, double max_frequency) {
-  return fit_constant_q(site.largest_damping_ratio(), 1.0, std::max(max_frequency, 2.0));
+  ViscoelasticDamping d =
+      fit_constant_q(site.largest_damping_ratio(), 1.0, std::max(max_frequency, 2.0));
+  if (site.reference_frequency()) d.reference_frequency = *site.reference_frequency();
+  return d;
 }
 
 MaterialAt unrelaxed(const SoilProfile& site, const ViscoelasticDamping& damping) {

@@ -33,6 +33,8 @@ cases=(
   "coarsening depth negative|s/\"fmax\": 10/\"fmax\": 10, \"coarsening_depth\": -1/|-|resolution.coarsening_depth: must lie in [0, R/2)"
   "coarsening depth a word|s/\"fmax\": 10/\"fmax\": 10, \"coarsening_depth\": \"deep\"/|-|resolution.coarsening_depth: must be a finite number"
   "coarsening depths falling|s/\"fmax\": 10/\"fmax\": 10, \"coarsening_depth\": [6, 3]/|-|resolution.coarsening_depth: the depths must rise"
+  "reference frequency below the band|s/\"damping\": 0.02}}/\"damping\": 0.02}, \"reference_frequency\": 0.5}/|-|site.reference_frequency: must lie in the damping's band [1, 10] Hz"
+  "reference frequency above the band|s/\"damping\": 0.02}}/\"damping\": 0.02}, \"reference_frequency\": 30}/|-|site.reference_frequency: must lie in the damping's band [1, 10] Hz"
   "zero duration|s/\"duration\": 0.2/\"duration\": 0/|-|time.duration: must be positive"
   "run longer than loads|s/\"duration\": 0.2/\"duration\": 0.5/|-|before the run's time.duration = 0.5 s"
   "too large|s/\"fmax\": 10/\"fmax\": 2000/|-|of memory, more than 80 % of this machine's"

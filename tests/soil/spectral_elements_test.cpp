@@ -140,6 +140,24 @@ TEST_CASE("viscoelastic damping: near-constant Q over the band, the given speed 
   CHECK_FALSE(fit_constant_q(0, 1, 50).active());
 }
 
+TEST_CASE("viscoelastic damping: the given speed at the reference frequency, dispersion as constant Q") {
+  ViscoelasticDamping d = fit_constant_q(0.02, 1, 50);
+  CHECK(d.speed_ratio(d.reference_frequency) == Approx(1).epsilon(1e-12));
+  d.reference_frequency = 20;  // a site characterised by its 20 Hz waves
+  CHECK(d.speed_ratio(20) == Approx(1).epsilon(1e-12));
+  CHECK(d.speed_ratio(5) < 1);
+  // Kjartansson's constant-Q solid: c(f2) / c(f1) = (f2 / f1)^gamma, gamma = atan(1/Q) / pi
+  // (independent of the mechanisms' fit): 5.10 % from 1 to 50 Hz at xi 0.02. Three mechanisms
+  // give 5.53 % (their Q dips between the relaxation frequencies), 2.37 % for 2.24 % from 7 to
+  // 40 Hz: within 10 % of the ideal dispersion.
+  const double gamma = std::atan(2 * 0.02) / std::numbers::pi;
+  for (const auto& [f1, f2] : {std::pair{1.0, 50.0}, {2.0, 20.0}, {7.0, 40.0}}) {
+    INFO(f1 << " to " << f2 << " Hz");
+    CHECK(d.speed_ratio(f2) / d.speed_ratio(f1) - 1 ==
+          Approx(std::pow(f2 / f1, gamma) - 1).epsilon(0.10));
+  }
+}
+
 TEST_CASE("spectral elements: static settlement follows Boussinesq within 2 %") {
   // w(r) = P (1 - nu) / (2 pi G r) on an elastic half-space under a point load; the infinite
   // elements carry the ground beyond R = 8 m. Measured (order 4, 1 m cells): -1.9, 0.0, 0.0 %
