@@ -57,7 +57,7 @@ TEST_CASE("quarter car: natural frequencies of the two-mass closed form") {
 }
 
 TEST_CASE("FL6: static axle loads equal the hand statics of the reference data within 1 %") {
-  // Lever rule about the axles over every mass, from shared/reference/fl6-class-truck.md.
+  // Lever rule about the axles over every mass, from the FL6 data (docs/vehicles.md).
   const double g = 9.81;
   const struct {
     double mass, x;
