@@ -105,8 +105,8 @@ bumpwave_warnings(soil_tests)
 catch_discover_tests(soil_tests TEST_PREFIX "soil: ")
 
 # report: vibration guide values.
-add_executable(report_tests report/vibration_criteria_test.cpp)
-target_link_libraries(report_tests PRIVATE bumpwave_test_main vibration_criteria)
+add_executable(report_tests report/vibration_criteria_test.cpp report/soil_record_test.cpp)
+target_link_libraries(report_tests PRIVATE bumpwave_test_main vibration_criteria report_soil_record)
 bumpwave_warnings(report_tests)
 catch_discover_tests(report_tests TEST_PREFIX "report: ")
 
@@ -127,6 +127,8 @@ add_test(NAME "runtime: fl6-sim's outputs survive SIGTERM and SIGINT; a killed r
   COMMAND ${PROJECT_SOURCE_DIR}/tests/runtime/vehicle_signal_test.sh ${CMAKE_BINARY_DIR})
 add_test(NAME "soil: a corpus of bad run and load files, each refused with its field and nothing written"
   COMMAND ${PROJECT_SOURCE_DIR}/tests/soil/bad_input_corpus.sh ${CMAKE_BINARY_DIR})
+add_test(NAME "soil: every run bounded: --check answers, SIGTERM in the set-up, a stalled vehicle run"
+  COMMAND ${PROJECT_SOURCE_DIR}/tests/soil/bounded_runs_test.sh ${CMAKE_BINARY_DIR})
 add_test(NAME "soil: outputs committed whole through SIGTERM, SIGINT and SIGKILL"
   COMMAND ${PROJECT_SOURCE_DIR}/tests/soil/output_commit_test.sh ${CMAKE_BINARY_DIR})
 add_test(NAME "soil: two MPI processes give the receivers of one, bit for bit"

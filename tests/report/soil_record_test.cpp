@@ -1,0 +1,80 @@
+// The report's statements of the soil run follow the run's record: its border, damping, site
+// and mesh, never a fixed sentence (issue 26: the report had said "dashpots and springs" and
+// "7 % echo" of runs that stepped with the perfectly matched layer).
+#include "soil_record.h"
+
+#include <catch2/catch.hpp>
+#include <sstream>
+
+namespace {
+
+using nlohmann::json;
+
+// A record as soilfe writes it (docs/soil-run-format.md), with the parts the report reads.
+json record(bool layer, bool damped, bool layered) {
+  json site = {{"layers", json::array()}, {"halfspace", {{"cs_m_s", 200.0}}}};
+  if (layered) site["layers"].push_back({{"thickness_m", 3.0}, {"cs_m_s", 150.0}});
+  json border = {{"static", "infinite elements (1/r decay)"}, {"faces", 100}};
+  if (layer)
+    border["stepping"] = "perfectly matched layer ending on dashpots",
+    border["absorbing_layer_m"] = 6.4;
+  else
+    border["stepping"] = "dashpots and springs, the infinite elements' reaction held";
+  json damping = {{"model", "none"}};
+  if (damped)
+    damping = {{"model", "constant Q"},        {"mechanisms", 3},
+               {"band_hz", {1.0, 50.0}},       {"reference_frequency_hz", 7.07},
+               {"each_layer_scaled", layered}, {"fitted_xi", 0.02}};
+  return {{"site", site},
+          {"border", border},
+          {"damping", damping},
+          {"load_cases", {{{"checksum", "0123456789abcdef"}}}},
+          {"resolution", {{"fmax_hz", 50.0}, {"order", 4}, {"element_size_m", 3.2}}},
+          {"mesh",
+           {{"kind", "half hemisphere"},
+            {"radius_m", 32.0},
+            {"core_half_width_m", 12.8},
+            {"gll_nodes", 56445}}},
+          {"time", {{"steps", 8284}, {"time_step_s", 3.38e-4}}},
+          {"timings", {{"setup_s", 1.7}, {"stepping_s", 26.0}, {"peak_memory_mb", 101.0}}}};
+}
+
+std::string soil_model(const json& r) {
+  std::ostringstream out;
+  report::write_soil_model(out, r, "a site");
+  return out.str();
+}
+
+}  // namespace
+
+TEST_CASE("report: the border named and its echo as measured for the border the run used") {
+  const json pml = record(true, true, false), dashpots = record(false, true, false);
+  CHECK_THAT(soil_model(pml), Catch::Contains("perfectly matched layer of 6.40 m"));
+  CHECK_THAT(soil_model(pml), !Catch::Contains("dashpots and springs"));
+  CHECK_THAT(report::border_assumption(pml.at("border")), Catch::Contains("0.3 %"));
+  CHECK_THAT(report::border_assumption(pml.at("border")), !Catch::Contains("6 %"));
+  CHECK_THAT(soil_model(dashpots), Catch::Contains("dashpots and springs"));
+  CHECK_THAT(report::border_assumption(dashpots.at("border")), Catch::Contains("6 %"));
+}
+
+TEST_CASE("report: the damping as the run had it, none for an undamped ground") {
+  CHECK_THAT(soil_model(record(true, false, false)), Catch::Contains("none (an undamped ground)"));
+  CHECK_THAT(soil_model(record(true, false, false)), !Catch::Contains("constant Q"));
+  CHECK_THAT(report::damping_assumption(record(true, false, false).at("damping")),
+             Catch::Contains("undamped"));
+  CHECK_THAT(soil_model(record(true, true, false)),
+             Catch::Contains("constant Q over 1-50 Hz (3 viscoelastic mechanisms), the speeds as "
+                             "given at 7.07 Hz"));
+}
+
+TEST_CASE("report: the convergence claim only for the kind of site it was shown on") {
+  CHECK_THAT(report::resolution_assumption(record(true, true, false)),
+             Catch::Contains("within 2 % of one order higher"));
+  CHECK_THAT(report::resolution_assumption(record(true, true, true)),
+             Catch::Contains("has not been shown"));
+}
+
+TEST_CASE("report: soil results of other loads refused by the record's checksums") {
+  CHECK_THROWS_WITH(report::check_same_run("/dev/null", "soil", record(true, true, false)),
+                    Catch::Contains("computed from another load file (checksum 0123456789abcdef"));
+}
