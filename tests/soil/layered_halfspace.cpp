@@ -20,9 +20,16 @@ constexpr cd I{0, 1};
 // with exp(i omega t), Im omega < 0 and damping, Im nu > 0 for the travelling part: outgoing).
 struct Medium {
   cd mu, kp2, ks2;
-  Medium(const LayeredMaterial& m, cd omega) {
+  Medium(const LayeredMaterial& m, cd omega, double causal_reference_hz) {
     const double cp = m.cp > 0 ? m.cp : m.cs * std::sqrt((2 - 2 * m.nu) / (1 - 2 * m.nu));
-    const cd factor{1, 2 * m.xi};
+    cd factor{1, 2 * m.xi};
+    if (causal_reference_hz > 0 && m.xi > 0) {
+      // Kjartansson's constant Q: (i omega / omega_r)^(2 gamma), tan(pi gamma) = 2 xi, scaled so
+      // that the phase speed omega / Re k is the given one at omega_r.
+      const double gamma = std::atan(2 * m.xi) / pi;
+      factor = std::pow(I * omega / (2 * pi * causal_reference_hz), 2 * gamma) *
+               std::pow(std::cos(pi * gamma / 2), 2);
+    }
     mu = m.rho * m.cs * m.cs * factor;
     const cd M = m.rho * cp * cp * factor;  // lambda + 2 mu
     ks2 = m.rho * omega * omega / mu;
@@ -76,9 +83,10 @@ struct SiteAtFrequency {
   std::vector<Medium> layers;
   std::vector<double> thickness;
   Medium halfspace;
-  SiteAtFrequency(const LayeredSite& site, cd omega) : halfspace(site.halfspace, omega) {
+  SiteAtFrequency(const LayeredSite& site, cd omega, double causal_reference_hz = 0)
+      : halfspace(site.halfspace, omega, causal_reference_hz) {
     for (const auto& l : site.layers)
-      layers.emplace_back(l, omega), thickness.push_back(l.thickness);
+      layers.emplace_back(l, omega, causal_reference_hz), thickness.push_back(l.thickness);
   }
   // The assembled stiffness condensed onto the surface node, from the bottom up; its inverse's
   // zz entry.
@@ -197,7 +205,7 @@ SurfaceMotion layered_surface_motion_z(const LayeredSite& site, const PulseSpec&
   for (int n = 0; n <= frequencies; ++n) {
     const double f = n * df;
     const cd omega{2 * pi * f, -eta};
-    const SiteAtFrequency at(site, omega);
+    const SiteAtFrequency at(site, omega, options.causal_reference_hz);
     const cd C = at.static_coefficient();
     const int m = std::min(intervals(f), n_k);
     std::vector<cd> sum(distances.size(), 0.0);

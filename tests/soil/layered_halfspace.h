@@ -67,12 +67,18 @@ struct PulseSpec {
 };
 
 struct ReferenceOptions {
-  double f_max = 60;    // highest frequency summed [Hz]
-  double period = 0;    // the Fourier series' period [s]; 0: max(1 s, 4 times the last time)
-  double eta = 0;       // the window's decay [1/s]; 0: 6 / period
-  double dk = 0.01;     // wavenumber step [rad/m]
-  double k_factor = 8;  // k_max = k_factor * 2 pi f_max / (slowest c_s) + 20 / (the load's radius
-                        // or 1 m, whichever is larger: the load factor's own decay)
+  double f_max = 60;  // highest frequency summed [Hz]
+  double period = 0;  // the Fourier series' period [s]; 0: max(1 s, 4 times the last time)
+  double eta = 0;     // the window's decay [1/s]; 0: 6 / period
+  double dk = 0.01;   // wavenumber step [rad/m]
+  // k_max at frequency f: k_factor 2 pi max(f, f_max / 4) / (slowest c_s) + 20 / max(a, 1 m),
+  // a the load's radius (the load factor's own decay).
+  double k_factor = 8;
+  // 0: hysteretic damping (above). > 0: instead Kjartansson's causal constant Q, moduli
+  // M (i omega / omega_r)^(2 gamma) cos^2(pi gamma / 2), tan(pi gamma) = 2 xi, so that the
+  // given speeds are the phase speeds at this frequency [Hz] (soilfe's convention: its band's
+  // geometric centre, 7.07 Hz for 1-50 Hz); for comparing like with like.
+  double causal_reference_hz = 0;
 };
 
 // Surface vertical motion (z up, a downward load pushes it down) at each distance and time:

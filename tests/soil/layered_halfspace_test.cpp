@@ -143,3 +143,25 @@ TEST_CASE("layered reference: wavenumber step, k_max and the complex frequency c
     }
   }
 }
+
+// Kjartansson's causal constant Q (the option that holds the speeds at a reference frequency,
+// soilfe's convention) is causal: the complex frequency changes nothing. Measured: 4.5e-5 at 2
+// m, 1.9e-5 at 16 m.
+TEST_CASE("layered reference: the causal constant-Q option is independent of the complex frequency",
+          "[layered]") {
+  const auto t = time_grid(5e-4, 0.25);
+  const std::vector<double> distances = {2, 16};
+  const LayeredSite site = two_layer_site(0.03, 0.02);
+  const double f_ref = std::sqrt(50.0);
+  const auto a = layered_surface_motion_z(site, ricker, distances, t,
+                                          {.f_max = 80, .causal_reference_hz = f_ref})
+                     .velocity;
+  const auto b = layered_surface_motion_z(site, ricker, distances, t,
+                                          {.f_max = 80, .eta = 12, .causal_reference_hz = f_ref})
+                     .velocity;
+  for (std::size_t i = 0; i < distances.size(); ++i) {
+    const double e = rms_error(b[i], a[i], t, 50, t.back());
+    INFO("r = " << distances[i] << " m: change " << e);
+    CHECK(e < 1e-3);
+  }
+}

@@ -1,0 +1,188 @@
+// soilfe on a layered site against the layered half-space reference (tests/soil/
+// layered_halfspace.h: the direct stiffness method in the frequency-wavenumber domain), as a
+// measurement: 3 m of c_s 150 m/s, nu 1/3, rho 1800 over a half-space of c_s 250, nu 1/3, rho
+// 1900; a vertical Ricker pulse of 20 Hz (1 kN, soilfe's square patch of half-size 0.1 m) at the
+// surface; vertical surface velocity at 2, 4, 8, 16 m; undamped, and damped (xi 0.03 over 0.02:
+// soilfe's constant Q against the reference's hysteretic moduli). soilfe's default run (order 4,
+// 5 GLL intervals per wavelength at f_max 50 Hz, R 48 m, 0.25 s: the border's S-wave echo
+// reaches 16 m after 0.28 s) is stepped in this process by the library soilfe runs (or read from
+// soilfe's own receivers.csv with --from); both traces low-passed at 50 Hz alike. Prints a
+// Markdown table: RMS error over the window, peak error, and the arrival shift (the lag of the
+// largest cross-correlation, soilfe later positive).
+//
+//   bench_layered_site [--write-runs DIR] [--from UNDAMPED_DIR DAMPED_DIR]
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "io/spectra.h"
+#include "layered_halfspace.h"
+#include "simulation/simulation.h"
+
+namespace {
+
+using soil::testing::LayeredSite;
+
+constexpr double cutoff = 50, duration = 0.25, f0 = 20, P = 1000, half_size = 0.1;
+const std::vector<double> distances = {2, 4, 8, 16};
+
+struct Case {
+  const char* name;
+  double xi_layer, xi_halfspace;
+};
+
+std::string run_file(const Case& c) {
+  return fmt::format(
+      R"({{"site": {{"layers": [{{"thickness": 3, "cs": 150, "nu": 0.3333333333333333, "rho": 1800, "damping": {}}}],
+          "halfspace": {{"cs": 250, "nu": 0.3333333333333333, "rho": 1900, "damping": {}}}}},
+ "domain": {{"radius": 48}},
+ "resolution": {{"fmax": {}}},
+ "time": {{"duration": {}}},
+ "load": {{"pulse": {{"kind": "ricker", "frequency": {}, "amplitude": {}, "half_size": {}}}}},
+ "receivers": {{"line": {{"x": 0, "distances": [2, 4, 8, 16]}}}}}}
+)",
+      c.xi_layer, c.xi_halfspace, cutoff, duration, f0, P, half_size);
+}
+
+struct Traces {
+  std::vector<double> t;
+  std::vector<std::vector<double>> vz;  // per receiver, low-passed at f_max
+  std::string model;
+};
+
+Traces simulated(const Case& c) {
+  const soil::PreparedRun prepared =
+      soil::prepare(soil::parse_run_description(run_file(c), std::string(c.name) + ".json"));
+  soil::SimulationSummary summary;
+  const soil::Receivers rec =
+      soil::simulate(
+          prepared,
+          {.progress = false, .output_interval = 0, .output_directory = "", .limit_band = false},
+          &summary)
+          .at(0);
+  Traces out{rec.times(),
+             {},
+             fmt::format("{} DOFs, step {:.3g} ms", summary.dofs, 1e3 * summary.time_step)};
+  const double dt = out.t[1] - out.t[0];
+  for (std::size_t k = 0; k < rec.size(); ++k) {
+    std::vector<double> v;
+    for (const auto& m : rec.motion(k)) v.push_back(m[5]);
+    out.vz.push_back(bumpwave::low_pass(v, dt, cutoff));
+  }
+  return out;
+}
+
+// soilfe's receivers.csv (already low-passed at f_max by soilfe).
+Traces read_receivers(const std::string& dir) {
+  std::ifstream in(dir + "/receivers.csv");
+  if (!in) throw std::runtime_error("cannot read " + dir + "/receivers.csv");
+  std::string line;
+  std::getline(in, line);
+  std::map<int, std::vector<double>> vz;
+  Traces out;
+  out.model = "soilfe's receivers.csv in " + dir;
+  while (std::getline(in, line)) {
+    std::stringstream s(line);
+    std::string cell;
+    std::vector<double> v;
+    while (std::getline(s, cell, ',')) v.push_back(std::stod(cell));
+    if (v.size() < 10) continue;
+    if (static_cast<int>(v[1]) == 0) out.t.push_back(v[0]);
+    vz[static_cast<int>(v[1])].push_back(v[9]);
+  }
+  for (auto& [k, v] : vz) out.vz.push_back(std::move(v));
+  return out;
+}
+
+struct Comparison {
+  double rms, peak_fe, peak_ref, shift;
+};
+
+Comparison compare(const std::vector<double>& fe, const std::vector<double>& ref, double dt) {
+  double misfit = 0, norm = 0, peak_fe = 0, peak_ref = 0;
+  for (std::size_t i = 0; i < ref.size(); ++i) {
+    misfit += std::pow(fe[i] - ref[i], 2), norm += ref[i] * ref[i];
+    peak_fe = std::max(peak_fe, std::abs(fe[i])), peak_ref = std::max(peak_ref, std::abs(ref[i]));
+  }
+  // The lag of the largest cross-correlation, refined by a parabola through its neighbours.
+  const int n = static_cast<int>(ref.size()), max_lag = static_cast<int>(0.01 / dt) + 1;
+  auto correlation = [&](int lag) {
+    double sum = 0;
+    for (int i = 0; i < n; ++i)
+      if (i - lag >= 0 && i - lag < n) sum += fe[i] * ref[i - lag];
+    return sum;
+  };
+  int best = 0;
+  for (int lag = -max_lag; lag <= max_lag; ++lag)
+    if (correlation(lag) > correlation(best)) best = lag;
+  const double cm = correlation(best - 1), c0 = correlation(best), cp = correlation(best + 1);
+  const double offset = (cm - cp) / (2 * (cm - 2 * c0 + cp));
+  return {std::sqrt(misfit / norm), peak_fe, peak_ref, (best + offset) * dt};
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::string> args(argv + 1, argv + argc);
+  std::vector<std::string> from;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    if (args[i] == "--write-runs" && i + 1 < args.size()) {
+      for (const Case c : {Case{"undamped", 0, 0}, Case{"damped", 0.03, 0.02}})
+        std::ofstream(args[i + 1] + "/" + c.name + ".json") << run_file(c);
+      return 0;
+    }
+    if (args[i] == "--from" && i + 2 < args.size()) {
+      from = {args[i + 1], args[i + 2]};
+      i += 2;
+      continue;
+    }
+    std::fprintf(stderr, "usage: bench_layered_site [--write-runs DIR] [--from UNDAMPED DAMPED]\n");
+    return 2;
+  }
+  std::printf(
+      "## soilfe against the layered half-space reference (direct stiffness method)\n\n"
+      "3 m of c_s 150 m/s (nu 1/3, rho 1800) over c_s 250 m/s (nu 1/3, rho 1900); Ricker "
+      "%.0f Hz, %.0f N on a %.1f m square; v_z low-passed at %.0f Hz, over 0-%.2f s. RMS error "
+      "relative to the reference's RMS; peak error (soilfe - reference) / reference; arrival "
+      "shift: lag of the largest cross-correlation (soilfe later > 0).\n\n",
+      f0, P, 2 * half_size, cutoff, duration);
+  const Case cases[] = {{"undamped", 0, 0}, {"damped", 0.03, 0.02}};
+  Traces fe;
+  for (int c = 0; c < 3; ++c) {
+    // The third table: the damped run again, against the causal constant-Q reference.
+    const Case& k = cases[std::min(c, 1)];
+    if (c < 2) fe = from.empty() ? simulated(k) : read_receivers(from[c]);
+    const LayeredSite site{{{3, 150, 0, 1.0 / 3.0, 1800, k.xi_layer}},
+                           {0, 250, 0, 1.0 / 3.0, 1900, k.xi_halfspace}};
+    const soil::testing::PulseSpec load{soil::testing::PulseShape::ricker, P, 0, f0, half_size, 0};
+    const auto ref = soil::testing::layered_surface_motion_z(
+                         site, load, distances, fe.t,
+                         {.f_max = 80, .causal_reference_hz = c == 2 ? std::sqrt(50.0) : 0})
+                         .velocity;
+    const double dt = fe.t[1] - fe.t[0];
+    const char* damping[] = {"",
+                             ": soilfe's constant Q against the reference's hysteretic moduli "
+                             "(frequency-independent speeds)",
+                             ": soilfe's constant Q against Kjartansson's causal constant Q, "
+                             "the speeds at 7.07 Hz in both (soilfe's convention)"};
+    std::printf("### %s (xi %.2f over %.2f%s); soilfe: %s\n\n", k.name, k.xi_layer, k.xi_halfspace,
+                damping[c], fe.model.c_str());
+    std::printf(
+        "| r [m] | peak soilfe [mm/s] | peak reference [mm/s] | peak error | RMS error | "
+        "arrival shift [ms] |\n|---|---|---|---|---|---|\n");
+    for (std::size_t i = 0; i < distances.size(); ++i) {
+      const auto r = compare(fe.vz.at(i), bumpwave::low_pass(ref[i], dt, cutoff), dt);
+      std::printf("| %.0f | %.4f | %.4f | %+.2f %% | %.2f %% | %+.2f |\n", distances[i],
+                  1e3 * r.peak_fe, 1e3 * r.peak_ref, 100 * (r.peak_fe / r.peak_ref - 1),
+                  100 * r.rms, 1e3 * r.shift);
+    }
+    std::printf("\n");
+  }
+}
