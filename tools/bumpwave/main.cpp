@@ -24,7 +24,8 @@ struct Given {
   std::vector<std::string> positional;
 };
 
-void add_options(CLI::App* app, Given& given, const std::set<std::string>& names) {
+void add_options(CLI::App* app, Given& given, const std::set<std::string>& names,
+                 const char* positional = "SCENARIO.json") {
   for (const OptionHelp& o : predict_option_help)
     if (names.empty() || names.count(o.name))
       app->add_option_function<std::string>(
@@ -37,7 +38,7 @@ void add_options(CLI::App* app, Given& given, const std::set<std::string>& names
           ->trigger_on_parse();
   app->add_option("scenario", given.positional,
                   "a scenario file (docs/scenario-format.md), read before the options")
-      ->type_name("SCENARIO.json");
+      ->type_name(positional);
   app->allow_extras();
 }
 
@@ -91,18 +92,24 @@ int main(int argc, char** argv) {
   add_options(check, given, {});
   CLI::App* report = app.add_subcommand(
       "report", "the report stage on a prediction's folder DIR: the soil plots and report.md");
-  add_options(report, given, {"vehicle", "speed", "shape", "height", "bump", "site", "build-dir"});
+  add_options(report, given, {"vehicle", "speed", "shape", "height", "bump", "site", "build-dir"},
+              "DIR [SCENARIO.json]");
   StudyOptions study_options;
   CLI::App* study = app.add_subcommand(
       "study",
       "every combination of --shapes, --heights and --speeds: the vehicles in parallel, one soil "
       "model per 8 of them, the reports; OUT/ppv.csv, summary.md, ppv_distance.png");
   std::optional<std::string> shapes, heights, speeds;
-  study->add_option("--out", study_options.out, "output folder (default results/study)");
-  study->add_option("--shapes", shapes, "bump shapes (default \"trapezoid halfsine\")");
-  study->add_option("--heights", heights, "bump heights [m] (default 0.054)");
-  study->add_option("--speeds", speeds, "speeds [km/h] (default \"30 60\")");
-  study->add_option("--jobs", study_options.jobs, "vehicles at a time (default: the cores)");
+  study->add_option("--out", study_options.out, "output folder (default results/study)")
+      ->type_name("DIR");
+  study->add_option("--shapes", shapes, "bump shapes (default \"trapezoid halfsine\")")
+      ->type_name("LIST");
+  study->add_option("--heights", heights, "bump heights [m] (default 0.054)")->type_name("LIST");
+  study->add_option("--speeds", speeds, "speeds [km/h] (default \"30 60\")")->type_name("LIST");
+  study
+      ->add_option("--jobs", study_options.jobs,
+                   "vehicles and reports at a time (default: the cores)")
+      ->type_name("N");
   study->add_flag("--resume", study_options.resume,
                   "keep the scenarios an earlier run of the same study completed");
   add_options(study, given,
