@@ -15,7 +15,7 @@ struct IntegrationOptions {
   double relative_tolerance = 1e-6;
   double absolute_tolerance = 1e-8;
   long max_steps = 500000;  // over the whole run
-  bool progress = false;  // a progress line on stderr for runs that take a while
+  bool progress = false;    // a progress line on stderr for runs that take a while
 };
 
 struct IntegrationStatistics {

@@ -140,7 +140,8 @@ TEST_CASE("viscoelastic damping: near-constant Q over the band, the given speed 
   CHECK_FALSE(fit_constant_q(0, 1, 50).active());
 }
 
-TEST_CASE("viscoelastic damping: the given speed at the reference frequency, dispersion as constant Q") {
+TEST_CASE(
+    "viscoelastic damping: the given speed at the reference frequency, dispersion as constant Q") {
   ViscoelasticDamping d = fit_constant_q(0.02, 1, 50);
   CHECK(d.speed_ratio(d.reference_frequency) == Approx(1).epsilon(1e-12));
   d.reference_frequency = 20;  // a site characterised by its 20 Hz waves

@@ -28,28 +28,26 @@ std::string material(const ordered_json& m) {
                      text(std::round(m["damping"].get<double>() * 1000) / 10));
 }
 
-// The layered site: 3 m of slow ground over faster ground, each layer its own damping.
-// (tools/scenarios/two-layer-site.json is another site: 2 m of 140 m/s over 260 m/s.)
-constexpr const char* layered_site = R"({
-  "layers": [{"thickness": 3, "cs": 150, "nu": 0.3333333333333333, "rho": 1800, "damping": 0.03}],
-  "halfspace": {"cs": 250, "nu": 0.3333333333333333, "rho": 1900, "damping": 0.02}})";
+// A shipped scenario's site, in the file's order.
+ordered_json site_of(const std::string& file) {
+  std::ifstream in(file);
+  std::stringstream content;
+  content << in.rdbuf();
+  if (!in) throw std::invalid_argument(file + ": cannot read the site");
+  parse_json_refusing_duplicates(content.str(), file);
+  return ordered_json::parse(content.str()).at("site");
+}
 
 }  // namespace
 
+// The named sites are those of the shipped scenarios (defined once, there).
 Site named_site(const std::string& name, const std::filesystem::path& source) {
-  if (name == "reference") {
-    const std::string file = (source / "tools/scenarios/reference.json").string();
-    std::ifstream in(file);
-    std::stringstream content;
-    content << in.rdbuf();
-    if (!in) throw std::invalid_argument(file + ": cannot read the reference site");
-    parse_json_refusing_duplicates(content.str(), file);
-    const ordered_json scenario = ordered_json::parse(content.str());  // in the file's order
-    return {scenario.at("site"),
+  const std::filesystem::path scenarios = source / "tools/scenarios";
+  if (name == "reference")
+    return {site_of((scenarios / "reference.json").string()),
             "homogeneous half-space: c_s 200 m/s, nu 1/3, rho 1800 kg/m3, damping 2 %"};
-  }
   if (name == "layered")
-    return {ordered_json::parse(layered_site),
+    return {site_of((scenarios / "layered-reference.json").string()),
             "3 m of c_s 150 m/s (nu 1/3, rho 1800, damping 3 %) over a half-space of c_s 250 "
             "m/s (nu 1/3, rho 1900, damping 2 %)"};
   throw std::invalid_argument(
