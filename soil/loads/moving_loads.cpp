@@ -14,26 +14,11 @@ MovingLoads::MovingLoads(const SurfaceLoadIntegrator& surface, std::optional<Tes
     throw std::invalid_argument("moving loads: neither a test pulse nor a load history");
 }
 
-double MovingLoads::pulse_shape(double t) const {
-  const double pi = std::numbers::pi;
-  switch (pulse_->kind) {
-    case PulseKind::hann:
-      return t < pulse_->duration ? std::pow(std::sin(pi * t / pulse_->duration), 2) : 0.0;
-    case PulseKind::ricker: {
-      const double a =
-          pi * pulse_->frequency * (t - 1.5 / pulse_->frequency);  // centred at 1.5 / f0
-      return (1 - 2 * a * a) * std::exp(-a * a);
-    }
-    case PulseKind::smoothed_step:
-      return t < pulse_->duration ? 0.5 - 0.5 * std::cos(pi * t / pulse_->duration) : 1.0;
-  }
-  return 0;
-}
-
 void MovingLoads::add(double t, NodalForces forces) const {
   if (pulse_) {
     const double h = pulse_->half_size;
-    surface_.add({pulse_->x, pulse_->y, h, h, pulse_->amplitude * pulse_shape(t), 0, 0}, forces);
+    surface_.add({pulse_->x, pulse_->y, h, h, pulse_->amplitude * pulse_shape(*pulse_, t), 0, 0},
+                 forces);
     return;
   }
   // Linear between the samples around t; held at the ends.

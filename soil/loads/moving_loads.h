@@ -21,7 +21,6 @@ class MovingLoads {
   const SurfaceLoadIntegrator& surface_;
   std::optional<TestPulse> pulse_;
   LoadHistory history_;
-  double pulse_shape(double t) const;
 };
 
 }  // namespace soil

@@ -13,4 +13,8 @@ struct TestPulse {  // a vertical load on a small square patch, for validation r
   double x = 0, y = 0, half_size = 0.1;
 };
 
+// The pulse's time function: its load is amplitude times this (Hann 0..1..0 over `duration`;
+// Ricker centred at 1.5 / f0; smoothed step rising over `duration`).
+double pulse_shape(const TestPulse& pulse, double t);
+
 }  // namespace soil

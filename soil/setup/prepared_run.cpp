@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "io/interruption.h"
+#include "setup/response_frequency.h"
 
 namespace soil {
 
@@ -19,6 +20,10 @@ PreparedRun prepare(const RunDescription& run, const PrepareOptions& options) {
     p.loads.push_back(read_load_history(c.file));
     p.loads.back().check_covers(run.duration, c.file);
   }
+  // The given speeds hold where the loads' response has its energy, unless the site says.
+  p.reference_frequency_given = run.site.reference_frequency().has_value();
+  if (!p.reference_frequency_given)
+    p.run.site.set_reference_frequency(response_frequency(p.run, p.loads));
   p.layout = plan_domain(run, p.resolution, p.loads);
   p.estimate = estimate_run(run, p.resolution, p.layout);
   if (!p.estimate.excess.empty() && !options.allow_large) {

@@ -45,9 +45,14 @@ void print_report(const PreparedRun& p) {
                p.loads[i].times.back(), bumpwave::file_checksum(run.load_cases[i].file));
   print_site(run);
   if (run.site.largest_damping_ratio() > 0)
-    fmt::print("damping: constant Q over 1-{:.0f} Hz (3 viscoelastic mechanisms){}\n",
-               run.max_frequency,
-               run.site.uniform_damping() ? "" : ", each layer's weights scaled by its xi");
+    fmt::print(
+        "damping: constant Q over 1-{:.0f} Hz (3 viscoelastic mechanisms){}; the given speeds "
+        "at {:.3g} Hz ({})\n",
+        run.max_frequency,
+        run.site.uniform_damping() ? "" : ", each layer's weights scaled by its xi",
+        run.site.reference_frequency().value_or(0),
+        p.reference_frequency_given ? "site.reference_frequency"
+                                    : "where the loads' response has its energy");
   else
     fmt::print("damping: none (an undamped ground)\n");
   fmt::print("element size {:.3f} m ({:.1f} GLL intervals per shortest wavelength {:.2f} m){}\n",

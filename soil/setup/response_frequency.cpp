@@ -1,0 +1,53 @@
+#include "setup/response_frequency.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "io/spectra.h"
+#include "loads/test_pulse.h"
+
+namespace soil {
+namespace {
+
+// The total vertical load's change from its start, at a fixed step.
+std::vector<double> load_change(const RunDescription& run, const std::vector<LoadHistory>& loads,
+                                double dt) {
+  const long samples = std::max(2L, std::lround(run.duration / dt) + 1);
+  std::vector<double> f(samples, 0.0);
+  if (run.pulse)
+    for (long i = 0; i < samples; ++i)
+      f[i] = run.pulse->amplitude * (pulse_shape(*run.pulse, i * dt) - pulse_shape(*run.pulse, 0));
+  for (const LoadHistory& h : loads) {
+    std::vector<double> total(h.times.size(), 0.0);
+    for (const TyreHistory& t : h.tyres)
+      for (std::size_t i = 0; i < t.samples.size(); ++i) total[i] += t.samples[i].fz;
+    // Linear between the file's samples, as the loads are applied.
+    std::size_t j = 0;
+    for (long i = 0; i < samples; ++i) {
+      const double t = i * dt;
+      while (j + 2 < h.times.size() && h.times[j + 1] <= t) ++j;
+      const double w = std::clamp((t - h.times[j]) / (h.times[j + 1] - h.times[j]), 0.0, 1.0);
+      f[i] += (1 - w) * total[j] + w * total[j + 1] - total.front();
+    }
+  }
+  return f;
+}
+
+}  // namespace
+
+double response_frequency(const RunDescription& run, const std::vector<LoadHistory>& loads) {
+  const double top = std::max(run.max_frequency, 2.0), dt = 0.1 / top;
+  std::vector<double> frequencies;
+  for (double f = 1; f <= top + 1e-9; f += 0.25) frequencies.push_back(f);
+  const std::vector<double> amplitude =
+      bumpwave::amplitude_spectrum(load_change(run, loads, dt), dt, frequencies);
+  double energy = 0, moment = 0;
+  for (std::size_t i = 0; i < frequencies.size(); ++i) {
+    const double e = std::pow(frequencies[i] * amplitude[i], 2);
+    energy += e, moment += e * frequencies[i];
+  }
+  if (!(energy > 0)) return std::sqrt(top);  // no change: the band's centre
+  return std::clamp(moment / energy, 1.0, top);
+}
+
+}  // namespace soil
