@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include "io/interruption.h"
@@ -15,15 +17,11 @@ std::string case_directory(const RunDescription& run, const std::string& out, st
 }
 
 PreparedRun prepare(const RunDescription& run, const PrepareOptions& options) {
-  PreparedRun p{run, {}, resolve(run), {}, {}, {}};
+  PreparedRun p{run, {}, resolve(run), {}, {}, {}, {}};
   for (const LoadCase& c : run.load_cases) {
     p.loads.push_back(read_load_history(c.file));
     p.loads.back().check_covers(run.duration, c.file);
   }
-  // The given speeds hold where the loads' response has its energy, unless the site says.
-  p.reference_frequency_given = run.site.reference_frequency().has_value();
-  if (!p.reference_frequency_given)
-    p.run.site.set_reference_frequency(response_frequency(p.run, p.loads));
   p.layout = plan_domain(run, p.resolution, p.loads);
   p.estimate = estimate_run(run, p.resolution, p.layout);
   if (!p.estimate.excess.empty() && !options.allow_large) {
@@ -34,6 +32,17 @@ PreparedRun prepare(const RunDescription& run, const PrepareOptions& options) {
         "with --allow-large",
         run.file, p.estimate.excess, p.estimate.hexahedra, p.estimate.dofs, p.estimate.steps,
         p.estimate.stepping_seconds));
+  }
+  // Where the given speeds hold: as the site says, where the loads' response has its energy
+  // (asked for with "loads"), or the damping band's centre.
+  if (run.reference_frequency_from_loads) {
+    p.run.site.set_reference_frequency(response_frequency(p.run, p.loads));
+    p.reference_frequency_source = "where the loads' response has its energy";
+  } else if (run.site.reference_frequency()) {
+    p.reference_frequency_source = "site.reference_frequency";
+  } else {
+    p.run.site.set_reference_frequency(std::sqrt(std::max(run.max_frequency, 2.0)));
+    p.reference_frequency_source = "the damping band's centre";
   }
   bumpwave::stop_if_interrupted("the run's estimate");
   p.mesh = make_hemisphere_mesh(p.layout.mesh);

@@ -20,8 +20,8 @@ struct PreparedRun {
   DomainLayout layout;
   RunEstimate estimate;
   HemisphereMesh mesh;  // empty when the estimate exceeded the bounds and only a check was asked
-  // Where run.site's reference frequency came from: the site, or the loads' response.
-  bool reference_frequency_given = false;
+  // Where run.site's reference frequency came from (the site, the loads, the band's centre).
+  std::string reference_frequency_source;
 };
 
 struct PrepareOptions {

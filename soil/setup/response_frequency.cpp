@@ -36,9 +36,12 @@ std::vector<double> load_change(const RunDescription& run, const std::vector<Loa
 }  // namespace
 
 double response_frequency(const RunDescription& run, const std::vector<LoadHistory>& loads) {
-  const double top = std::max(run.max_frequency, 2.0), dt = 0.1 / top;
+  // At least 10 samples per period of f_max and 400 frequencies over the band, at most 2e4
+  // samples (a run that long at so high an f_max is refused by its estimate first).
+  const double top = std::max(run.max_frequency, 2.0);
+  const double dt = std::max(0.1 / top, run.duration / 2e4), df = std::max(0.25, (top - 1) / 400);
   std::vector<double> frequencies;
-  for (double f = 1; f <= top + 1e-9; f += 0.25) frequencies.push_back(f);
+  for (double f = 1; f <= top + 1e-9; f += df) frequencies.push_back(f);
   const std::vector<double> amplitude =
       bumpwave::amplitude_spectrum(load_change(run, loads, dt), dt, frequencies);
   double energy = 0, moment = 0;

@@ -1,6 +1,7 @@
 #pragma once
-// Where the ground's response to the run's loads has its energy: the default frequency at which
-// the site's given wave speeds hold (site.reference_frequency). A damped ground is dispersive;
+// Where the ground's response to the run's loads has its energy: the frequency at which the
+// site's given wave speeds hold with site.reference_frequency "loads". A damped ground is
+// dispersive;
 // a causal constant-Q model matches a site characterised at one frequency best near the
 // frequencies the loads excite (docs/validation.md: against the hysteretic layered reference,
 // a Ricker of 20 Hz arrives 3.1 ms early at 16 m with the speeds held at 7.07 Hz, 0.7 ms at

@@ -107,7 +107,9 @@ RunDescription parse_run_description(const std::string& text, const std::string&
                      "element_size", "path_split", "path_depth", "coarsening_depth"});
   r.max_frequency = res.positive("fmax");
   // Within the band the damping is fitted over, where the model is constant-Q.
-  if (s.has("reference_frequency"))
+  if (s.has("reference_frequency") && s.at("reference_frequency") == "loads")
+    r.reference_frequency_from_loads = true;
+  else if (s.has("reference_frequency"))
     r.site.set_reference_frequency(
         s.in_range("reference_frequency", 1.0, std::max(r.max_frequency, 2.0) * (1 + 1e-12),
                    fmt::format("must lie in the damping's band [1, {:g}] Hz (resolution.fmax)",

@@ -52,6 +52,8 @@ struct RunDescription {
   std::optional<TestPulse> pulse;                // or a test load
   std::vector<std::array<double, 2>> receivers;  // surface points (x, y)
   std::optional<double> snapshot_interval;       // surface VTU snapshots every so often [s]
+  // site.reference_frequency "loads": where the loads' response has its energy.
+  bool reference_frequency_from_loads = false;
 };
 
 // Throws std::invalid_argument with "file: field: message".

@@ -50,9 +50,7 @@ void print_report(const PreparedRun& p) {
         "at {:.3g} Hz ({})\n",
         run.max_frequency,
         run.site.uniform_damping() ? "" : ", each layer's weights scaled by its xi",
-        run.site.reference_frequency().value_or(0),
-        p.reference_frequency_given ? "site.reference_frequency"
-                                    : "where the loads' response has its energy");
+        run.site.reference_frequency().value_or(0), p.reference_frequency_source);
   else
     fmt::print("damping: none (an undamped ground)\n");
   fmt::print("element size {:.3f} m ({:.1f} GLL intervals per shortest wavelength {:.2f} m){}\n",

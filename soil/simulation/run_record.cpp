@@ -51,8 +51,7 @@ json damping(const PreparedRun& p, const ViscoelasticDamping& d) {
           {"band_hz", {1.0, std::max(p.run.max_frequency, 2.0)}},
           {"fitted_xi", d.damping_ratio},
           {"reference_frequency_hz", d.reference_frequency},
-          {"reference_frequency_from",
-           p.reference_frequency_given ? "site" : "the loads' response centroid"},
+          {"reference_frequency_from", p.reference_frequency_source},
           {"each_layer_scaled", !p.run.site.uniform_damping()},
           {"achieved", ratios}};
 }

@@ -57,6 +57,31 @@ for case in low:0.04 high:0.08; do
     fail "the study's PPV for the ${case#*:} m bump differs from the prediction's alone"
 done
 [ -s "$work/study/summary.md" ] && [ -s "$work/study/ppv_distance.png" ] || fail "study outputs missing"
+# The report's statements are those of its run (its record): the border it stepped with, its
+# damping, the convergence claim for its kind of site, the vehicle data's source in the project.
+report_says() {  # PREDICTION
+  local record=$1/soil/run_record.json report=$1/report.md
+  [ -s "$record" ] || fail "$1: no run record"
+  if grep -q '"absorbing_layer_m"' "$record"; then
+    grep -q "while stepping, a perfectly matched layer" "$report" || fail "$1: the report does not name the layer"
+    ! grep -q "dashpots and springs while stepping\|about 7 %" "$report" || fail "$1: the report names a border it did not use"
+  else
+    grep -q "dashpots and springs" "$report" || fail "$1: the report does not name the dashpots"
+  fi
+  if grep -q '"model": "none"' "$record"; then
+    grep -q "undamped" "$report" || fail "$1: an undamped run reported as damped"
+  else
+    grep -q "constant Q over 1-" "$report" || fail "$1: the damping is not named"
+  fi
+  if grep -q '"layers": \[\]' "$record"; then
+    grep -q "on the homogeneous reference site the PPV at 2-16 m is within 2 %" "$report" || fail "$1: no convergence statement"
+  else
+    grep -q "on a layered site the convergence of the PPV with the order has not been shown" "$report" ||
+      fail "$1: a layered site given the homogeneous site's convergence claim"
+  fi
+  ! grep -q "shared/reference" "$report" || fail "$1: the report cites a path outside the project"
+}
+report_says "$work/low"
 # A scenario of one's own: a two-layer site and receivers at 3, 6, 12 m, no script edited.
 cat >"$work/mine.json" <<'JSON'
 {"description": "two layers", "speed_kmh": 35,
@@ -71,6 +96,7 @@ JSON
   fail "the scenario's receivers are not at 3, 6, 12 m"
 grep -q '"thickness": 2' "$work/mine/soil/run.json" || fail "the scenario's site did not reach soilfe"
 grep -q "2 m of c_s 140 m/s" "$work/mine/report.md" || fail "the report does not name the scenario's site"
+report_says "$work/mine"
 # The same scenario as a study over its own axes: its site and receivers in every case.
 sed 's/^ "soil"/ "study": {"shapes": ["halfsine"], "heights": [0.03, 0.06], "speeds": [35]},\n&/' \
   "$work/mine.json" >"$work/mine-study.json"
@@ -96,7 +122,7 @@ JSON
   fail "the tandem's axles: $(head -1 "$work/tandem/axle_loads.csv")"
 grep -q "Three-axle 26 t rigid truck" "$work/tandem/report.md" || fail "the report does not name the tandem"
 "$here/tools/predict" --vehicle city_bus --speed 20 --out "$work/bus" "${tiny[@]}"   --bump "trapezoid:height=0.065,length=3.0,ramp=0.52,width=1.9,side=0.26,y=1,at=3" >/dev/null
-grep -q "symmetry not used" "$work/bus/soil/soilfe.log" || fail "soilfe used symmetry under a one-sided cushion"
+grep -q '"kind": "hemisphere"' "$work/bus/soil/run_record.json" || fail "soilfe used symmetry under a one-sided cushion"
 grep -q '"line": {"x": 4.5,' "$work/bus/soil/run.json" || fail "the receivers' line is not at the 3 m cushion's middle"
 awk -F, 'NR > 1 && !($8 > 0) {exit 1}' "$work/bus/soil/ppv.csv" || fail "the bus's PPV"
 if "$here/tools/predict" --vehicle bicycle --out "$work/none" --build-dir "$build" 2>"$work/none.err"; then fail "an unknown vehicle ran"; fi

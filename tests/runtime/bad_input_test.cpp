@@ -97,7 +97,7 @@ TEST_CASE("a state that becomes NaN and an integrator that gives up are reported
                integrate(healthy, ws2, Eigen::VectorXd::Constant(1, 0.3), Eigen::VectorXd::Zero(1),
                          o, [](double, auto&, auto&, auto&, auto&) {});
              }),
-             Catch::Contains("integration failed at t = ") && Catch::Contains("IDA_TOO_MUCH_WORK"));
+             Catch::Contains("integration gave up at t = ") && Catch::Contains("(--max-steps 3)"));
 }
 
 TEST_CASE("fl6-sim: bad input exits non-zero with a message and leaves no output file") {
@@ -121,7 +121,7 @@ TEST_CASE("fl6-sim: bad input exits non-zero with a message and leaves no output
   CHECK_THAT(message, Catch::Contains("body 'cab': mass -1 kg"));
   std::tie(code, message) = run("--duration 2 --init z_s=0.05 --no-settle --max-steps 5");
   CHECK(code == 1);
-  CHECK_THAT(message, Catch::Contains("integration failed"));
+  CHECK_THAT(message, Catch::Contains("integration gave up"));
   CHECK_FALSE(fs::exists(out));
   std::tie(code, message) = run("--duration 0.5 --quiet");
   CHECK(code == 0);

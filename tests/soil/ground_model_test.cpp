@@ -219,7 +219,7 @@ TEST_CASE("soilfe estimates a run too large for the machine and refuses it witho
                                          std::istreambuf_iterator<char>()));
   };
   const auto [checked, report] = run("--check");  // billions of DOFs: estimated in a moment
-  CHECK(checked == 0);
+  CHECK(checked == 3);                            // the check says the run would be refused
   CHECK_THAT(report, Catch::Contains("estimated, not built") && Catch::Contains("TOO LARGE"));
   const auto [refused, message] = run("--out " + (dir / "out").string());
   CHECK(refused == 1);
