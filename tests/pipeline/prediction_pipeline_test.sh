@@ -57,6 +57,14 @@ for case in low:0.04 high:0.08; do
     fail "the study's PPV for the ${case#*:} m bump differs from the prediction's alone"
 done
 [ -s "$work/study/summary.md" ] && [ -s "$work/study/ppv_distance.png" ] || fail "study outputs missing"
+# Each scenario of a study steps its own window (until its loads have settled), as its
+# prediction alone does: a slow vehicle's rear axle is not cut off by a faster one's window.
+coarse=(--fmax 6 --radius 40 --distances "2, 4" --build-dir "$build")
+"$here/tools/predict" --out "$work/slow" --shape cleat --height 0.05 --speed 20 "${coarse[@]}" >/dev/null
+"$here/tools/study" --out "$work/windows" --shapes cleat --heights 0.05 --speeds "20 60" \
+  "${coarse[@]}" >/dev/null
+cmp -s "$work/slow/soil/ppv.csv" "$work/windows/cleat_h0.05_v20/soil/ppv.csv" ||
+  fail "the study's slow scenario differs from its prediction: $(grep duration "$work/windows/cleat_h0.05_v20/soil/run.json")"
 # The report's statements are those of its run (its record): the border it stepped with, its
 # damping, the convergence claim for its kind of site, the vehicle data's source in the project.
 report_says() {  # PREDICTION

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 #include <fstream>
 #include <iostream>
@@ -13,6 +14,7 @@
 #include "prediction.h"
 #include "soil_run_file.h"
 #include "study_summary.h"
+#include "vehicle_run.h"
 
 namespace bumpwave::driver {
 namespace {
@@ -63,23 +65,66 @@ void in_parallel(const std::vector<const StudyCase*>& cases,
   if (failed) throw CommandFailed(fmt::format("the {} stage failed", stage));
 }
 
+// Cases that share a soil model, and the window it steps.
+struct SoilGroup {
+  std::vector<const StudyCase*> cases;
+  std::string duration;
+};
+
+// Each scenario steps at least its own window (until its tyres' loads have settled, as a
+// prediction of it alone does: a common 1.5 s had cut off a slow vehicle's rear axle, 25-36 %
+// low at 2-4 m for a cleat at 20 km/h). Sorted by window, up to 8 cases a group whose longest
+// window every member's load file covers; a given --duration steps every group alike.
+std::vector<SoilGroup> soil_groups(const std::vector<const StudyCase*>& pending,
+                                   const fs::path& out) {
+  std::vector<SoilGroup> groups;
+  const std::string& given = pending.front()->prediction.given.duration;
+  if (!given.empty()) {
+    for (std::size_t g = 0; g < pending.size(); g += cases_per_soil_model) {
+      const auto first = pending.begin() + static_cast<std::ptrdiff_t>(g);
+      const std::size_t n = std::min(cases_per_soil_model, pending.size() - g);
+      groups.push_back({{first, first + static_cast<std::ptrdiff_t>(n)}, given});
+    }
+    return groups;
+  }
+  std::vector<std::pair<SoilWindow, const StudyCase*>> windows;
+  for (const StudyCase* c : pending)
+    windows.emplace_back(soil_window((out / c->name / "loads.csv").string()), c);
+  std::stable_sort(windows.begin(), windows.end(),
+                   [](const auto& a, const auto& b) { return a.first.settled < b.first.settled; });
+  double covered = 0;  // the shortest load file in the group
+  for (const auto& [window, c] : windows) {
+    if (groups.empty() || groups.back().cases.size() == cases_per_soil_model ||
+        window.settled > std::min(covered, window.file_end)) {
+      groups.push_back({});
+      covered = window.file_end;
+    }
+    covered = std::min(covered, window.file_end);
+    groups.back().cases.push_back(c);
+    groups.back().duration = window_text(window.settled);
+  }
+  return groups;
+}
+
 // One soil model for a group of cases: each a load case, its outputs moved into the case's
 // folder with the run file and soilfe's log.
-void soil_group(const std::vector<const StudyCase*>& group, const fs::path& soil,
-                const fs::path& out, const Programs& programs) {
+void soil_group(const std::vector<const StudyCase*>& group, const std::string& duration,
+                const fs::path& soil, const fs::path& out, const Programs& programs) {
   fs::create_directories(soil);
   nlohmann::ordered_json cases = nlohmann::ordered_json::array();
   for (const StudyCase* c : group)
     cases.push_back({{"name", c->name}, {"file", "../" + c->name + "/loads.csv"}});
   const Prediction& p = group.front()->prediction;
-  const std::string duration = p.given.duration.empty() ? "1.5" : p.given.duration;
   AtomicOutputFile run_file((soil / "run.json").string());
   run_file.stream() << run_file_text(soil_run(p, {{"cases", cases}}, duration));
   run_file.commit();
   fmt::print("  soil model for {} scenarios ({}/soilfe.log)\n", group.size(), soil.string());
   std::cout.flush();
   Command soilfe(programs.soilfe());
-  soilfe.out = (soil / "soilfe.log").string();
+  // Its report and its errors in one log (a new one for each run of the group).
+  soilfe.out = soilfe.err = (soil / "soilfe.log").string();
+  std::ofstream{soilfe.out};
+  soilfe.append = true;
   for (const std::string& a : {(soil / "run.json").string(), std::string("--out"), soil.string()})
     soilfe.argv.push_back(a);
   if (run(soilfe) != 0)
@@ -125,13 +170,10 @@ void study(const StudyOptions& o, const Programs& programs) {
       reports.push_back(report_stage(c->prediction, programs, out / c->name, log));
     }
     in_parallel(pending, vehicles, jobs, out, "vehicle");
-    for (std::size_t g = 0; g < pending.size(); g += cases_per_soil_model) {
-      const auto first = pending.begin() + static_cast<std::ptrdiff_t>(g);
-      const std::vector<const StudyCase*> group(
-          first,
-          first + static_cast<std::ptrdiff_t>(std::min(cases_per_soil_model, pending.size() - g)));
-      soil_group(group, out / fmt::format("soil-{}", g / cases_per_soil_model + 1), out, programs);
-    }
+    const std::vector<SoilGroup> groups = soil_groups(pending, out);
+    for (std::size_t g = 0; g < groups.size(); ++g)
+      soil_group(groups[g].cases, groups[g].duration, out / fmt::format("soil-{}", g + 1), out,
+                 programs);
     in_parallel(pending, reports, jobs, out, "report");
   }
   const auto seconds = [&] {

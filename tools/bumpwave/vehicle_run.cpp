@@ -13,7 +13,7 @@
 
 namespace bumpwave::driver {
 
-std::string settled_window(const std::string& loads_csv) {
+SoilWindow soil_window(const std::string& loads_csv) {
   CsvReader in(loads_csv, "load file");
   std::map<std::string, double> start;  // each tyre's first load
   double last_unsettled = 0, end = 0;
@@ -25,10 +25,17 @@ std::string settled_window(const std::string& loads_csv) {
     if (std::abs(f - f0) > 0.05 * f0) last_unsettled = in.number(t);
     end = in.number(t);
   }
-  const double window = std::min(std::max(last_unsettled + 0.5, 1.5), end);
+  return {std::min(std::max(last_unsettled + 0.5, 1.5), end), end};
+}
+
+std::string window_text(double seconds) {
   char text[32];
-  std::snprintf(text, sizeof text, "%.2f", window);  // as awk's printf wrote it
+  std::snprintf(text, sizeof text, "%.2f", seconds);
   return text;
+}
+
+std::string settled_window(const std::string& loads_csv) {
+  return window_text(soil_window(loads_csv).settled);
 }
 
 std::optional<double> placed_middle(const std::string& record_json) {

@@ -10,6 +10,13 @@ namespace bumpwave::driver {
 // its start) plus 0.5 s, at least 1.5 s (a long vehicle's rear axle crosses within it too), at
 // most the load file's end; as text with two decimals. Reads the columns t, wheel and fz.
 std::string settled_window(const std::string& loads_csv);
+// The same as a number [s] (before its rounding to text), and the load file's last time.
+struct SoilWindow {
+  double settled = 0, file_end = 0;
+};
+SoilWindow soil_window(const std::string& loads_csv);
+// A window as the run file gives it: two decimals, as awk's printf wrote it.
+std::string window_text(double seconds);
 
 // The middle of the road's profile as the vehicle solver placed it (its --record file's
 // road.placed_from_m and placed_to_m), or nothing for a road without a profile.
