@@ -10,6 +10,7 @@ add_library(bumpwave_io STATIC
   csv_file.cpp
   interruption.cpp
   json_object.cpp
+  killed_runs.cpp
   output_paths.cpp
   output_staging.cpp
   spectra.cpp

@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include "io/interruption.h"
+#include "io/killed_runs.h"
 
 namespace bumpwave {
 namespace {
@@ -21,13 +22,7 @@ namespace fs = std::filesystem;
 // Whether the file name is PREFIX followed by the PID of a process that is gone.
 bool left_by_a_killed_run(const std::string& name, const std::string& prefix,
                           const std::string& suffix = "") {
-  if (!name.starts_with(prefix) || !name.ends_with(suffix) ||
-      name.size() <= prefix.size() + suffix.size())
-    return false;
-  const std::string pid = name.substr(prefix.size(), name.size() - prefix.size() - suffix.size());
-  if (pid.find_first_not_of("0123456789") != std::string::npos) return false;
-  const long owner = std::stol(pid);
-  return owner != ::getpid() && ::kill(static_cast<pid_t>(owner), 0) != 0 && errno == ESRCH;
+  return process_gone(pid_in_name(name, prefix, suffix));
 }
 
 std::string journal_of(const std::string& target, long pid) {

@@ -9,6 +9,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "io/killed_runs.h"
+
 namespace bumpwave {
 namespace {
 
@@ -16,20 +18,6 @@ namespace fs = std::filesystem;
 
 const std::string staging_prefix = ".soilfe-staging-", trash_prefix = ".soilfe-trash-";
 const std::string marker = ".complete";
-
-// The PID a staging or trash folder's name ends in, or -1.
-long owner_of(const std::string& name, const std::string& prefix) {
-  if (!name.starts_with(prefix)) return -1;
-  try {
-    return std::stol(name.substr(prefix.size()));
-  } catch (const std::exception&) {
-    return -1;
-  }
-}
-
-bool running(long pid) {
-  return pid > 0 && pid != ::getpid() && ::kill(static_cast<pid_t>(pid), 0) == 0;
-}
 
 // Moves one entry of a complete staging folder into DIR: files over the old ones; a snapshots
 // folder in place of the old one (set aside first, then removed: no stale frames remain);
@@ -74,19 +62,16 @@ void recover_outputs(const fs::path& directory) {
   std::sort(entries.begin(), entries.end());
   for (const fs::path& e : entries) {
     const std::string name = e.filename().string();
-    if (const long pid = owner_of(name, staging_prefix); pid >= 0 && !running(pid)) {
+    if (process_gone(pid_in_name(name, staging_prefix))) {
       if (fs::exists(e / marker))
         move_all_in(e, directory);
       else
         fs::remove_all(e);
-    } else if (const long trash = owner_of(name, trash_prefix); trash >= 0 && !running(trash)) {
+    } else if (process_gone(pid_in_name(name, trash_prefix))) {
       fs::remove_all(e);
     } else if (const auto at = name.rfind(".tmp"); at != std::string::npos && at > 0) {
       // NAME.tmpPID of the per-file writers, from a run killed while writing
-      const std::string pid = name.substr(at + 4);
-      if (!pid.empty() && pid.find_first_not_of("0123456789") == std::string::npos &&
-          !running(std::stol(pid)))
-        fs::remove(e, error);
+      if (process_gone(pid_in_name(name, name.substr(0, at + 4)))) fs::remove(e, error);
     }
   }
 }

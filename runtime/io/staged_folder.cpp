@@ -9,6 +9,8 @@
 #include <string>
 #include <system_error>
 
+#include "io/killed_runs.h"
+
 namespace bumpwave {
 namespace {
 
@@ -16,18 +18,6 @@ namespace fs = std::filesystem;
 
 fs::path beside(const fs::path& directory, const std::string& what, long pid) {
   return directory.string() + "." + what + "-" + std::to_string(pid);
-}
-
-// The PID ending NAME.staging-PID or NAME.old-PID (else -1), and which of the two.
-long owner_of(const std::string& entry, const std::string& prefix) {
-  if (!entry.starts_with(prefix)) return -1;
-  const std::string pid = entry.substr(prefix.size());
-  if (pid.empty() || pid.find_first_not_of("0123456789") != std::string::npos) return -1;
-  return std::stol(pid);
-}
-
-bool running(long pid) {
-  return pid == ::getpid() || ::kill(static_cast<pid_t>(pid), 0) == 0;
 }
 
 // A run killed outright left its staging folder (removed), or, between the two renames of the
@@ -38,9 +28,9 @@ void clear_leftovers(const fs::path& directory) {
   const std::string name = directory.filename().string();
   for (const auto& e : fs::directory_iterator(parent, error)) {
     const std::string entry = e.path().filename().string();
-    if (const long pid = owner_of(entry, name + ".staging-"); pid > 0 && !running(pid)) {
+    if (process_gone(pid_in_name(entry, name + ".staging-"))) {
       fs::remove_all(e.path(), error);
-    } else if (const long old = owner_of(entry, name + ".old-"); old > 0 && !running(old)) {
+    } else if (process_gone(pid_in_name(entry, name + ".old-"))) {
       if (!fs::exists(directory))
         fs::rename(e.path(), directory, error);
       else
