@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <numbers>
 
 namespace soil {
 namespace {
@@ -20,7 +21,7 @@ constexpr double max_counted_cells = 2e7;
 // The hexahedra of the hemisphere, roughly: its volume over the core's cell (the shell's are
 // larger, so this bounds the count from above).
 double cells_by_volume(const MeshSpec& mesh) {
-  const double volume = 2.0 / 3.0 * 3.14159265358979 * std::pow(mesh.radius, 3);
+  const double volume = 2.0 / 3.0 * std::numbers::pi * std::pow(mesh.radius, 3);
   return (mesh.half ? 0.5 : 1.0) * volume / std::pow(mesh.element_size, 3);
 }
 
