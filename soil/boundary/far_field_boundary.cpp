@@ -49,7 +49,11 @@ std::vector<BorderNode> border_nodes(const NodalMesh& mesh, const SoilProfile& s
   std::vector<BorderNode> border;
   for (const auto& [node, a] : area) {
     const Material& m = site.at_depth(-mesh.nodes[node].z());
-    const double rho = m.density, G = m.shear_modulus(), R = mesh.hex.radius;
+    // A box's border is not a sphere: each node takes the springs of its own distance.
+    const double R = mesh.hex.shape == DomainShape::box
+                         ? (mesh.nodes[node] - mesh.hex.centre).norm()
+                         : mesh.hex.radius;
+    const double rho = m.density, G = m.shear_modulus();
     border.push_back({node, normal.at(node).normalized(), a, rho * m.pressure_wave_speed * a,
                       rho * m.shear_wave_speed * a, 4 * G / R * a, 3 * G / R * a});
   }

@@ -1,8 +1,8 @@
 #pragma once
-// What the spherical border does for the waves leaving the model while it is stepped in time:
-// per border node, Lysmer-Kuhlemeyer dashpots (normal rho c_p, tangential rho c_s, per
+// What the outer border (a sphere, or a box's sides and bottom) does for the waves leaving the
+// model while it is stepped in time: per border node, Lysmer-Kuhlemeyer dashpots (normal rho c_p, tangential rho c_s, per
 // tributary area) at the finite/infinite interface, in parallel with distributed springs
-// K_n = 4 G / R, K_t = 3 G / R per area: the static stiffness of a spherical cavity's breathing
+// K_n = 4 G / R, K_t = 3 G / R per area (R: the node's distance from the centre): the static stiffness of a spherical cavity's breathing
 // mode (whose waves are pure P, the normal dashpot's) and of its torsion (pure S, the
 // tangential one's), so that each direction has its wave's low- and high-frequency limits. The
 // static state itself comes from the infinite elements (infinite_element.h); stepping holds their

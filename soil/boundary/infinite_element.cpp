@@ -42,7 +42,7 @@ FaceMatrix infinite_element_stiffness(const FaceNodes& face, const Eigen::Vector
   return 0.5 * (K + K.transpose());
 }
 
-Eigen::SparseMatrix<double> infinite_elements(const HemisphereMesh& mesh, const SoilProfile& site) {
+Eigen::SparseMatrix<double> infinite_elements(const HexMesh& mesh, const SoilProfile& site) {
   const ElasticityAt D = [&](const Eigen::Vector3d& p) {
     const Material& m = site.at_depth(-p.z());
     return isotropic_elasticity(m.lame_lambda(), m.shear_modulus());

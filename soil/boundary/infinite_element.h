@@ -33,7 +33,7 @@ FaceMatrix infinite_element_stiffness(const FaceNodes& face, const Eigen::Vector
 
 // Every border face's infinite element, assembled on the mesh's DOFs (3 per node; pole at the
 // mesh's centre, each Gauss point with the material of its depth).
-Eigen::SparseMatrix<double> infinite_elements(const HemisphereMesh& mesh, const SoilProfile& site);
+Eigen::SparseMatrix<double> infinite_elements(const HexMesh& mesh, const SoilProfile& site);
 
 // The same element on a spectral face: the displacement of the face's (p+1)^2 GLL nodes
 // (tensor Lagrange basis, quadrature on those nodes as in the volume), the geometry the

@@ -10,7 +10,14 @@
 // stress term div(sigma~ (s_t^2 P + s_r s_t Q)) with sigma~ = C : sym(grad u (P/s_r + Q/s_t)):
 // memory variables per quadrature point (the kernel's layer variant, operator/element_kernel.h).
 // The layer ends on the border's dashpots, which take what little is left.
+// In a box (mesh/box_mesh.h) the layer lines its sides and bottom and stretches each axis on its
+// own (the Cartesian PML of sw4 and SPECFEM3D): dx~_k/dx_k = s_k = 1 + d_k / (i w), d_k the same
+// profile of the depth into the layer across face k, so that the mass term is
+//   rho (u'' + (sum d_k) u' + (sum_{j<k} d_j d_k) u + (d_1 d_2 d_3) int u)
+// and the stress term div(sigma~ det(L) L^-1) with sigma~ = C : sym(grad u L^-1), L = diag s_k.
 #include <Eigen/Dense>
+
+#include "mesh/hex_mesh.h"
 
 namespace soil {
 
@@ -24,13 +31,28 @@ struct PerfectlyMatchedLayer {
   // with no credit for the dashpots there): d0 = 3 c_p ln(1 / reflection) / (2 L).
   static PerfectlyMatchedLayer design(const Eigen::Vector3d& centre, double radius,
                                       double thickness, double fastest_speed, double reflection);
+  // The box's: on its sides (x = centre.x +- extent.x, y = centre.y +- extent.y) and bottom
+  // (z = -extent.z), with the same profile and d0.
+  static PerfectlyMatchedLayer design_box(const Eigen::Vector3d& centre,
+                                          const Eigen::Vector3d& extent, double thickness,
+                                          double fastest_speed, double reflection);
+
+  DomainShape shape = DomainShape::hemisphere;
+  Eigen::Vector3d inner_extent = Eigen::Vector3d::Zero();  // box: where the layer starts
 
   struct Point {
-    Eigen::Vector3d direction;  // n, outward
-    double d = 0, a = 0;        // [1/s]
+    Eigen::Vector3d direction;  // sphere: n, outward
+    double d = 0, a = 0;        // sphere [1/s]
+    Eigen::Vector3d axes = Eigen::Vector3d::Zero();  // box: d_x, d_y, d_z [1/s]
+    // The mass term's coefficients: of u', of u, of int u.
+    double damping() const;
+    double stiffness() const;
+    double integral() const;
+    bool inside() const { return d > 0 || axes.maxCoeff() > 0; }
   };
-  Point at(const Eigen::Vector3d& x) const;  // d = a = 0 inside R0
+  Point at(const Eigen::Vector3d& x) const;  // nothing inside R0 (or the box's inner extent)
   bool active() const { return thickness > 0; }
+  bool axis_aligned() const { return shape == DomainShape::box; }
 };
 
 }  // namespace soil

@@ -1,3 +1,4 @@
 bumpwave_soil_room(mesh SOURCES
-  gll_basis.cpp hanging_nodes.cpp hemisphere_mesh.cpp hex8_element.cpp lattice_lines.cpp
+  box_mesh.cpp gll_basis.cpp hanging_nodes.cpp hemisphere_mesh.cpp hex8_element.cpp hex_mesh.cpp
+  lattice_lines.cpp
   nodal_mesh.cpp)

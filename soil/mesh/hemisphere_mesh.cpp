@@ -74,7 +74,7 @@ class OGrid {
     return counted_;
   }
 
-  HemisphereMesh build() {
+  HexMesh build() {
     build_cells();
     // The free surface: the core's top and the top of the shell's side blocks.
     for (int j = 0; j < ny_; ++j)
@@ -312,7 +312,7 @@ class OGrid {
   bool counting_ = false;
   long counted_ = 0;
   std::map<Key, int> ids_;
-  HemisphereMesh mesh_;
+  HexMesh mesh_;
 };
 
 // The number of coarser levels that gives the fewest cells: each level needs the core's cell
@@ -330,7 +330,7 @@ int cheapest_levels(const MeshSpec& spec) {
 
 }  // namespace
 
-HemisphereMesh make_hemisphere_mesh(const MeshSpec& spec) {
+HexMesh make_hemisphere_mesh(const MeshSpec& spec) {
   return OGrid(spec, cheapest_levels(spec)).build();
 }
 
@@ -338,24 +338,9 @@ long hemisphere_element_count(const MeshSpec& spec) {
   return OGrid(spec, cheapest_levels(spec)).element_count();
 }
 
-void move_outer_cells_last(HemisphereMesh& mesh, double radius) {
-  auto outer = [&](const std::array<int, 8>& cell) {
-    // The distance from the centre is convex: its largest over the cell is at a vertex.
-    for (int v : cell)
-      if ((mesh.nodes[v] - mesh.centre).norm() > radius) return true;
-    return false;
-  };
-  std::vector<int> order(mesh.elements.size());
-  for (std::size_t e = 0; e < order.size(); ++e) order[e] = static_cast<int>(e);
-  std::stable_partition(order.begin(), order.end(),
-                        [&](int e) { return !outer(mesh.elements[e]); });
-  std::vector<std::array<int, 8>> elements;
-  std::vector<int> levels;
-  for (int e : order) {
-    elements.push_back(mesh.elements[e]);
-    if (!mesh.levels.empty()) levels.push_back(mesh.levels[e]);
-  }
-  mesh.elements = std::move(elements), mesh.levels = std::move(levels);
+void move_outer_cells_last(HexMesh& mesh, double radius) {
+  // The distance from the centre is convex: its largest over a cell is at a vertex.
+  move_cells_last(mesh, [&](const Eigen::Vector3d& v) { return (v - mesh.centre).norm() > radius; });
 }
 
 }  // namespace soil

@@ -22,13 +22,9 @@
 #include <array>
 #include <vector>
 
-#include "mesh/surface_face.h"
+#include "mesh/hex_mesh.h"
 
 namespace soil {
-
-struct BorderFace {
-  std::array<int, 4> nodes;
-};
 
 struct MeshSpec {
   Eigen::Vector2d centre = Eigen::Vector2d::Zero();  // on the surface
@@ -49,25 +45,12 @@ struct MeshSpec {
   std::vector<double> coarsening_depths;
 };
 
-struct HemisphereMesh {
-  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
-  double radius = 0;
-  double core_half_width = 0;
-  std::vector<Eigen::Vector3d> nodes;
-  std::vector<std::array<int, 8>> elements;  // hex8 node order, see hex8_element.h
-  std::vector<int> levels;                   // each element's coarsening level (0: finest)
-  std::vector<SurfaceFace> surface;          // faces on z = 0, counter-clockwise from above
-  std::vector<BorderFace> border;            // faces on the sphere
-  std::vector<int> symmetry_nodes;           // on the plane y = centre.y (half meshes)
-  std::vector<double> coarsened_below;       // where each coarser level begins [m]
-};
 
 // Throws std::invalid_argument for a radius or size that are not positive.
-HemisphereMesh make_hemisphere_mesh(const MeshSpec& spec);
+HexMesh make_hemisphere_mesh(const MeshSpec& spec);
 // Moves the cells reaching beyond `radius` from the centre (the absorbing layer's) after the
-// others, each group in its order: the kernel's batches of consecutive cells then hold either
-// only the layer's cells or none (docs/soil-engine.md has the count).
-void move_outer_cells_last(HemisphereMesh& mesh, double radius);
+// others (move_cells_last).
+void move_outer_cells_last(HexMesh& mesh, double radius);
 // How many hexahedra it would have (cheap: for estimates before building).
 long hemisphere_element_count(const MeshSpec& spec);
 

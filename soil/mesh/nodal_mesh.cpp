@@ -78,7 +78,7 @@ Eigen::Matrix3d NodalMesh::jacobian(int e, const Eigen::Vector3d& r) const {
   return J;
 }
 
-NodalMesh make_nodal_mesh(HemisphereMesh hex, int order) {
+NodalMesh make_nodal_mesh(HexMesh hex, int order) {
   NodalMesh m;
   m.basis = make_gll_basis(order);
   m.hex = std::move(hex);
@@ -125,7 +125,7 @@ NodalMesh make_nodal_mesh(HemisphereMesh hex, int order) {
   return m;
 }
 
-long gll_node_count(const HemisphereMesh& m, int p) {
+long gll_node_count(const HexMesh& m, int p) {
   std::set<std::array<int, 2>> edges;
   std::set<std::array<int, 4>> faces;
   static constexpr int edge[12][2] = {{0, 1}, {1, 2}, {2, 3}, {3, 0}, {4, 5}, {5, 6},

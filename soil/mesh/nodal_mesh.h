@@ -15,7 +15,7 @@
 namespace soil {
 
 struct NodalMesh {
-  HemisphereMesh hex;  // the cells' geometry
+  HexMesh hex;  // the cells' geometry
   GllBasis basis;
   std::vector<Eigen::Vector3d> nodes;
   // Per element, its (p+1)^3 nodes: index i + n (j + n k) for the GLL point
@@ -39,11 +39,11 @@ struct NodalMesh {
   Eigen::Matrix3d jacobian(int e, const Eigen::Vector3d& natural) const;
 };
 
-NodalMesh make_nodal_mesh(HemisphereMesh hex, int order);
+NodalMesh make_nodal_mesh(HexMesh hex, int order);
 
 // How many GLL nodes order p puts on these hexahedra, from their topology alone (nothing
 // built): one per vertex, p - 1 per edge, (p - 1)^2 per face, (p - 1)^3 per cell.
-long gll_node_count(const HemisphereMesh& hex, int order);
+long gll_node_count(const HexMesh& hex, int order);
 
 // The bilinear map of a quadrilateral face's corners at (s, t) in [-1, 1]^2, and its tangents.
 Eigen::Vector3d bilinear_point(const std::array<Eigen::Vector3d, 4>& corner, double s, double t,

@@ -7,7 +7,7 @@
 
 namespace soil {
 
-Eigen::SparseMatrix<double> coarse_static_stiffness(const HemisphereMesh& mesh,
+Eigen::SparseMatrix<double> coarse_static_stiffness(const HexMesh& mesh,
                                                     const SoilProfile& site,
                                                     const std::vector<int>& constrained) {
   const int dofs = 3 * static_cast<int>(mesh.nodes.size());

@@ -14,7 +14,7 @@ namespace soil {
 
 // 3 DOFs per vertex (ux, uy, uz); the `constrained` DOFs' rows and columns cleared, their
 // diagonal kept.
-Eigen::SparseMatrix<double> coarse_static_stiffness(const HemisphereMesh& mesh,
+Eigen::SparseMatrix<double> coarse_static_stiffness(const HexMesh& mesh,
                                                     const SoilProfile& site,
                                                     const std::vector<int>& constrained);
 

@@ -93,6 +93,7 @@ std::vector<double> ElasticOperator::store_geometry(const NodalMesh& m,
 void ElasticOperator::store_layer(const NodalMesh& m, const PerfectlyMatchedLayer& layer) {
   layer_slot_.assign(batches_, -1);
   if (!layer.active()) return;
+  layer_axes_ = layer.axis_aligned();
   const auto& x = m.basis.points;
   const std::size_t block = static_cast<std::size_t>(q_) * kernel_lanes;
   for (int b = 0; b < batches_; ++b) {
@@ -106,13 +107,15 @@ void ElasticOperator::store_layer(const NodalMesh& m, const PerfectlyMatchedLaye
             const Eigen::Vector3d p = m.position(source, Eigen::Vector3d(x[i], x[j], x[k]));
             auto& point = points[std::size_t(i + n_ * (j + n_ * k)) * kernel_lanes + l];
             point = layer.at(p);
-            inside = inside || point.d > 0;
+            inside = inside || point.inside();
           }
     }
     if (!inside) continue;
     layer_slot_[b] = layer_batches();
+    // A box's layer keeps its three axes' rates where a sphere's keeps its direction.
     for (int a = 0; a < 3; ++a)
-      for (const auto& point : points) layer_points_.push_back(point.direction[a]);
+      for (const auto& point : points)
+        layer_points_.push_back(layer_axes_ ? point.axes[a] : point.direction[a]);
     for (const auto& point : points) layer_rates_.push_back(point.d);
     for (const auto& point : points) layer_rates_.push_back(point.a);
   }
@@ -125,6 +128,12 @@ LayerState ElasticOperator::start_layer(double dt, int cases) const {
   for (int slot = 0; slot < layer_batches(); ++slot) {
     const double* n = &layer_points_[3 * block * slot];
     const double* rates = &layer_rates_[2 * block * slot];
+    if (layer_axes_) {  // d_x, d_y, d_z, their decays, one array unused
+      s.profile.insert(s.profile.end(), n, n + 3 * block);
+      for (std::size_t p = 0; p < 3 * block; ++p) s.profile.push_back(std::exp(-n[p] * dt));
+      s.profile.insert(s.profile.end(), block, 0.0);
+      continue;
+    }
     s.profile.insert(s.profile.end(), n, n + 3 * block);
     s.profile.insert(s.profile.end(), rates, rates + 2 * block);
     for (int r = 0; r < 2; ++r)
@@ -158,6 +167,7 @@ void ElasticOperator::run_kernel(const double* x, const double* z, double* y, lo
       batch.layer = &layer->profile[layer_arrays * block * slot];
       batch.memory = &layer->memory[column][layer_memory_arrays * block * slot];
       batch.dt = layer->dt;
+      batch.layer_axes = layer_axes_;
     }
     kernel(batch);
   }

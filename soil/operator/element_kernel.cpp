@@ -112,7 +112,56 @@ inline void layer_stress(const KernelBatch& b, int q, int o, const double* lambd
   }
 }
 
-template <int n>
+// A box's layer (axes stretched each on its own) at point o, into S = sigma~ det(L) L^-1:
+//   (G L^-1)_cj = G_cj - d_j Phi_cj,  Phi_cj' = G_cj - d_j Phi_cj,   eps~ = sym(G L^-1),
+//   sigma~ = C : eps~,  T_ij = sigma~_ij + alpha_j S1_ij + beta_j S2_ij,
+// alpha_j and beta_j the sum and product of the other two axes' d; S1 and S2 as for a sphere's
+// layer, and the same trapezoidal rule with each variable half a step ahead.
+inline void box_layer_stress(const KernelBatch& b, int q, int o, const double* lambda,
+                             const double* mu, const double (&G)[3][3][W], double (&S)[3][3][W]) {
+  const long Q = static_cast<long>(q) * W;
+  const double* L = b.layer + o;
+  const double* d[3] = {L, L + Q, L + 2 * Q};
+  const double* e[3] = {L + 3 * Q, L + 4 * Q, L + 5 * Q};
+  float* M = b.memory + o;
+  const double h = 0.5 * b.dt;
+  double stretched[3][3][W];
+  for (int c = 0; c < 3; ++c)
+    for (int j = 0; j < 3; ++j) {
+      float* phi = M + (3 * c + j) * Q;
+      for (int l = 0; l < W; ++l) {
+        const double now = phi[l] + h * G[c][j][l];
+        phi[l] = static_cast<float>(e[j][l] * (now + h * G[c][j][l]));
+        stretched[c][j][l] = G[c][j][l] - d[j][l] * now;
+      }
+    }
+  double sigma[6][W], s1[6][W], s2[6][W];
+  for (int s = 0; s < 6; ++s) {
+    const int i = sym_i[s], j = sym_j[s];
+    float* first = M + (9 + s) * Q;
+    float* second = M + (15 + s) * Q;
+    for (int l = 0; l < W; ++l) {
+      const double trace = lambda[o + l] * (stretched[0][0][l] + stretched[1][1][l] + stretched[2][2][l]);
+      sigma[s][l] = mu[o + l] * (stretched[i][j][l] + stretched[j][i][l]) + (s < 3 ? trace : 0.0);
+      s1[s][l] = first[l] + h * sigma[s][l];
+      first[l] = static_cast<float>(s1[s][l] + h * sigma[s][l]);
+      s2[s][l] = second[l] + h * s1[s][l];
+      second[l] = static_cast<float>(s2[s][l] + h * s1[s][l]);
+    }
+  }
+  constexpr int at[3][3] = {{0, 3, 5}, {3, 1, 4}, {5, 4, 2}};
+  for (int j = 0; j < 3; ++j) {
+    const double* da = d[(j + 1) % 3];
+    const double* db = d[(j + 2) % 3];
+    for (int i = 0; i < 3; ++i)
+      for (int l = 0; l < W; ++l)
+        S[i][j][l] = sigma[at[i][j]][l] + (da[l] + db[l]) * s1[at[i][j]][l] +
+                     da[l] * db[l] * s2[at[i][j]][l];
+  }
+}
+
+// One instantiation per layer form, so that each keeps its own code (and its rounding).
+template <int n, bool box_layer>
 void batch_forces(const KernelBatch& b) {
   constexpr int q = n * n * n;
   alignas(64) double u[3][q * W], g[3][3][q * W];
@@ -148,7 +197,9 @@ void batch_forces(const KernelBatch& b) {
                        g[c][1][o + l] * B[(3 + j) * q * W + o + l] +
                        g[c][2][o + l] * B[(6 + j) * q * W + o + l];
     double S[3][3][W];
-    if (b.layer) {
+    if (box_layer) {
+      box_layer_stress(b, q, o, lambda, mu, G, S);
+    } else if (b.layer) {
       layer_stress(b, q, o, lambda, mu, G, S);
     } else {
       double trace[W];
@@ -170,6 +221,14 @@ void batch_forces(const KernelBatch& b) {
     for (int l = 0; l < b.count; ++l)
       for (int p = 0; p < q; ++p) b.out[(l * q + p) * 3 + c] = u[c][p * W + l];
   }
+}
+
+template <int n>
+void batch_forces(const KernelBatch& b) {
+  if (b.layer && b.layer_axes)
+    batch_forces<n, true>(b);
+  else
+    batch_forces<n, false>(b);
 }
 
 }  // namespace

@@ -29,6 +29,9 @@ struct KernelBatch {
   const double* layer = nullptr;
   float* memory = nullptr;
   double dt = 0;
+  // A box's layer (axes stretched each on its own): profile (d_x, d_y, d_z, exp(-d_x dt),
+  // exp(-d_y dt), exp(-d_z dt), unused) and 21 of the memory arrays.
+  bool layer_axes = false;
 };
 
 constexpr int layer_arrays = 7;

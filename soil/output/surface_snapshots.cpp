@@ -12,7 +12,7 @@ namespace soil {
 
 using bumpwave::write_atomically;
 
-SurfaceSnapshots::SurfaceSnapshots(const HemisphereMesh& mesh, std::string directory,
+SurfaceSnapshots::SurfaceSnapshots(const HexMesh& mesh, std::string directory,
                                    double interval)
     : directory_(std::move(directory)), interval_(interval) {
   if (!(interval > 0)) throw std::invalid_argument("snapshots: the interval must be positive");

@@ -13,7 +13,7 @@ namespace soil {
 
 class SurfaceSnapshots {
  public:
-  SurfaceSnapshots(const HemisphereMesh& mesh, std::string directory, double interval);
+  SurfaceSnapshots(const HexMesh& mesh, std::string directory, double interval);
   // Writes a snapshot of load case `column` when one is due at time t.
   void record(double t, const CaseMatrix& u, const CaseMatrix& v, Eigen::Index column);
   // The same in steps, for several processes: due, the surface nodes' values (displacement

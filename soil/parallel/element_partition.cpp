@@ -8,7 +8,7 @@
 
 namespace soil {
 
-std::vector<int> partition_elements(const HemisphereMesh& mesh, int parts, int batch_width) {
+std::vector<int> partition_elements(const HexMesh& mesh, int parts, int batch_width) {
   const int elements = static_cast<int>(mesh.elements.size());
   std::vector<int> owner(mesh.elements.size(), 0);
   if (parts <= 1) return owner;

@@ -12,6 +12,6 @@ namespace soil {
 
 // The owner of each element among `parts` processes (all 0 for one), whole batches of
 // `batch_width` consecutive elements (the kernel's lanes) to each.
-std::vector<int> partition_elements(const HemisphereMesh& mesh, int parts, int batch_width);
+std::vector<int> partition_elements(const HexMesh& mesh, int parts, int batch_width);
 
 }  // namespace soil

@@ -50,6 +50,66 @@ void check_inside(const RunDescription& run, const Eigen::Vector2d& c, double cl
           "{}: receivers: receiver ({}, {}) lies outside the {}", run.file, x, y, where));
 }
 
+// A box's: loads clear of its absorbing layer, receivers inside it.
+void check_inside_box(const RunDescription& run, const Eigen::Vector2d& c, double clearance,
+                      double layer, const std::vector<LoadHistory>& loads) {
+  const double ax = run.box_extent[0] - layer, ay = run.box_extent[1] - layer;
+  const std::string where = fmt::format(
+      "box of half-length {} m and half-width {} m around ({}, {}) inside its absorbing layer of "
+      "{} m",
+      run.box_extent[0], run.box_extent[1], c.x(), c.y(), layer);
+  auto outside = [&](double x, double y, double margin) {
+    return std::abs(x - c.x()) > ax - margin || std::abs(y - c.y()) > ay - margin;
+  };
+  for (std::size_t i = 0; i < loads.size(); ++i) {
+    const auto [x0, x1] = loads[i].x_range(run.duration);
+    for (const auto& [y0, y1] : loads[i].lateral_bands(run.duration))
+      if (outside(x0, y0, clearance) || outside(x1, y1, clearance))
+        throw std::invalid_argument(fmt::format(
+            "{}: load: the tyres of {} reach outside the {} (set domain.half_length and "
+            "domain.half_width, or move domain.centre)",
+            run.file, run.load_cases[i].file, where));
+  }
+  if (run.pulse && outside(run.pulse->x, run.pulse->y, run.pulse->half_size + clearance))
+    throw std::invalid_argument(
+        fmt::format("{}: load.pulse: the load lies outside the {}", run.file, where));
+  for (const auto& [x, y] : run.receivers)
+    if (outside(x, y, 0))
+      throw std::invalid_argument(fmt::format(
+          "{}: receivers: receiver ({}, {}) lies outside the {}", run.file, x, y, where));
+}
+
+// The box's surface cells near the loads' footprint, halved (the near field of the tyres).
+std::vector<RefinedRegion> near_load_regions(const RunDescription& run, double margin,
+                                             const std::vector<LoadHistory>& loads) {
+  std::vector<RefinedRegion> regions;
+  if (margin <= 0) return regions;
+  for (const LoadHistory& h : loads) {
+    const auto [x0, x1] = h.x_range(run.duration);
+    for (const auto& [y0, y1] : h.lateral_bands(run.duration))
+      regions.push_back({x0 - margin, x1 + margin, y0 - margin, y1 + margin, margin});
+  }
+  if (run.pulse) {
+    const double reach = run.pulse->half_size + margin;
+    regions.push_back({run.pulse->x - reach, run.pulse->x + reach, run.pulse->y - reach,
+                       run.pulse->y + reach, margin});
+  }
+  return regions;
+}
+
+BoxSpec box_spec(const RunDescription& run, const DomainLayout& layout,
+                 const std::vector<LoadHistory>& loads) {
+  BoxSpec b;
+  b.centre = layout.mesh.centre;
+  b.half_length = run.box_extent[0], b.half_width = run.box_extent[1], b.depth = run.box_extent[2];
+  b.element_size = layout.mesh.element_size;
+  b.interfaces = layout.mesh.interfaces;
+  b.half = layout.mesh.half;
+  b.coarsening_depths = layout.mesh.coarsening_depths;
+  b.refined = near_load_regions(run, run.near_load_refinement.value_or(b.element_size), loads);
+  return b;
+}
+
 // Empty when half a hemisphere will do; else the reason it will not.
 std::string symmetry_obstacle(const RunDescription& run, const Eigen::Vector2d& c,
                               const std::vector<LoadHistory>& loads) {
@@ -69,11 +129,23 @@ DomainLayout plan_domain(const RunDescription& run, const Resolution& resolution
                          const std::vector<LoadHistory>& loads) {
   DomainLayout layout;
   const Eigen::Vector2d c = default_centre(run, loads);
-  layout.absorbing_layer = run.absorbing_layer.value_or(
-      default_absorbing_layer(run.domain_radius, resolution.element_size));
+  layout.shape = run.domain_shape;
+  const bool box = run.domain_shape == DomainShape::box;
+  const double smallest = box ? *std::min_element(run.box_extent.begin(), run.box_extent.end())
+                              : run.domain_radius;
+  layout.absorbing_layer =
+      run.absorbing_layer.value_or(default_absorbing_layer(smallest, resolution.element_size));
+  if (box && layout.absorbing_layer >= 0.5 * smallest)
+    throw std::invalid_argument(fmt::format(
+        "{}: domain.absorbing_layer: {} m must be less than half the box's smallest extent "
+        "({} m)",
+        run.file, layout.absorbing_layer, smallest));
   // Loads a node spacing (p per element) clear of the border or the absorbing layer,
   // receivers inside them.
-  check_inside(run, c, resolution.element_size / run.order, layout.absorbing_layer, loads);
+  if (box)
+    check_inside_box(run, c, resolution.element_size / run.order, layout.absorbing_layer, loads);
+  else
+    check_inside(run, c, resolution.element_size / run.order, layout.absorbing_layer, loads);
   layout.mesh.centre = c;
   layout.mesh.radius = run.domain_radius;
   layout.mesh.element_size = resolution.element_size;
@@ -89,6 +161,7 @@ DomainLayout plan_domain(const RunDescription& run, const Resolution& resolution
     layout.symmetry_note = symmetry_obstacle(run, c, loads);
     layout.mesh.half = layout.symmetry_note.empty();
   }
+  if (box) layout.box = box_spec(run, layout, loads);
   if (layout.absorbing_layer > 0 && layout.absorbing_layer < 2 * resolution.element_size * 0.999)
     layout.warnings.push_back(fmt::format(
         "the absorbing layer ({:.2f} m) is thinner than two elements ({:.2f} m): its echo grows "
@@ -96,6 +169,7 @@ DomainLayout plan_domain(const RunDescription& run, const Resolution& resolution
         layout.absorbing_layer, 2 * resolution.element_size));
   // (A receiver a few per cent of R off the line through the centre counts as within.)
   const double half_radius = 0.5 * run.domain_radius;
+  if (box) return layout;  // the box's layer lines every side: no radius to keep within
   for (const auto& [x, y] : run.receivers)
     if (const double d = std::hypot(x - c.x(), y - c.y()); d > 1.02 * half_radius)
       layout.warnings.push_back(fmt::format(

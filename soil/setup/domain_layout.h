@@ -1,5 +1,5 @@
 #pragma once
-// Where the hemisphere goes and whether half of it will do: centred on the middle of the load
+// Where the hemisphere (or the box) goes and whether half of it will do: centred on the middle of the load
 // path (or where the run file says), and cut at the vehicle's centre line when the loads are
 // mirror images about it and every receiver lies on one side. Checks that the loads and the
 // receivers lie inside the domain, naming the field, and warns of receivers beyond half the
@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "loads/load_history.h"
+#include "mesh/box_mesh.h"
 #include "mesh/hemisphere_mesh.h"
 #include "setup/resolution.h"
 #include "setup/run_description.h"
@@ -15,7 +16,9 @@
 namespace soil {
 
 struct DomainLayout {
-  MeshSpec mesh;
+  DomainShape shape = DomainShape::hemisphere;
+  MeshSpec mesh;  // a hemisphere's (its centre, size and interfaces also a box's)
+  BoxSpec box;    // a box's
   std::string symmetry_note;  // why the full hemisphere is built, when symmetry was asked for
   std::vector<std::string> warnings;  // receivers where the border's echo is larger
   double absorbing_layer = 0;  // thickness of the border's perfectly matched layer [m] (0: none)

@@ -45,6 +45,19 @@ PreparedRun prepare(const RunDescription& run, const PrepareOptions& options) {
     p.reference_frequency_source = "the damping band's centre";
   }
   bumpwave::stop_if_interrupted("the run's estimate");
+  if (p.layout.shape == DomainShape::box) {
+    p.mesh = make_box_mesh(p.layout.box);
+    bumpwave::stop_if_interrupted("the mesh's construction");
+    const Eigen::Vector3d inner =
+        p.mesh.extent - Eigen::Vector3d::Constant(p.layout.absorbing_layer);
+    const Eigen::Vector3d c = p.mesh.centre;
+    if (p.layout.absorbing_layer > 0)
+      move_cells_last(p.mesh, [&](const Eigen::Vector3d& v) {
+        return std::abs(v.x() - c.x()) > inner.x() || std::abs(v.y() - c.y()) > inner.y() ||
+               -v.z() > inner.z();
+      });
+    return p;
+  }
   p.mesh = make_hemisphere_mesh(p.layout.mesh);
   bumpwave::stop_if_interrupted("the mesh's construction");
   if (p.layout.absorbing_layer > 0)

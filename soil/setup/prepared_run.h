@@ -19,7 +19,7 @@ struct PreparedRun {
   Resolution resolution;
   DomainLayout layout;
   RunEstimate estimate;
-  HemisphereMesh mesh;  // empty when the estimate exceeded the bounds and only a check was asked
+  HexMesh mesh;  // empty when the estimate exceeded the bounds and only a check was asked
   // Where run.site's reference frequency came from (the site, the loads, the band's centre).
   std::string reference_frequency_source;
 };

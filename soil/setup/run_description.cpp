@@ -82,9 +82,24 @@ RunDescription parse_run_description(const std::string& text, const std::string&
   r.site = SoilProfile(std::move(layers),
                        material(s.object("halfspace", {"cs", "cp", "nu", "rho", "damping"})));
   // Domain and resolution.
-  const Object d = root.object("domain", {"radius", "centre", "symmetry", "core_fraction",
-                                          "absorbing_layer", "layer_reflection"});
+  const Object d =
+      root.object("domain", {"shape", "radius", "half_length", "half_width", "depth", "centre",
+                             "symmetry", "core_fraction", "absorbing_layer", "layer_reflection"});
   r.domain_radius = d.positive("radius");
+  if (d.has("shape")) {
+    const std::string shape = d.text("shape");
+    if (shape == "box")
+      r.domain_shape = DomainShape::box;
+    else if (shape != "hemisphere")
+      d.fail("shape", fmt::format("must be \"hemisphere\" or \"box\" (got \"{}\")", shape));
+  }
+  const char* extents[3] = {"half_length", "half_width", "depth"};
+  for (int k = 0; k < 3; ++k) {
+    r.box_extent[k] = r.domain_radius;
+    if (!d.has(extents[k])) continue;
+    if (r.domain_shape != DomainShape::box) d.fail(extents[k], "is a box's (domain.shape \"box\")");
+    r.box_extent[k] = d.positive(extents[k]);
+  }
   if (d.has("absorbing_layer"))
     r.absorbing_layer = d.in_range("absorbing_layer", 0, 0.5 * r.domain_radius,
                                    "must lie in [0, R/2) (0: no layer)");
@@ -104,7 +119,8 @@ RunDescription parse_run_description(const std::string& text, const std::string&
   }
   const Object res = root.object(
       "resolution", {"fmax", "order", "points_per_wavelength", "elements_per_wavelength",
-                     "element_size", "path_split", "path_depth", "coarsening_depth"});
+                     "element_size", "path_split", "path_depth", "coarsening_depth",
+                     "near_load_refinement"});
   r.max_frequency = res.positive("fmax");
   // Within the band the damping is fitted over, where the model is constant-Q.
   if (s.has("reference_frequency") && s.at("reference_frequency") == "loads")
@@ -138,6 +154,12 @@ RunDescription parse_run_description(const std::string& text, const std::string&
     if (!(split >= 1 && split <= 4 && split == std::floor(split)))
       res.fail("path_split", fmt::format("must be a whole number from 1 to 4 (got {})", split));
     r.path_split = static_cast<int>(split);
+  }
+  if (res.has("near_load_refinement")) {
+    if (r.domain_shape != DomainShape::box)
+      res.fail("near_load_refinement", "is a box's (domain.shape \"box\")");
+    r.near_load_refinement = res.in_range("near_load_refinement", 0, r.domain_radius,
+                                          "must lie in [0, domain.radius) (0: none)");
   }
   if (res.has("coarsening_depth")) r.coarsening_depths = coarsening_depths(res, r.domain_radius);
   // Time.

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "loads/test_pulse.h"
+#include "mesh/hex_mesh.h"
 #include "setup/soil_profile.h"
 
 namespace soil {
@@ -20,6 +21,13 @@ struct RunDescription {
   std::string file;  // where it was read from
   SoilProfile site{{}, {}};
   double domain_radius = 0;
+  // A hemisphere of that radius (an O-grid), or a box (a lattice honouring every interface) of
+  // half-length, half-width and depth `box_extent` (each the radius unless given).
+  DomainShape domain_shape = DomainShape::hemisphere;
+  std::array<double, 3> box_extent{};
+  // A box's surface cells within this distance of the loads' footprint (and as deep) halved
+  // every way (0: none). Default (unset): one element size.
+  std::optional<double> near_load_refinement;
   std::optional<std::array<double, 2>> domain_centre;  // default: the middle of the load path
   bool use_symmetry = true;             // the vehicle's centre line y = 0 as a plane of symmetry
   std::optional<double> core_fraction;  // the core box's half-width over R (mesh default)

@@ -25,6 +25,12 @@ double cells_by_volume(const MeshSpec& mesh) {
   return (mesh.half ? 0.5 : 1.0) * volume / std::pow(mesh.element_size, 3);
 }
 
+// The box's: its volume over the surface's cell.
+double cells_by_volume(const BoxSpec& box) {
+  const double volume = 2 * box.half_length * (box.half ? 1 : 2) * box.half_width * box.depth;
+  return volume / std::pow(box.element_size, 3);
+}
+
 }  // namespace
 
 // Measured on the reference case: spectral elements step at 0.47 of the cubes' limit, with
@@ -34,8 +40,10 @@ double cells_by_volume(const MeshSpec& mesh) {
 RunEstimate estimate_run(const RunDescription& run, const Resolution& resolution,
                          const DomainLayout& layout) {
   RunEstimate e;
-  const double rough = cells_by_volume(layout.mesh);
+  const bool box = layout.shape == DomainShape::box;
+  const double rough = box ? cells_by_volume(layout.box) : cells_by_volume(layout.mesh);
   e.hexahedra = rough > max_counted_cells ? static_cast<long>(std::min(rough, 9e18))
+                : box                     ? box_element_count(layout.box)
                                           : hemisphere_element_count(layout.mesh);
   const double p = run.order, cases = run.load_cases.size() + (run.pulse ? 1 : 0);
   const double nodes = 1.05 * e.hexahedra * p * p * p;

@@ -64,15 +64,29 @@ void print_report(const PreparedRun& p) {
         p.estimate.stepping_seconds, p.estimate.excess);
     return;
   }
-  const HemisphereMesh& m = p.mesh;
-  fmt::print(
+  const HexMesh& m = p.mesh;
+  if (m.shape == DomainShape::box) {
+    const auto fine = std::count(m.levels.begin(), m.levels.end(), 0);
+    fmt::print(
+        "{} of half-length {:.1f} m, half-width {:.1f} m, depth {:.1f} m around ({:.2f}, "
+        "{:.2f}), every interface a node plane: {} hexahedra, {} vertices\n",
+        p.layout.box.half ? "half box (symmetry plane y = centre)" : "box", m.extent.x(),
+        m.extent.y(), m.extent.z(), m.centre.x(), m.centre.y(), m.elements.size(),
+        m.nodes.size());
+    if (!p.layout.box.refined.empty())
+      fmt::print("  near the loads: {} cells of {:.3f} m (halved every way, to {:.2f} m deep)\n",
+                 fine, 0.5 * r.element_size, p.layout.box.refined.front().depth);
+  } else {
+    fmt::print(
       "{} of radius {:.1f} m around ({:.2f}, {:.2f}), core half-width {:.2f} m: {} hexahedra, "
       "{} vertices\n",
       p.layout.mesh.half ? "half hemisphere (symmetry plane y = centre)" : "hemisphere", m.radius,
       m.centre.x(), m.centre.y(), m.core_half_width, m.elements.size(), m.nodes.size());
+  }
   if (run.use_symmetry && !p.layout.mesh.half)
     fmt::print("  symmetry not used: {}\n", p.layout.symmetry_note);
-  if (p.layout.mesh.path_split > 1 && !p.layout.mesh.path_bands.empty())
+  if (m.shape == DomainShape::hemisphere && p.layout.mesh.path_split > 1 &&
+      !p.layout.mesh.path_bands.empty())
     fmt::print("  load path: the core's cells under the tyres' lateral bands split {}x across\n",
                p.layout.mesh.path_split);
   if (m.coarsened_below.size() < r.coarsening_depths.size())

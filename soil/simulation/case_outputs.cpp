@@ -21,7 +21,7 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 }  // namespace
 
 CaseOutputs::CaseOutputs(const PreparedRun& p, const SurfaceLoadIntegrator& surface,
-                         const HemisphereMesh& mesh, const SimulationOptions& options)
+                         const HexMesh& mesh, const SimulationOptions& options)
     : run_(p.run), options_(options) {
   if (run_.pulse) loads_.emplace_back(surface, run_.pulse, LoadHistory{});
   for (const LoadHistory& h : p.loads) loads_.emplace_back(surface, std::nullopt, h);

@@ -19,7 +19,7 @@ namespace soil {
 class CaseOutputs {
  public:
   CaseOutputs(const PreparedRun& p, const SurfaceLoadIntegrator& surface,
-              const HemisphereMesh& mesh, const SimulationOptions& options);
+              const HexMesh& mesh, const SimulationOptions& options);
   long cases() const { return static_cast<long>(loads_.size()); }
   // Every case's nodal forces at t, one column each, added to f.
   void add_forces(double t, CaseMatrix& f) const;

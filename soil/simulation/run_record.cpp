@@ -74,7 +74,20 @@ json resolution(const PreparedRun& p) {
 }
 
 json mesh(const PreparedRun& p, const SimulationSummary& s) {
-  const HemisphereMesh& m = p.mesh;
+  const HexMesh& m = p.mesh;
+  if (m.shape == DomainShape::box) {
+    json refined = json::array();
+    for (const RefinedRegion& r : p.layout.box.refined)
+      refined.push_back({{"x_m", {r.x_min, r.x_max}}, {"y_m", {r.y_min, r.y_max}}, {"depth_m", r.depth}});
+    return {{"kind", p.layout.mesh.half ? "half box" : "box"},
+            {"extent_m", {m.extent.x(), m.extent.y(), m.extent.z()}},
+            {"centre_m", {m.centre.x(), m.centre.y()}},
+            {"hexahedra", m.elements.size()},
+            {"vertices", m.nodes.size()},
+            {"gll_nodes", gll_node_count(m, p.run.order)},
+            {"dofs", s.dofs},
+            {"refined_near_loads", refined}};
+  }
   return {{"kind", p.layout.mesh.half ? "half hemisphere" : "hemisphere"},
           {"radius_m", m.radius},
           {"centre_m", {m.centre.x(), m.centre.y()}},

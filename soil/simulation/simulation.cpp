@@ -103,6 +103,10 @@ void gather_receivers(std::vector<Receivers>& receivers, const std::vector<int>&
 PerfectlyMatchedLayer absorbing_layer(const PreparedRun& p) {
   const double thickness = p.layout.absorbing_layer;
   if (thickness <= 0) return {};
+  if (p.mesh.shape == DomainShape::box)
+    return PerfectlyMatchedLayer::design_box(p.mesh.centre, p.mesh.extent, thickness,
+                                             p.run.site.fastest_pressure_speed(),
+                                             p.run.layer_reflection);
   return PerfectlyMatchedLayer::design(p.mesh.centre, p.mesh.radius, thickness,
                                        p.run.site.fastest_pressure_speed(), p.run.layer_reflection);
 }

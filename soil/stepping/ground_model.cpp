@@ -40,8 +40,8 @@ GroundModel::GroundModel(NodalMesh mesh, const SoilProfile& site, double max_fre
   for (const HangingNode& h : mesh_.hanging) hanging[h.node] = 1;
   if (layer_.active())
     for (int node : stiffness_.nodes())
-      if (const auto p = layer_.at(mesh_.nodes[node]); p.d > 0 && !hanging[node])
-        layer_nodes_.push_back({node, p.d + 2 * p.a, 2 * p.a * p.d + p.a * p.a, p.a * p.a * p.d});
+      if (const auto p = layer_.at(mesh_.nodes[node]); p.inside() && !hanging[node])
+        layer_nodes_.push_back({node, p.damping(), p.stiffness(), p.integral()});
   // Hanging nodes follow their masters (fill_hanging): no unknowns of their own.
   for (int node : mesh_.symmetry_nodes)
     if (!hanging[node]) constrained_dofs_.push_back(3 * node + 1);

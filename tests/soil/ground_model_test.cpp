@@ -23,7 +23,7 @@ MeshSpec spec(double radius, double size, Eigen::Vector2d centre = Eigen::Vector
   return s;
 }
 
-double volume_of(const HemisphereMesh& m) {
+double volume_of(const HexMesh& m) {
   double volume = 0;
   for (const auto& e : m.elements) {
     ElementNodes x;
@@ -39,7 +39,7 @@ TEST_CASE("hemisphere mesh: a half-ball with a flat top, a spherical border, pro
   const double pi = std::numbers::pi;
   for (double size : {2.5, 1.0, 0.5}) {
     const Eigen::Vector2d c(3, -1);
-    const HemisphereMesh mesh = make_hemisphere_mesh(spec(10.0, size, c));
+    const HexMesh mesh = make_hemisphere_mesh(spec(10.0, size, c));
     const Eigen::Vector3d c3(3, -1, 0);
     INFO("element size " << size);
     for (const auto& p : mesh.nodes) {
@@ -67,7 +67,7 @@ TEST_CASE("hemisphere mesh: a half-ball with a flat top, a spherical border, pro
 }
 
 // Faces as sorted node quadruples, counted: a conforming mesh has each inner face twice.
-std::map<std::array<int, 4>, int> face_counts(const HemisphereMesh& m) {
+std::map<std::array<int, 4>, int> face_counts(const HexMesh& m) {
   static constexpr int faces[6][4] = {{0, 1, 2, 3}, {4, 5, 6, 7}, {0, 1, 5, 4},
                                       {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
   std::map<std::array<int, 4>, int> count;
@@ -86,7 +86,7 @@ TEST_CASE("hemisphere mesh: cells under a wheel track split across it, the mesh 
   MeshSpec split = plain;
   split.path_split = 2;
   split.path_bands = {{0.7, 1.3}};  // one track at y = 1 m, in the core's first column
-  const HemisphereMesh a = make_hemisphere_mesh(plain), b = make_hemisphere_mesh(split);
+  const HexMesh a = make_hemisphere_mesh(plain), b = make_hemisphere_mesh(split);
   // The same half-ball, its inscribed border a little finer where the split columns reach it.
   CHECK(volume_of(b) > volume_of(a));
   CHECK(volume_of(b) < std::numbers::pi * 2.0 / 3.0 * 16 * 16 * 16 / 2);
@@ -106,7 +106,7 @@ TEST_CASE("hemisphere mesh: cells under a wheel track split across it, the mesh 
   }
   CHECK(loose == 0);
   // Surface cells over the band are half as wide across it; away from it, as before.
-  auto width_across_at = [](const HemisphereMesh& m, double x, double y) {
+  auto width_across_at = [](const HexMesh& m, double x, double y) {
     const SurfaceLoadIntegrator surface(m.surface);
     double xi = 0, eta = 0;
     const int f = surface.locate({x, y}, xi, eta);
@@ -124,7 +124,7 @@ TEST_CASE("hemisphere mesh: a larger domain of the same blend radius holds the s
   // The border test compares two domains: inside the smaller, the larger must be the same mesh.
   MeshSpec small = spec(6.0, 0.5), large = spec(12.0, 0.5);
   small.core_fraction = 2.7 / 6.0, large.core_fraction = 2.7 / 12.0, large.blend_radius = 6.0;
-  const HemisphereMesh a = make_hemisphere_mesh(small), b = make_hemisphere_mesh(large);
+  const HexMesh a = make_hemisphere_mesh(small), b = make_hemisphere_mesh(large);
   std::vector<std::array<double, 3>> inside;
   for (const auto& p : b.nodes)
     if (p.norm() <= 6.0 * (1 + 1e-12)) inside.push_back({p.x(), p.y(), p.z()});
@@ -144,7 +144,7 @@ TEST_CASE("hemisphere mesh: a larger domain of the same blend radius holds the s
 TEST_CASE("hemisphere mesh: node planes on the layer interfaces, half meshes on the plane") {
   MeshSpec s = spec(12.0, 0.5);
   s.interfaces = {1.3, 2.05};
-  const HemisphereMesh mesh = make_hemisphere_mesh(s);
+  const HexMesh mesh = make_hemisphere_mesh(s);
   // No core element straddles an interface.
   for (const auto& e : mesh.elements) {
     double top = -1e9, bottom = 1e9;
@@ -159,7 +159,7 @@ TEST_CASE("hemisphere mesh: node planes on the layer interfaces, half meshes on 
     for (double d : s.interfaces) CHECK_FALSE((top > -d + 1e-9 && bottom < -d - 1e-9));
   }
   s.half = true;
-  const HemisphereMesh half = make_hemisphere_mesh(s);
+  const HexMesh half = make_hemisphere_mesh(s);
   CHECK(volume_of(half) == Approx(volume_of(mesh) / 2).epsilon(1e-9));
   CHECK(!half.symmetry_nodes.empty());
   for (int n : half.symmetry_nodes) CHECK(half.nodes[n].y() == 0);

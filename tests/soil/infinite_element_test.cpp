@@ -16,7 +16,7 @@ namespace {
 const double cs = 200, nu = 1.0 / 3.0, rho = 1800;
 const Material ground{cs, Material::pressure_speed_from(cs, nu), rho, 0.0};
 
-HemisphereMesh hemisphere(double radius, double size) {
+HexMesh hemisphere(double radius, double size) {
   MeshSpec s;
   s.radius = radius, s.element_size = size;
   return make_hemisphere_mesh(s);
@@ -24,7 +24,7 @@ HemisphereMesh hemisphere(double radius, double size) {
 
 // u^T K u over the border's nodes for the nodal field `at` (displacement of a border point).
 template <class Field>
-double energy_twice(const HemisphereMesh& mesh, Field at) {
+double energy_twice(const HexMesh& mesh, Field at) {
   const Eigen::SparseMatrix<double> K = infinite_elements(mesh, SoilProfile({}, ground));
   Eigen::VectorXd u = Eigen::VectorXd::Zero(K.rows());
   for (const BorderFace& f : mesh.border)
@@ -44,7 +44,7 @@ TEST_CASE("infinite elements: the strain energy of 1/r fields outside a hemisphe
   const double pi = std::numbers::pi;
   const double fixed_exact = 2 * pi * R * (lambda + 4 * G) * U * U / 3,
                radial_exact = 2 * pi * R * (lambda + 6 * G) * U * U;
-  const HemisphereMesh coarse = hemisphere(R, 1.0), fine = hemisphere(R, 0.5);
+  const HexMesh coarse = hemisphere(R, 1.0), fine = hemisphere(R, 0.5);
   auto check = [&](const char* name, auto field, double exact) {
     const double e_coarse = std::abs(energy_twice(coarse, field) / exact - 1),
                  e_fine = std::abs(energy_twice(fine, field) / exact - 1);

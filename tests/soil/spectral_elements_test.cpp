@@ -51,7 +51,7 @@ TEST_CASE("GLL basis: quadrature exact to degree 2p - 1, derivatives and interpo
 
 TEST_CASE("spectral mesh: one node per vertex, p-1 per edge, (p-1)^2 per face, (p-1)^3 per cell") {
   // The topological count itself, on one cube of order 3: 8 + 12 * 2 + 6 * 4 + 8 = 64 = 4^3.
-  HemisphereMesh cube;
+  HexMesh cube;
   for (int k = 0; k < 2; ++k)
     for (int j = 0; j < 2; ++j)
       for (int i = 0; i < 2; ++i) cube.nodes.emplace_back(i, j, k);

@@ -20,7 +20,7 @@ inline Eigen::VectorXd field(const NodalMesh& m,
   return x;
 }
 
-inline double cells_volume(const HemisphereMesh& mesh) {
+inline double cells_volume(const HexMesh& mesh) {
   double volume = 0;
   for (const auto& e : mesh.elements) {
     ElementNodes x;

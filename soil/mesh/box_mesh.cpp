@@ -1,0 +1,190 @@
+#include "mesh/box_mesh.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <stdexcept>
+
+namespace soil {
+namespace {
+
+// The coarsening depths inside the box, each a level's top (level 0 from the surface).
+std::vector<double> level_tops(const BoxSpec& s) {
+  std::vector<double> tops{0.0};
+  for (double d : s.coarsening_depths)
+    if (d > tops.back() && d < s.depth) tops.push_back(d);
+  return tops;
+}
+
+// Cells along one direction of the surface level: a multiple of 2^levels, none longer than h.
+int cells_along(double length, double h, int levels) {
+  const int unit = 1 << levels;
+  return unit * static_cast<int>(std::ceil(length / (h * unit) - 1e-9));
+}
+
+// The node planes' depths from `top` to `bottom`, each interface among them, no cell thicker
+// than `h`.
+std::vector<double> depth_planes(double top, double bottom, double h,
+                                 const std::vector<double>& interfaces) {
+  std::vector<double> stops{top};
+  for (double d : interfaces)
+    if (d > top + 1e-9 * h && d < bottom - 1e-9 * h) stops.push_back(d);
+  stops.push_back(bottom);
+  std::vector<double> planes{top};
+  for (std::size_t i = 0; i + 1 < stops.size(); ++i) {
+    const int n = std::max(1, static_cast<int>(std::ceil((stops[i + 1] - stops[i]) / h - 1e-9)));
+    for (int k = 1; k < n; ++k) planes.push_back(stops[i] + (stops[i + 1] - stops[i]) * k / n);
+    planes.push_back(stops[i + 1]);
+  }
+  return planes;
+}
+
+struct Lattice {
+  std::vector<double> x, y;                 // the surface level's planes
+  std::vector<std::vector<double>> depths;  // per level, its z planes (depths, top down)
+};
+
+Lattice lattice(const BoxSpec& s) {
+  const std::vector<double> tops = level_tops(s);
+  const int levels = static_cast<int>(tops.size()) - 1;
+  const double h = s.element_size;
+  Lattice l;
+  const int nx = cells_along(2 * s.half_length, h, levels);
+  const double width = s.half ? s.half_width : 2 * s.half_width;
+  const int ny = cells_along(width, h, levels);
+  const double x0 = s.centre.x() - s.half_length, y0 = s.half ? s.centre.y() : s.centre.y() - s.half_width;
+  for (int i = 0; i <= nx; ++i) l.x.push_back(x0 + 2 * s.half_length * i / nx);
+  for (int j = 0; j <= ny; ++j) l.y.push_back(y0 + width * j / ny);
+  for (int level = 0; level <= levels; ++level) {
+    const double bottom = level < levels ? tops[level + 1] : s.depth;
+    l.depths.push_back(depth_planes(tops[level], bottom, h * (1 << level), s.interfaces));
+  }
+  return l;
+}
+
+bool refined(const BoxSpec& s, const Eigen::Vector3d& centre) {
+  return std::any_of(s.refined.begin(), s.refined.end(), [&](const RefinedRegion& r) {
+    return centre.x() > r.x_min && centre.x() < r.x_max && centre.y() > r.y_min &&
+           centre.y() < r.y_max && -centre.z() < r.depth;
+  });
+}
+
+class BoxBuilder {
+ public:
+  explicit BoxBuilder(const BoxSpec& s) : s_(s), l_(lattice(s)), q_(1e-9 * s.element_size) {}
+
+  HexMesh build() {
+    mesh_.shape = DomainShape::box;
+    mesh_.centre = Eigen::Vector3d(s_.centre.x(), s_.centre.y(), 0);
+    mesh_.extent = Eigen::Vector3d(s_.half_length, s_.half_width, s_.depth);
+    mesh_.core_half_width = s_.half_length;
+    mesh_.radius = std::sqrt(s_.half_length * s_.half_length + s_.half_width * s_.half_width +
+                             s_.depth * s_.depth);
+    const int levels = static_cast<int>(l_.depths.size());
+    const bool any_refined = !s_.refined.empty();
+    for (int level = 0; level < levels; ++level) {
+      if (level > 0) mesh_.coarsened_below.push_back(l_.depths[level].front());
+      const int step = 1 << level;
+      const auto& z = l_.depths[level];
+      // Refined cells keep off the last layer above a coarser level (2:1 between neighbours).
+      const int refinable = levels > 1 ? static_cast<int>(z.size()) - 2 : static_cast<int>(z.size()) - 1;
+      for (std::size_t k = 0; k + 1 < z.size(); ++k)
+        for (std::size_t j = 0; j + step < l_.y.size(); j += step)
+          for (std::size_t i = 0; i + step < l_.x.size(); i += step) {
+            const Eigen::Vector3d lo(l_.x[i], l_.y[j], -z[k + 1]), hi(l_.x[i + step], l_.y[j + step], -z[k]);
+            if (level == 0 && static_cast<int>(k) < refinable && refined(s_, 0.5 * (lo + hi)))
+              add_split_cell(lo, hi);
+            else
+              add_cell(lo, hi, level + (any_refined ? 1 : 0));
+          }
+    }
+    if (!any_refined && levels == 1) mesh_.levels.clear();
+    return std::move(mesh_);
+  }
+
+ private:
+  int node(const Eigen::Vector3d& p) {
+    const std::array<long, 3> key{std::lround(p.x() / q_), std::lround(p.y() / q_),
+                                  std::lround(p.z() / q_)};
+    const auto [it, added] = index_.try_emplace(key, static_cast<int>(mesh_.nodes.size()));
+    if (added) {
+      mesh_.nodes.push_back(p);
+      if (s_.half && std::abs(p.y() - s_.centre.y()) <= q_) mesh_.symmetry_nodes.push_back(it->second);
+    }
+    return it->second;
+  }
+
+  void add_split_cell(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
+    const Eigen::Vector3d mid = 0.5 * (lo + hi);
+    for (int c = 0; c < 8; ++c) {
+      Eigen::Vector3d a, b;
+      for (int d = 0; d < 3; ++d) {
+        const bool upper = (c >> d) & 1;
+        a[d] = upper ? mid[d] : lo[d];
+        b[d] = upper ? hi[d] : mid[d];
+      }
+      add_cell(a, b, 0);
+    }
+  }
+
+  // The cell lo..hi in hex8 order (bottom face counter-clockwise from (-1, -1), then the top),
+  // its faces on the surface and on the border.
+  void add_cell(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, int level) {
+    std::array<int, 8> c;
+    for (int v = 0; v < 8; ++v) {
+      const bool px = v == 1 || v == 2 || v == 5 || v == 6, py = v == 2 || v == 3 || v == 6 || v == 7;
+      c[v] = node({px ? hi.x() : lo.x(), py ? hi.y() : lo.y(), v >= 4 ? hi.z() : lo.z()});
+    }
+    mesh_.elements.push_back(c);
+    mesh_.levels.push_back(level);
+    if (std::abs(hi.z()) <= q_) {
+      SurfaceFace f{{c[4], c[5], c[6], c[7]}, {}};
+      for (int a = 0; a < 4; ++a) f.corner[a] = mesh_.nodes[f.nodes[a]].head<2>();
+      mesh_.surface.push_back(f);
+    }
+    auto at = [&](double v, double edge) { return std::abs(v - edge) <= q_; };
+    if (at(lo.x(), l_.x.front())) mesh_.border.push_back({{c[0], c[3], c[7], c[4]}});
+    if (at(hi.x(), l_.x.back())) mesh_.border.push_back({{c[1], c[2], c[6], c[5]}});
+    if (!s_.half && at(lo.y(), l_.y.front())) mesh_.border.push_back({{c[0], c[1], c[5], c[4]}});
+    if (at(hi.y(), l_.y.back())) mesh_.border.push_back({{c[3], c[2], c[6], c[7]}});
+    if (at(-lo.z(), s_.depth)) mesh_.border.push_back({{c[0], c[1], c[2], c[3]}});
+  }
+
+  const BoxSpec& s_;
+  Lattice l_;
+  double q_;  // positions equal to within this are one node [m]
+  HexMesh mesh_;
+  std::map<std::array<long, 3>, int> index_;
+};
+
+void check(const BoxSpec& s) {
+  if (!(s.half_length > 0 && s.half_width > 0 && s.depth > 0))
+    throw std::invalid_argument("box mesh: the half-length, half-width and depth must be positive");
+  if (!(s.element_size > 0)) throw std::invalid_argument("box mesh: the element size must be positive");
+}
+
+}  // namespace
+
+HexMesh make_box_mesh(const BoxSpec& spec) {
+  check(spec);
+  return BoxBuilder(spec).build();
+}
+
+long box_element_count(const BoxSpec& spec) {
+  check(spec);
+  const Lattice l = lattice(spec);
+  long cells = 0;
+  for (std::size_t level = 0; level < l.depths.size(); ++level) {
+    const long step = 1L << level;
+    cells += static_cast<long>(l.depths[level].size() - 1) * ((l.x.size() - 1) / step) *
+             ((l.y.size() - 1) / step);
+  }
+  // Each refined region adds seven cells per surface-level cell it holds, roughly.
+  const double h = spec.element_size;
+  for (const RefinedRegion& r : spec.refined)
+    cells += 7L * static_cast<long>(std::ceil((r.x_max - r.x_min) / h) *
+                                    std::ceil((r.y_max - r.y_min) / h) * std::ceil(r.depth / h));
+  return cells;
+}
+
+}  // namespace soil

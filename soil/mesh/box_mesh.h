@@ -1,0 +1,42 @@
+#pragma once
+// A box of hexahedra under a flat free surface z = 0: the layout of SPECFEM3D's internal mesher
+// and of sw4, for a perfectly matched layer on its sides and bottom (boundary/
+// perfectly_matched_layer.h). Its cells are a lattice of x, y and z node planes, so every
+// horizontal layer interface is a node plane through the whole box, core and absorbing layer
+// alike: no cell is cut by an interface. Below each of `coarsening_depths` the cells are twice
+// as large every way (every second x and y plane of the level above; z planes of twice the
+// spacing), and in each `refined` region near the surface they are halved every way (the near
+// field of the tyres); where sizes meet the mesh does not conform and the finer cells' nodes
+// hang on the coarser faces (hanging_nodes.h). With `half`, only y >= centre.y is built: the
+// symmetry plane of loads symmetric about the vehicle's centre line.
+#include <Eigen/Dense>
+#include <vector>
+
+#include "mesh/hex_mesh.h"
+
+namespace soil {
+
+// Cells of the surface level whose centres lie in x_min..x_max, y_min..y_max and above `depth`.
+struct RefinedRegion {
+  double x_min, x_max, y_min, y_max, depth;
+};
+
+struct BoxSpec {
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();  // on the surface
+  double half_length = 0;                            // along x, each side [m]
+  double half_width = 0;                             // along y, each side (or the kept one) [m]
+  double depth = 0;                                  // [m]
+  double element_size = 0;                           // at the surface [m]
+  std::vector<double> interfaces;                    // depths of layer interfaces [m]
+  bool half = false;                                 // keep y >= centre.y only
+  std::vector<double> coarsening_depths;             // ascending [m]
+  std::vector<RefinedRegion> refined;
+};
+
+// Throws std::invalid_argument for sizes that are not positive, or a refined region that
+// reaches the first coarsening depth (where the sizes would differ four to one).
+HexMesh make_box_mesh(const BoxSpec& spec);
+// How many hexahedra it would have (cheap: for estimates before building).
+long box_element_count(const BoxSpec& spec);
+
+}  // namespace soil
