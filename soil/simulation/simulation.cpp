@@ -141,7 +141,13 @@ std::vector<Receivers> simulate_cases(const PreparedRun& p, const SimulationOpti
         "{:.3g} s), {} steps{}\n",
         run.order, whole->dofs(), seconds_since(start), dt, limit, steps,
         processes.size > 1 ? fmt::format(", on {} processes", processes.size) : "");
-    if (layer.active())
+    if (layer.active() && layer.axis_aligned())
+      fmt::print(
+          "absorbing layer: {:.2f} m on the sides and bottom (from |x| {:.2f}, |y| {:.2f} m and "
+          "depth {:.2f} m), d0 = {:.4g} 1/s; {} of {} element batches step its memory\n",
+          layer.thickness, layer.inner_extent.x(), layer.inner_extent.y(), layer.inner_extent.z(),
+          layer.peak_damping, whole->stiffness().layer_batches(), whole->stiffness().batches());
+    else if (layer.active())
       fmt::print(
           "absorbing layer: {:.2f} m to the border ({:.2f} m to {:.2f} m), d0 = {:.4g} 1/s; {} of "
           "{} element batches step its memory\n",

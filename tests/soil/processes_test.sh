@@ -3,7 +3,7 @@
 # the initial loads, the damped ground's memory variables and the border's absorbing layer), and
 # the same on a coarsened mesh (hanging nodes), a pulse over two coarser levels, a test pulse on
 # the whole hemisphere (receivers on both sides of the road, surface
-# snapshots). Every receiver's history must be the same to the last digit written (the bar is
+# snapshots), and the truck's loads on a layered box. Every receiver's history must be the same to the last digit written (the bar is
 # 1e-10 relative; the sums run in the same order on any number of processes, so they are bit
 # for bit equal); snapshots to 1e-10 of each field's largest value (components that vanish by
 # symmetry can differ at 1e-14 of it: docs/soil-engine.md).
@@ -66,11 +66,23 @@ cat >"$work/pulse.json" <<'JSON'
  "receivers": {"points": [[2, 0], [3, 4], [-5, -1], [0, -6]]},
  "outputs": {"snapshots": 0.05}}
 JSON
-for run in truck coarse levels pulse; do
+# The box: the truck's loads on a layered box (its perfectly matched layer, the cells halved near
+# the loads and coarser below 4 m, hanging nodes of both).
+cat >"$work/box.json" <<'JSON'
+{"site": {"layers": [{"thickness": 2, "cs": 100, "nu": 0.3333333333333333, "rho": 1800, "damping": 0.03}],
+          "halfspace": {"cs": 250, "nu": 0.3333333333333333, "rho": 1900, "damping": 0.02}},
+ "domain": {"shape": "box", "radius": 14, "centre": [3, 0]},
+ "resolution": {"fmax": 25, "coarsening_depth": 4},
+ "time": {"duration": 0.3}, "load": {"file": "loads.csv"},
+ "receivers": {"line": {"x": 3, "distances": [2, 4, 8]}}}
+JSON
+for run in truck coarse levels pulse box; do
   "$build/soil/soilfe" "$work/$run.json" --out "$work/$run-1" --quiet >"$work/$run-1.log"
   "${mpi[@]}" "$build/soil/soilfe" "$work/$run.json" --out "$work/$run-2" --quiet >"$work/$run-2.log"
   grep -q "on 2 processes" "$work/$run-2.log" || fail "$run: soilfe did not run on 2 processes"
   [ "$run" != coarse ] || grep -q "coarser cells" "$work/$run-1.log" || fail "coarse: no coarser cells"
+  [ "$run" != box ] || grep -q "half box.*near the loads" <(tr '\n' ' ' <"$work/$run-1.log") ||
+    fail "box: not a half box refined near the loads"
   [ "$run" != levels ] || [ "$(grep -c "coarser cells" "$work/$run-1.log")" -eq 2 ] ||
     fail "levels: not two coarser levels"
   files=(receivers.csv ppv.csv spectra.csv)

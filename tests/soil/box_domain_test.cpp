@@ -1,0 +1,163 @@
+// The box domain (mesh/box_mesh.h, its Cartesian perfectly matched layer) through the whole
+// soil step, against independent references: the two-layer site of issue 23 against the
+// layered half-space (layered_halfspace.h: direct stiffness method), undamped and damped, at
+// 2 m (within a wavelength of the load: the near-load refinement's) and beyond half the box;
+// Lamb's problem in closed form on a homogeneous box; Boussinesq's settlement through the
+// infinite elements on the box's faces. Traces low-passed alike at f_max.
+#include <fmt/format.h>
+
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include "io/spectra.h"
+#include "lamb_closed_form.h"
+#include "layered_halfspace.h"
+#include "loads/surface_load.h"
+#include "mesh/box_mesh.h"
+#include "simulation/simulation.h"
+#include "stepping/ground_model.h"
+#include "stepping/static_solve.h"
+
+using namespace soil;
+
+namespace {
+
+std::vector<double> vertical(const Receivers& rec, std::size_t k, int component) {
+  std::vector<double> v;
+  for (const auto& m : rec.motion(k)) v.push_back(m[component]);
+  return v;
+}
+
+double rms_error(const std::vector<double>& computed, const std::vector<double>& exact) {
+  double misfit = 0, norm = 0;
+  for (std::size_t i = 0; i < exact.size(); ++i)
+    misfit += std::pow(computed[i] - exact[i], 2), norm += exact[i] * exact[i];
+  return std::sqrt(misfit / norm);
+}
+
+Receivers run(const std::string& json) {
+  const PreparedRun prepared = prepare(parse_run_description(json, "box.json"));
+  REQUIRE(prepared.mesh.shape == DomainShape::box);
+  REQUIRE(prepared.layout.box.half);
+  return simulate(prepared, {.progress = false,
+                             .output_interval = 0,
+                             .output_directory = "",
+                             .limit_band = false})
+      .at(0);
+}
+
+// The two-layer site: 3 m of c_s 150 over c_s 250, a Ricker of 20 Hz on a 0.2 m square, v_z at
+// 2, 4, 8, 16 m; RMS errors against the reference (hysteretic, or Kjartansson's causal constant
+// Q with the speeds at 7.07 Hz: soilfe's own convention, to test the engine, not the model).
+std::vector<double> layered_errors(double xi_layer, double xi_halfspace) {
+  const std::vector<double> distances = {2, 4, 8, 16};
+  const Receivers rec = run(fmt::format(
+      R"({{"site": {{"layers": [{{"thickness": 3, "cs": 150, "nu": 0.3333333333333333, "rho": 1800, "damping": {}}}],
+           "halfspace": {{"cs": 250, "nu": 0.3333333333333333, "rho": 1900, "damping": {}}}}},
+          "domain": {{"shape": "box", "radius": 24}}, "resolution": {{"fmax": 50}},
+          "time": {{"duration": 0.25}},
+          "load": {{"pulse": {{"kind": "ricker", "frequency": 20, "amplitude": 1000, "half_size": 0.1}}}},
+          "receivers": {{"line": {{"x": 0, "distances": [2, 4, 8, 16]}}}}}})",
+      xi_layer, xi_halfspace));
+  const auto& t = rec.times();
+  const double dt = t[1] - t[0];
+  using namespace soil::testing;
+  const LayeredSite site{{{3, 150, 0, 1.0 / 3.0, 1800, xi_layer}},
+                         {0, 250, 0, 1.0 / 3.0, 1900, xi_halfspace}};
+  const PulseSpec load{PulseShape::ricker, 1000, 0, 20, 0.1, 0};
+  const auto ref = layered_surface_motion_z(
+                       site, load, distances, t,
+                       {.f_max = 80, .causal_reference_hz = xi_layer > 0 ? std::sqrt(50.0) : 0})
+                       .velocity;
+  std::vector<double> errors;
+  for (std::size_t k = 0; k < distances.size(); ++k)
+    errors.push_back(rms_error(bumpwave::low_pass(vertical(rec, k, 5), dt, 50),
+                               bumpwave::low_pass(ref[k], dt, 50)));
+  return errors;
+}
+
+}  // namespace
+
+// Measured (order 4, 5 GLL intervals per wavelength, box of 24 m, layer 4.8 m, cells halved
+// within 2.4 m of the load): undamped 1.20, 1.02, 0.78, 1.57 %; damped against the causal
+// reference 1.26, 1.20, 1.13, 2.56 % (the hemisphere of R 48: 5.7, 0.6, 1.4, 1.8 % undamped).
+TEST_CASE("box: the two-layer site against the layered reference, undamped, 2 to 16 m",
+          "[layered]") {
+  const auto e = layered_errors(0, 0);
+  for (std::size_t k = 0; k < e.size(); ++k) {
+    INFO("receiver " << k << ": RMS error " << 100 * e[k] << " %");
+    CHECK(e[k] < 0.03);
+  }
+}
+
+TEST_CASE("box: the damped two-layer site against the causal constant-Q reference",
+          "[layered]") {
+  const auto e = layered_errors(0.03, 0.02);
+  for (std::size_t k = 0; k < e.size(); ++k) {
+    INFO("receiver " << k << ": RMS error " << 100 * e[k] << " %");
+    CHECK(e[k] < 0.035);
+  }
+}
+
+// Lamb's problem (c_s 100, nu 1/3, Hann 0.08 s, f_max 20 Hz) on a box of 30 m: u_z at 5, 10,
+// 20 m against Mooney's closed form. Measured: see docs/validation.md.
+TEST_CASE("box: Lamb's problem at 5, 10 and 20 m on a homogeneous box") {
+  constexpr double cs = 100, rho = 2000, nu = 1.0 / 3.0, T = 0.08, P = 1000, fmax = 20;
+  const std::vector<double> distances = {5, 10, 20};
+  const double cr = cs / lamb::rayleigh_tau(nu);
+  const double duration = distances.back() / cr + 1.5 * T;
+  const Receivers rec = run(fmt::format(
+      R"({{"site": {{"halfspace": {{"cs": {}, "nu": {}, "rho": {}, "damping": 0}}}},
+          "domain": {{"shape": "box", "radius": 30}}, "resolution": {{"fmax": {}}},
+          "time": {{"duration": {}}},
+          "load": {{"pulse": {{"kind": "hann", "amplitude": {}, "duration": {}, "half_size": 0.05}}}},
+          "receivers": {{"points": [[5, 0], [10, 0], [20, 0]]}}}})",
+      cs, nu, rho, fmax, duration, P, T));
+  const auto& t = rec.times();
+  const double dt = t[1] - t[0];
+  for (std::size_t k = 0; k < distances.size(); ++k) {
+    const double r = distances[k];
+    auto exact =
+        bumpwave::low_pass(lamb::hann_response(nu, cs, rho * cs * cs, P, T, r, t), dt, fmax);
+    auto computed = bumpwave::low_pass(vertical(rec, k, 2), dt, fmax);
+    // Over the pulse's passage (as the hemisphere's Lamb test).
+    std::size_t n = 0;
+    while (n < t.size() && t[n] <= r / cr + 1.5 * T) ++n;
+    exact.resize(n), computed.resize(n);
+    const double e = rms_error(computed, exact);
+    INFO("r = " << r << " m: RMS error " << 100 * e << " %");
+    CHECK(e < (r < 15 ? 0.02 : 0.03));
+  }
+}
+
+TEST_CASE("box: static settlement follows Boussinesq within 2 % (infinite elements on its faces)") {
+  // w(r) = P (1 - nu) / (2 pi G r) under a point load; the box 8 m each way from the load.
+  // Measured: +0.12, +0.02, +0.01, 0.00 % at 1, 2, 3, 5 m (-7.0 % at 1 m without refinement).
+  BoxSpec spec;
+  spec.half_length = spec.half_width = spec.depth = 8;
+  spec.element_size = 1;
+  spec.refined = {{-2, 2, -2, 2, 1}};  // the cells near the load halved, as soilfe does
+  const Material elastic{200, Material::pressure_speed_from(200, 1.0 / 3.0), 1800, 0.0};
+  const GroundModel model(make_nodal_mesh(make_box_mesh(spec), 4), SoilProfile({}, elastic), 50);
+  SurfaceLoadIntegrator surface(model.mesh().hex.surface);
+  surface.use_gll_faces(model.mesh().surface_nodes, model.mesh().basis);
+  CaseMatrix f = CaseMatrix::Zero(model.dofs(), 1);
+  const double P = 10e3;
+  surface.add({0, 0, 0.15, 0.15, P, 0, 0}, f.col(0));
+  const CaseMatrix u = solve_static(model, f);
+  const double G = elastic.shear_modulus(), nu = 1.0 / 3.0;
+  std::vector<int> nodes;
+  std::vector<double> values;
+  for (double r : {1.0, 2.0, 3.0, 5.0}) {
+    double xi = 0, eta = 0;
+    const int face = surface.locate({r, 0.1}, xi, eta);
+    surface.shape(face, xi, eta, nodes, values);
+    double w = 0;
+    for (std::size_t k = 0; k < nodes.size(); ++k) w -= values[k] * u(3 * nodes[k] + 2, 0);
+    const double expected = P * (1 - nu) / (2 * std::numbers::pi * G * std::hypot(r, 0.1));
+    INFO("r = " << r << " m: settlement " << w << " m, Boussinesq " << expected << " m");
+    CHECK(w == Approx(expected).epsilon(0.02));
+  }
+}

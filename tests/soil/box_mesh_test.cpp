@@ -1,0 +1,104 @@
+// The box of hexahedra (mesh/box_mesh.h) against checks by hand: its cells fill the box, no cell
+// is cut by an interface, the surface and border faces cover the box's top, sides and bottom,
+// and where sizes meet the hanging nodes interpolate a linear field exactly.
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "mesh/box_mesh.h"
+#include "mesh/nodal_mesh.h"
+
+using namespace soil;
+
+namespace {
+
+BoxSpec layered_box(bool half) {
+  BoxSpec s;
+  s.centre = {1.0, -0.5};
+  s.half_length = 8, s.half_width = 6, s.depth = 9;
+  s.element_size = 1;
+  s.interfaces = {1.3, 2.5};
+  s.coarsening_depths = {4};
+  s.half = half;
+  s.refined = {{-1.0, 3.0, -1.5, 0.5, 1.0}};
+  return s;
+}
+
+Eigen::Vector3d lowest(const HexMesh& m, int e) {
+  Eigen::Vector3d lo = m.nodes[m.elements[e][0]];
+  for (int v : m.elements[e]) lo = lo.cwiseMin(m.nodes[v]);
+  return lo;
+}
+Eigen::Vector3d highest(const HexMesh& m, int e) {
+  Eigen::Vector3d hi = m.nodes[m.elements[e][0]];
+  for (int v : m.elements[e]) hi = hi.cwiseMax(m.nodes[v]);
+  return hi;
+}
+
+double quad_area(const HexMesh& m, const std::array<int, 4>& f) {
+  const Eigen::Vector3d a = m.nodes[f[2]] - m.nodes[f[0]], b = m.nodes[f[3]] - m.nodes[f[1]];
+  return 0.5 * a.cross(b).norm();  // planar quadrilaterals
+}
+
+}  // namespace
+
+TEST_CASE("box mesh: cells fill the box, none cut by an interface, faces cover it") {
+  for (bool half : {false, true}) {
+    INFO((half ? "half" : "whole") << " box");
+    const BoxSpec s = layered_box(half);
+    const HexMesh m = make_box_mesh(s);
+    const double width = half ? s.half_width : 2 * s.half_width;
+    double volume = 0;
+    for (int e = 0; e < static_cast<int>(m.elements.size()); ++e) {
+      const Eigen::Vector3d lo = lowest(m, e), hi = highest(m, e);
+      volume += (hi - lo).prod();
+      for (double d : s.interfaces) CHECK_FALSE((-hi.z() < d - 1e-9 && -lo.z() > d + 1e-9));
+      // The surface level's cells are at most the element size, coarser ones twice that.
+      CHECK((hi - lo).maxCoeff() <= (-hi.z() >= 4 - 1e-9 ? 2.0 : 1.0) + 1e-9);
+    }
+    CHECK(volume == Approx(2 * s.half_length * width * s.depth).epsilon(1e-12));
+    double top = 0, border = 0;
+    for (const SurfaceFace& f : m.surface) {
+      top += quad_area(m, f.nodes);
+      for (int v : f.nodes) CHECK(std::abs(m.nodes[v].z()) < 1e-12);
+    }
+    for (const BorderFace& f : m.border) border += quad_area(m, f.nodes);
+    CHECK(top == Approx(2 * s.half_length * width).epsilon(1e-12));
+    const double sides = 2 * width * s.depth + (half ? 1 : 2) * 2 * s.half_length * s.depth;
+    CHECK(border == Approx(sides + 2 * s.half_length * width).epsilon(1e-12));
+    if (half) {
+      REQUIRE_FALSE(m.symmetry_nodes.empty());
+      for (int v : m.symmetry_nodes) CHECK(m.nodes[v].y() == Approx(s.centre.y()));
+      long on_plane = 0;
+      for (const auto& p : m.nodes) on_plane += std::abs(p.y() - s.centre.y()) < 1e-9;
+      CHECK(on_plane == static_cast<long>(m.symmetry_nodes.size()));
+    }
+    CHECK(box_element_count(s) >= static_cast<long>(m.elements.size()) * 9 / 10);
+  }
+}
+
+TEST_CASE("box mesh: hanging nodes where sizes meet interpolate a linear field exactly") {
+  const NodalMesh m = make_nodal_mesh(make_box_mesh(layered_box(false)), 4);
+  // Both the refined cells' faces and the coarser level's carry hanging nodes.
+  REQUIRE(m.hanging.size() > 100);
+  double worst = 0;
+  for (const HangingNode& h : m.hanging) {
+    Eigen::Vector3d x = Eigen::Vector3d::Zero();
+    for (std::size_t i = 0; i < h.masters.size(); ++i) x += h.weights[i] * m.nodes[h.masters[i]];
+    worst = std::max(worst, (x - m.nodes[h.node]).norm());
+  }
+  CHECK(worst < 1e-9);
+  // Every node of a refined cell's corner that lies inside a coarser face hangs.
+  bool refined_hangs = false;
+  for (const HangingNode& h : m.hanging)
+    refined_hangs = refined_hangs || std::abs(m.nodes[h.node].z()) < 1e-12;
+  CHECK(refined_hangs);
+}
+
+TEST_CASE("box mesh: sizes that are not positive are refused") {
+  BoxSpec s = layered_box(false);
+  s.depth = 0;
+  CHECK_THROWS_AS(make_box_mesh(s), std::invalid_argument);
+  s = layered_box(false);
+  s.element_size = -1;
+  CHECK_THROWS_AS(box_element_count(s), std::invalid_argument);
+}
