@@ -1,6 +1,7 @@
 #include "boundary/perfectly_matched_layer.h"
 
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 
 namespace soil {
@@ -26,6 +27,7 @@ PerfectlyMatchedLayer PerfectlyMatchedLayer::design_box(const Eigen::Vector3d& c
         "half-length, half-width and depth");
   PerfectlyMatchedLayer layer = design(centre, extent.minCoeff(), thickness, fastest_speed, reflection);
   layer.shape = DomainShape::box;
+  layer.frequency_shift = 2 * std::numbers::pi * 5;
   layer.inner_extent = extent - Eigen::Vector3d::Constant(thickness);
   return layer;
 }

@@ -11,9 +11,11 @@
 // memory variables per quadrature point (the kernel's layer variant, operator/element_kernel.h).
 // The layer ends on the border's dashpots, which take what little is left.
 // In a box (mesh/box_mesh.h) the layer lines its sides and bottom and stretches each axis on its
-// own (the Cartesian PML of sw4 and SPECFEM3D): dx~_k/dx_k = s_k = 1 + d_k / (i w), d_k the same
-// profile of the depth into the layer across face k, so that the mass term is
-//   rho (u'' + (sum d_k) u' + (sum_{j<k} d_j d_k) u + (d_1 d_2 d_3) int u)
+// own (the Cartesian PML of sw4 and SPECFEM3D): dx~_k/dx_k = s_k = 1 + d_k / (w0 + i w), d_k
+// the same profile of the depth into the layer across face k. With q = w0 + i w and e1, e2, e3
+// the sum, pair sum and product of the d_k, the mass term (i w)^2 s_1 s_2 s_3 is
+//   rho (u'' + e1 u' + (e2 - w0 e1) u + (w0^2 e1 - 2 w0 e2 + e3) L u
+//            + (w0^2 e2 - 2 w0 e3) L^2 u + w0^2 e3 L^3 u),   L = 1 / q (a leaky integral),
 // and the stress term div(sigma~ det(L) L^-1) with sigma~ = C : sym(grad u L^-1), L = diag s_k.
 #include <Eigen/Dense>
 
@@ -39,6 +41,14 @@ struct PerfectlyMatchedLayer {
 
   DomainShape shape = DomainShape::hemisphere;
   Eigen::Vector3d inner_extent = Eigen::Vector3d::Zero();  // box: where the layer starts
+  // Box: s_k = 1 + d_k / (w0 + i w), the complex-frequency-shifted layer (Kuzuoglu and Mittra
+  // 1996; Komatitsch and Martin 2007): at w -> 0 a real stretch instead of an infinite one, so
+  // that the quasi-static field of moving loads reaching the layer stays bounded (the unshifted
+  // layer's integrals of a held stress grow without end). w0 = 2 pi (5 Hz), about pi times the
+  // loads' dominant frequency as Komatitsch and Martin advise: measured, a held load 2 m from
+  // the layer drifts away without bound with 0.2 and 1 Hz, settles with 5 and 20 Hz; waves well
+  // below 5 Hz (longer than the box) pass the layer to the dashpots.
+  double frequency_shift = 0;  // w0 [1/s]
 
   struct Point {
     Eigen::Vector3d direction;  // sphere: n, outward

@@ -94,6 +94,7 @@ void ElasticOperator::store_layer(const NodalMesh& m, const PerfectlyMatchedLaye
   layer_slot_.assign(batches_, -1);
   if (!layer.active()) return;
   layer_axes_ = layer.axis_aligned();
+  layer_shift_ = layer.frequency_shift;
   const auto& x = m.basis.points;
   const std::size_t block = static_cast<std::size_t>(q_) * kernel_lanes;
   for (int b = 0; b < batches_; ++b) {
@@ -130,7 +131,8 @@ LayerState ElasticOperator::start_layer(double dt, int cases) const {
     const double* rates = &layer_rates_[2 * block * slot];
     if (layer_axes_) {  // d_x, d_y, d_z, their decays, one array unused
       s.profile.insert(s.profile.end(), n, n + 3 * block);
-      for (std::size_t p = 0; p < 3 * block; ++p) s.profile.push_back(std::exp(-n[p] * dt));
+      for (std::size_t p = 0; p < 3 * block; ++p)
+        s.profile.push_back(std::exp(-(n[p] + layer_shift_) * dt));
       s.profile.insert(s.profile.end(), block, 0.0);
       continue;
     }
@@ -168,6 +170,7 @@ void ElasticOperator::run_kernel(const double* x, const double* z, double* y, lo
       batch.memory = &layer->memory[column][layer_memory_arrays * block * slot];
       batch.dt = layer->dt;
       batch.layer_axes = layer_axes_;
+      batch.layer_shift = layer_shift_;
     }
     kernel(batch);
   }

@@ -95,6 +95,7 @@ class ElasticOperator {
   std::vector<double> layer_points_;  // per slot, 3 arrays (n_x, n_y, n_z) x points x lanes
   std::vector<double> layer_rates_;   // per slot, 2 arrays (d, a) x points x lanes
   bool layer_axes_ = false;           // a box's layer: layer_points_ hold d_x, d_y, d_z
+  double layer_shift_ = 0;            // its frequency shift w0 [1/s]
   double uniform_scale_ = 1;
   Eigen::VectorXd mass_;
   SharePlan plan_;  // how the elements' shares become this process's nodal sums

@@ -1,5 +1,7 @@
 #include "operator/element_kernel.h"
 
+#include <cmath>
+
 namespace soil {
 namespace {
 
@@ -112,11 +114,13 @@ inline void layer_stress(const KernelBatch& b, int q, int o, const double* lambd
   }
 }
 
-// A box's layer (axes stretched each on its own) at point o, into S = sigma~ det(L) L^-1:
-//   (G L^-1)_cj = G_cj - d_j Phi_cj,  Phi_cj' = G_cj - d_j Phi_cj,   eps~ = sym(G L^-1),
+// A box's layer (axes stretched each on its own, frequency-shifted: s_k = 1 + d_k / (w0 + i w))
+// at point o, into S = sigma~ det(L) L^-1:
+//   (G L^-1)_cj = G_cj - d_j Phi_cj,  Phi_cj' = G_cj - (d_j + w0) Phi_cj,   eps~ = sym(G L^-1),
 //   sigma~ = C : eps~,  T_ij = sigma~_ij + alpha_j S1_ij + beta_j S2_ij,
-// alpha_j and beta_j the sum and product of the other two axes' d; S1 and S2 as for a sphere's
-// layer, and the same trapezoidal rule with each variable half a step ahead.
+// alpha_j and beta_j the sum and product of the other two axes' d, S1' = sigma~ - w0 S1 and
+// S2' = S1 - w0 S2 (leaky integrals: a held stress no longer makes them grow), and the same
+// trapezoidal rule with each variable half a step ahead.
 inline void box_layer_stress(const KernelBatch& b, int q, int o, const double* lambda,
                              const double* mu, const double (&G)[3][3][W], double (&S)[3][3][W]) {
   const long Q = static_cast<long>(q) * W;
@@ -124,7 +128,7 @@ inline void box_layer_stress(const KernelBatch& b, int q, int o, const double* l
   const double* d[3] = {L, L + Q, L + 2 * Q};
   const double* e[3] = {L + 3 * Q, L + 4 * Q, L + 5 * Q};
   float* M = b.memory + o;
-  const double h = 0.5 * b.dt;
+  const double h = 0.5 * b.dt, leak = std::exp(-b.layer_shift * b.dt);
   double stretched[3][3][W];
   for (int c = 0; c < 3; ++c)
     for (int j = 0; j < 3; ++j) {
@@ -144,9 +148,9 @@ inline void box_layer_stress(const KernelBatch& b, int q, int o, const double* l
       const double trace = lambda[o + l] * (stretched[0][0][l] + stretched[1][1][l] + stretched[2][2][l]);
       sigma[s][l] = mu[o + l] * (stretched[i][j][l] + stretched[j][i][l]) + (s < 3 ? trace : 0.0);
       s1[s][l] = first[l] + h * sigma[s][l];
-      first[l] = static_cast<float>(s1[s][l] + h * sigma[s][l]);
+      first[l] = static_cast<float>(leak * (s1[s][l] + h * sigma[s][l]));
       s2[s][l] = second[l] + h * s1[s][l];
-      second[l] = static_cast<float>(s2[s][l] + h * s1[s][l]);
+      second[l] = static_cast<float>(leak * (s2[s][l] + h * s1[s][l]));
     }
   }
   constexpr int at[3][3] = {{0, 3, 5}, {3, 1, 4}, {5, 4, 2}};

@@ -29,9 +29,11 @@ struct KernelBatch {
   const double* layer = nullptr;
   float* memory = nullptr;
   double dt = 0;
-  // A box's layer (axes stretched each on its own): profile (d_x, d_y, d_z, exp(-d_x dt),
-  // exp(-d_y dt), exp(-d_z dt), unused) and 21 of the memory arrays.
+  // A box's layer (axes stretched each on its own, frequency shift w0 = layer_shift): profile
+  // (d_x, d_y, d_z, exp(-(d_x + w0) dt), exp(-(d_y + w0) dt), exp(-(d_z + w0) dt), unused)
+  // and 21 of the memory arrays.
   bool layer_axes = false;
+  double layer_shift = 0;
 };
 
 constexpr int layer_arrays = 7;

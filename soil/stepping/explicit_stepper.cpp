@@ -28,7 +28,11 @@ void step_central_differences(const GroundModel& model, double dt, double durati
   std::vector<int> layer_index(n / 3, -1);
   const auto& layer_nodes = model.layer_nodes();
   for (std::size_t i = 0; i < layer_nodes.size(); ++i) layer_index[layer_nodes[i].node] = int(i);
-  std::vector<double> displacement_integral(layer_nodes.size() * 3 * k, 0.0);
+  // A box's layer keeps three leaky integrals (L u, L^2 u, L^3 u, L = 1 / (w0 + i w)) where a
+  // sphere's keeps the plain one.
+  const double shift = model.layer().frequency_shift, leak = std::exp(-shift * dt);
+  const int integrals = shift > 0 ? 3 : 1;
+  std::vector<double> displacement_integral(layer_nodes.size() * 3 * k * integrals, 0.0);
   LayerState layer_state = model.stiffness().start_layer(dt, static_cast<int>(k));
   LayerState* layer = model.layer().active() ? &layer_state : nullptr;
   // The border's dashpots, 3x3 per node, by the trapezoidal rule over the step:
@@ -107,14 +111,38 @@ void step_central_differences(const GroundModel& model, double dt, double durati
     double* I = displacement_integral.data();
     auto layer_residual = [&](std::size_t i) {
       const long first = 3L * layer_nodes[i].node * k;
-      for (long e = first; e < first + 3 * k; ++e)
-        R[e] += mass[e / k] * (layer_nodes[i].stiffness * U[e] +
-                               layer_nodes[i].integral * I[3 * i * k + e - first]);
+      const GroundModel::LayerNode& l = layer_nodes[i];
+      if (integrals == 1) {
+        for (long e = first; e < first + 3 * k; ++e)
+          R[e] += mass[e / k] * (l.stiffness * U[e] + l.integral * I[3 * i * k + e - first]);
+        return;
+      }
+      const double* L = I + 9 * i * k;
+      for (long e = first; e < first + 3 * k; ++e) {
+        const long j = e - first;
+        R[e] += mass[e / k] * (l.stiffness * U[e] + l.integral * L[j] + l.second * L[3 * k + j] +
+                               l.third * L[6 * k + j]);
+      }
     };
+    // The trapezoidal rule, for leaky integrals with their exact decay over the step.
     auto integrate = [&](std::size_t i) {
       const long first = 3L * layer_nodes[i].node * k;
-      for (long e = first; e < first + 3 * k; ++e)
-        I[3 * i * k + e - first] += 0.5 * dt * (U[e] + N[e]);
+      if (integrals == 1) {
+        for (long e = first; e < first + 3 * k; ++e)
+          I[3 * i * k + e - first] += 0.5 * dt * (U[e] + N[e]);
+        return;
+      }
+      double* L = I + 9 * i * k;
+      for (long e = first; e < first + 3 * k; ++e) {
+        const long j = e - first;
+        double before = U[e], after = N[e];
+        for (int m = 0; m < 3; ++m) {
+          double& value = L[3 * k * m + j];
+          const double old = value;
+          value = leak * value + 0.5 * dt * (leak * before + after);
+          before = old, after = value;
+        }
+      }
     };
     // The three kinds of node are disjoint: one parallel region, no barrier between them.
 #pragma omp parallel

@@ -40,8 +40,15 @@ GroundModel::GroundModel(NodalMesh mesh, const SoilProfile& site, double max_fre
   for (const HangingNode& h : mesh_.hanging) hanging[h.node] = 1;
   if (layer_.active())
     for (int node : stiffness_.nodes())
-      if (const auto p = layer_.at(mesh_.nodes[node]); p.inside() && !hanging[node])
-        layer_nodes_.push_back({node, p.damping(), p.stiffness(), p.integral()});
+      if (const auto p = layer_.at(mesh_.nodes[node]); p.inside() && !hanging[node]) {
+        const double w0 = layer_.frequency_shift, e1 = p.damping(), e2 = p.stiffness(),
+                     e3 = p.integral();
+        if (w0 == 0)
+          layer_nodes_.push_back({node, e1, e2, e3});
+        else
+          layer_nodes_.push_back({node, e1, e2 - w0 * e1, w0 * w0 * e1 - 2 * w0 * e2 + e3,
+                                  w0 * w0 * e2 - 2 * w0 * e3, w0 * w0 * e3});
+      }
   // Hanging nodes follow their masters (fill_hanging): no unknowns of their own.
   for (int node : mesh_.symmetry_nodes)
     if (!hanging[node]) constrained_dofs_.push_back(3 * node + 1);

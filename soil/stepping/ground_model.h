@@ -50,9 +50,12 @@ class GroundModel {
 
   // The layer's mass terms at a node of this process: rho (u'' + damping u' + stiffness u +
   // integral int u) per unit of its lumped mass.
+  // The mass term's coefficients: a sphere's d + 2a, 2ad + a^2, a^2 d (of u', u, int u); a
+  // box's those of perfectly_matched_layer.h, with its leaky integrals L u, L^2 u, L^3 u.
   struct LayerNode {
     int node;
-    double damping, stiffness, integral;  // d + 2a, 2ad + a^2, a^2 d
+    double damping, stiffness, integral;
+    double second = 0, third = 0;  // of L^2 u, L^3 u (a box's)
   };
   const PerfectlyMatchedLayer& layer() const { return layer_; }
   const std::vector<LayerNode>& layer_nodes() const { return layer_nodes_; }

@@ -161,3 +161,23 @@ TEST_CASE("box: static settlement follows Boussinesq within 2 % (infinite elemen
     CHECK(w == Approx(expected).epsilon(0.02));
   }
 }
+
+// A load stepped on and held 2 m from the box's absorbing layer: its field settles (the layer
+// frequency-shifted; unshifted, or shifted by 1 Hz, it drifts away, growing: measured -4.5e-7 m/s
+// and growing at 16 m after 2.9 s where the held state is at rest).
+TEST_CASE("box: a load held near the absorbing layer settles, the layer's field bounded") {
+  const Receivers rec = run(R"({"site": {"halfspace": {"cs": 200, "nu": 0.3333333333333333, "rho": 1800, "damping": 0.02}},
+      "domain": {"shape": "box", "radius": 24}, "resolution": {"fmax": 25, "near_load_refinement": 0},
+      "time": {"duration": 3.0},
+      "load": {"pulse": {"kind": "step", "duration": 0.1, "amplitude": 1000, "x": 14, "y": 0}},
+      "receivers": {"points": [[16, 0], [10, 0]]}})");
+  const auto& t = rec.times();
+  for (std::size_t k = 0; k < 2; ++k) {
+    double peak = 0, late = 0;
+    const auto v = vertical(rec, k, 5);
+    for (std::size_t i = 0; i < t.size(); ++i)
+      (t[i] > 2.5 ? late : peak) = std::max(t[i] > 2.5 ? late : peak, std::abs(v[i]));
+    INFO("receiver " << k << ": peak " << peak << " m/s, after 2.5 s " << late << " m/s");
+    CHECK(late < 0.01 * peak);
+  }
+}
