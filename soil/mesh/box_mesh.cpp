@@ -39,6 +39,28 @@ std::vector<double> depth_planes(double top, double bottom, double h,
   return planes;
 }
 
+// Moves the nearest inner plane onto each of `planes` (ascending lines, spacing h).
+void snap(std::vector<double>& lines, const std::vector<double>& planes, const char* axis) {
+  std::vector<int> taken;
+  for (double v : planes) {
+    if (!(v > lines.front() && v < lines.back())) continue;  // (the caller checks the extent)
+    const auto it = std::lower_bound(lines.begin(), lines.end(), v);
+    int i = static_cast<int>(it - lines.begin());
+    if (i > 0 && v - lines[i - 1] < lines[i] - v) --i;
+    if (i == 0 || i == static_cast<int>(lines.size()) - 1)
+      throw std::invalid_argument(
+          std::string("box mesh: a feature's face at ") + axis + " = " + std::to_string(v) +
+          " m lies within an element of the box's border");
+    if (std::find(taken.begin(), taken.end(), i) != taken.end() && lines[i] != v)
+      throw std::invalid_argument(std::string("box mesh: two features' faces along ") + axis +
+                                  " lie within an element size of each other (at " +
+                                  std::to_string(lines[i]) + " and " + std::to_string(v) +
+                                  " m): refine the mesh (resolution.element_size)");
+    lines[i] = v;
+    taken.push_back(i);
+  }
+}
+
 struct Lattice {
   std::vector<double> x, y;                 // the surface level's planes
   std::vector<std::vector<double>> depths;  // per level, its z planes (depths, top down)
@@ -55,11 +77,20 @@ Lattice lattice(const BoxSpec& s) {
   const double x0 = s.centre.x() - s.half_length, y0 = s.half ? s.centre.y() : s.centre.y() - s.half_width;
   for (int i = 0; i <= nx; ++i) l.x.push_back(x0 + 2 * s.half_length * i / nx);
   for (int j = 0; j <= ny; ++j) l.y.push_back(y0 + width * j / ny);
+  snap(l.x, s.x_planes, "x");
+  snap(l.y, s.y_planes, "y");
   for (int level = 0; level <= levels; ++level) {
     const double bottom = level < levels ? tops[level + 1] : s.depth;
     l.depths.push_back(depth_planes(tops[level], bottom, h * (1 << level), s.interfaces));
   }
   return l;
+}
+
+bool in_void(const BoxSpec& s, const Eigen::Vector3d& centre) {
+  return std::any_of(s.voids.begin(), s.voids.end(), [&](const VoidRegion& v) {
+    return centre.x() > v.x_min && centre.x() < v.x_max && centre.y() > v.y_min &&
+           centre.y() < v.y_max && -centre.z() < v.depth;
+  });
 }
 
 bool refined(const BoxSpec& s, const Eigen::Vector3d& centre) {
@@ -92,6 +123,7 @@ class BoxBuilder {
         for (std::size_t j = 0; j + step < l_.y.size(); j += step)
           for (std::size_t i = 0; i + step < l_.x.size(); i += step) {
             const Eigen::Vector3d lo(l_.x[i], l_.y[j], -z[k + 1]), hi(l_.x[i + step], l_.y[j + step], -z[k]);
+            if (in_void(s_, 0.5 * (lo + hi))) continue;
             if (level == 0 && static_cast<int>(k) < refinable && refined(s_, 0.5 * (lo + hi)))
               add_split_cell(lo, hi);
             else

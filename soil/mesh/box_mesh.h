@@ -21,6 +21,11 @@ struct RefinedRegion {
   double x_min, x_max, y_min, y_max, depth;
 };
 
+// A box of no ground (an open trench): cells whose centres lie in it are left out.
+struct VoidRegion {
+  double x_min, x_max, y_min, y_max, depth;  // from the surface down to depth
+};
+
 struct BoxSpec {
   Eigen::Vector2d centre = Eigen::Vector2d::Zero();  // on the surface
   double half_length = 0;                            // along x, each side [m]
@@ -31,10 +36,15 @@ struct BoxSpec {
   bool half = false;                                 // keep y >= centre.y only
   std::vector<double> coarsening_depths;             // ascending [m]
   std::vector<RefinedRegion> refined;
+  // The features' faces (site.features): the nearest x and y node planes of the lattice move
+  // onto them (their depths join the interfaces), so that no cell is cut by one.
+  std::vector<double> x_planes, y_planes;
+  std::vector<VoidRegion> voids;
 };
 
-// Throws std::invalid_argument for sizes that are not positive, or a refined region that
-// reaches the first coarsening depth (where the sizes would differ four to one).
+// Throws std::invalid_argument for sizes that are not positive, or two feature planes that
+// would take one node plane (closer than about an element size). Refined cells keep off the
+// last layer of cells above the first coarsening depth (2 : 1 between neighbours).
 HexMesh make_box_mesh(const BoxSpec& spec);
 // How many hexahedra it would have (cheap: for estimates before building).
 long box_element_count(const BoxSpec& spec);

@@ -17,7 +17,7 @@ Eigen::SparseMatrix<double> coarse_static_stiffness(const HexMesh& mesh,
     ElementNodes x;
     for (int i = 0; i < 8; ++i) x.row(i) = mesh.nodes[e[i]];
     ElementMatrix Ke = hex8_stiffness(x, [&](const Eigen::Vector3d& p) {
-      const Material& m = site.at_depth(-p.z());
+      const Material& m = site.at(p.x(), p.y(), -p.z());
       return isotropic_elasticity(m.lame_lambda(), m.shear_modulus());
     });
     Ke = 0.5 * (Ke + Ke.transpose()).eval();  // exactly symmetric, for the Cholesky factor

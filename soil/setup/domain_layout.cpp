@@ -107,7 +107,55 @@ BoxSpec box_spec(const RunDescription& run, const DomainLayout& layout,
   b.half = layout.mesh.half;
   b.coarsening_depths = layout.mesh.coarsening_depths;
   b.refined = near_load_regions(run, run.near_load_refinement.value_or(b.element_size), loads);
+  double deepest = 0;
+  for (const SiteFeature& f : run.site.features()) {
+    b.x_planes.insert(b.x_planes.end(), f.x.begin(), f.x.end());
+    b.y_planes.insert(b.y_planes.end(), f.y.begin(), f.y.end());
+    for (double d : f.depth)
+      if (d > 0) b.interfaces.push_back(d);
+    if (f.kind == SiteFeature::Kind::trench)
+      b.voids.push_back({f.x[0], f.x[1], f.y[0], f.y[1], f.depth[1]});
+    deepest = std::max(deepest, f.depth[1]);
+  }
+  std::sort(b.interfaces.begin(), b.interfaces.end());
+  // The features' planes are the surface level's: coarser cells only a cell below them.
+  std::erase_if(b.coarsening_depths, [&](double d) { return d < deepest + b.element_size; });
   return b;
+}
+
+// Features inside the box and clear of its absorbing layer; no receiver or tyre over a trench.
+void check_features(const RunDescription& run, const Eigen::Vector2d& c, double layer,
+                    const std::vector<LoadHistory>& loads) {
+  const double ax = run.box_extent[0] - layer, ay = run.box_extent[1] - layer,
+               az = run.box_extent[2] - layer;
+  for (const SiteFeature& f : run.site.features()) {
+    if (f.x[0] < c.x() - ax || f.x[1] > c.x() + ax || f.y[0] < c.y() - ay ||
+        f.y[1] > c.y() + ay || f.depth[1] > az)
+      throw std::invalid_argument(fmt::format(
+          "{}: {}: lies outside the box inside its absorbing layer (|x - {}| <= {} m, |y - {}| "
+          "<= {} m, depth <= {} m): enlarge the domain or move the feature",
+          run.file, f.name, c.x(), ax, c.y(), ay, az));
+    if (f.kind != SiteFeature::Kind::trench) continue;
+    for (const auto& [x, y] : run.receivers)
+      if (x >= f.x[0] && x <= f.x[1] && y >= f.y[0] && y <= f.y[1])
+        throw std::invalid_argument(fmt::format(
+            "{}: receivers: receiver ({}, {}) lies over the open trench {} (no ground there)",
+            run.file, x, y, f.name));
+    for (std::size_t i = 0; i < loads.size(); ++i) {
+      const auto [x0, x1] = loads[i].x_range(run.duration);
+      for (const auto& [y0, y1] : loads[i].lateral_bands(run.duration))
+        if (x0 < f.x[1] && f.x[0] < x1 && y0 < f.y[1] && f.y[0] < y1)
+          throw std::invalid_argument(fmt::format(
+              "{}: load: the tyres of {} cross the open trench {}", run.file,
+              run.load_cases[i].file, f.name));
+    }
+    if (run.pulse && std::abs(run.pulse->x - 0.5 * (f.x[0] + f.x[1])) <
+                         0.5 * (f.x[1] - f.x[0]) + run.pulse->half_size &&
+        std::abs(run.pulse->y - 0.5 * (f.y[0] + f.y[1])) <
+            0.5 * (f.y[1] - f.y[0]) + run.pulse->half_size)
+      throw std::invalid_argument(
+          fmt::format("{}: load.pulse: the load lies over the open trench {}", run.file, f.name));
+  }
 }
 
 // Empty when half a hemisphere will do; else the reason it will not.
@@ -118,6 +166,9 @@ std::string symmetry_obstacle(const RunDescription& run, const Eigen::Vector2d& 
       return "the tyre loads of " + run.load_cases[i].file +
              " are not mirror images about the centre line";
   if (run.pulse && std::abs(run.pulse->y - c.y()) > 1e-12) return "the test load is off the plane";
+  for (const SiteFeature& f : run.site.features())
+    if (std::abs(f.y[0] + f.y[1] - 2 * c.y()) > 1e-9)
+      return f.name + " is not symmetric about the centre line";
   for (const auto& r : run.receivers)
     if (r[1] < c.y() - 1e-12) return "receivers lie on both sides of the plane";
   return "";
@@ -142,8 +193,10 @@ DomainLayout plan_domain(const RunDescription& run, const Resolution& resolution
         run.file, layout.absorbing_layer, smallest));
   // Loads a node spacing (p per element) clear of the border or the absorbing layer,
   // receivers inside them.
-  if (box)
+  if (box) {
     check_inside_box(run, c, resolution.element_size / run.order, layout.absorbing_layer, loads);
+    check_features(run, c, layout.absorbing_layer, loads);
+  }
   else
     check_inside(run, c, resolution.element_size / run.order, layout.absorbing_layer, loads);
   layout.mesh.centre = c;

@@ -34,6 +34,51 @@ Material material(const Object& o) {
   return m;
 }
 
+// [min, max] with min < max (and min >= lo).
+std::array<double, 2> range(const Object& o, const std::string& key, double lo = -1e300) {
+  const auto& v = o.at(key);
+  if (!v.is_array() || v.size() != 2 || !v[0].is_number() || !v[1].is_number())
+    o.fail(key, "must be [min, max]");
+  const std::array<double, 2> r{v[0].get<double>(), v[1].get<double>()};
+  if (!(std::isfinite(r[0]) && std::isfinite(r[1]) && r[0] < r[1]))
+    o.fail(key, fmt::format("must be [min, max] with min < max (got [{}, {}])", r[0], r[1]));
+  if (r[0] < lo) o.fail(key, fmt::format("must start at {} or deeper (got {})", lo, r[0]));
+  return r;
+}
+
+// site.features: blocks of their own material and open trenches, none overlapping another.
+std::vector<SiteFeature> features(const Object& site, const std::string& file) {
+  std::vector<SiteFeature> all;
+  if (!site.at("features").is_array()) site.fail("features", "must be an array");
+  for (std::size_t i = 0; i < site.at("features").size(); ++i) {
+    const std::string name = fmt::format("site.features[{}]", i);
+    const Object f(site.at("features")[i], name, file,
+                   {"kind", "x", "y", "depth", "cs", "cp", "nu", "rho", "damping"});
+    SiteFeature feature;
+    feature.name = name;
+    const std::string kind = f.text("kind");
+    if (kind == "trench") {
+      feature.kind = SiteFeature::Kind::trench;
+      for (const char* key : {"cs", "cp", "nu", "rho", "damping"})
+        if (f.has(key)) f.fail(key, "an open trench holds no material (a filled one is a block)");
+      feature.depth = {0, f.positive("depth")};
+    } else if (kind == "block") {
+      feature.material = material(f);
+      feature.depth = range(f, "depth", 0);
+    } else {
+      f.fail("kind", fmt::format("must be \"block\" or \"trench\" (got \"{}\")", kind));
+    }
+    feature.x = range(f, "x"), feature.y = range(f, "y");
+    for (const SiteFeature& other : all)
+      if (feature.x[0] < other.x[1] && other.x[0] < feature.x[1] && feature.y[0] < other.y[1] &&
+          other.y[0] < feature.y[1] && feature.depth[0] < other.depth[1] &&
+          other.depth[0] < feature.depth[1])
+        f.fail("", fmt::format("overlaps {} (features may touch, not overlap)", other.name));
+    all.push_back(feature);
+  }
+  return all;
+}
+
 }  // namespace
 
 namespace {
@@ -69,7 +114,7 @@ RunDescription parse_run_description(const std::string& text, const std::string&
   const Object root(j, "", file,
                     {"site", "domain", "resolution", "time", "load", "receivers", "outputs"});
   // Site: layers over a half-space.
-  const Object s = root.object("site", {"layers", "halfspace", "reference_frequency"});
+  const Object s = root.object("site", {"layers", "halfspace", "reference_frequency", "features"});
   std::vector<Layer> layers;
   if (s.has("layers")) {
     if (!s.at("layers").is_array()) s.fail("layers", "must be an array");
@@ -81,16 +126,25 @@ RunDescription parse_run_description(const std::string& text, const std::string&
   }
   r.site = SoilProfile(std::move(layers),
                        material(s.object("halfspace", {"cs", "cp", "nu", "rho", "damping"})));
+  if (s.has("features")) r.site.set_features(features(s, file));
   // Domain and resolution.
   const Object d =
       root.object("domain", {"shape", "radius", "half_length", "half_width", "depth", "centre",
                              "symmetry", "core_fraction", "absorbing_layer", "layer_reflection"});
   r.domain_radius = d.positive("radius");
+  // By default a layered site gets the box, whose cells no interface cuts (measured on the
+  // two-layer site: 1.2-1.6 % RMS at 2-16 m, where the hemisphere's shell misses 3 % at 2 m), and
+  // the homogeneous half-space the hemisphere (its shell the cheaper for the same reach).
+  if (!r.site.layers().empty() || !r.site.features().empty()) r.domain_shape = DomainShape::box;
   if (d.has("shape")) {
     const std::string shape = d.text("shape");
     if (shape == "box")
       r.domain_shape = DomainShape::box;
-    else if (shape != "hemisphere")
+    else if (shape == "hemisphere" && !r.site.features().empty())
+      d.fail("shape", "a hemisphere cannot hold site.features: they need the box (\"box\")");
+    else if (shape == "hemisphere")
+      r.domain_shape = DomainShape::hemisphere;
+    else
       d.fail("shape", fmt::format("must be \"hemisphere\" or \"box\" (got \"{}\")", shape));
   }
   const char* extents[3] = {"half_length", "half_width", "depth"};

@@ -73,7 +73,17 @@ void print_report(const PreparedRun& p) {
         p.layout.box.half ? "half box (symmetry plane y = centre)" : "box", m.extent.x(),
         m.extent.y(), m.extent.z(), m.centre.x(), m.centre.y(), m.elements.size(),
         m.nodes.size());
-    if (!p.layout.box.refined.empty())
+    for (const SiteFeature& f : run.site.features())
+      fmt::print(
+          "  {}: {} over x {:.2f} to {:.2f} m, y {:.2f} to {:.2f} m, depth {:.2f} to {:.2f} m{}\n",
+          f.name, f.kind == SiteFeature::Kind::trench ? "open trench" : "block", f.x[0], f.x[1],
+          f.y[0], f.y[1], f.depth[0], f.depth[1],
+          f.kind == SiteFeature::Kind::trench
+              ? " (free walls and floor)"
+              : fmt::format(" (c_s {:.0f}, c_p {:.0f} m/s, rho {:.0f}, xi {:.3f})",
+                            f.material.shear_wave_speed, f.material.pressure_wave_speed,
+                            f.material.density, f.material.damping_ratio));
+    if (!p.layout.box.refined.empty() && fine > 0)
       fmt::print("  near the loads: {} cells of {:.3f} m (halved every way, to {:.2f} m deep)\n",
                  fine, 0.5 * r.element_size, p.layout.box.refined.front().depth);
   } else {

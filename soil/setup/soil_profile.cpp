@@ -49,27 +49,51 @@ const Material& SoilProfile::at_depth(double depth) const {
   return half_space_;
 }
 
+const Material& SoilProfile::at(double x, double y, double depth) const {
+  for (const SiteFeature& f : features_)
+    if (f.kind == SiteFeature::Kind::block && f.contains(x, y, depth)) return f.material;
+  return at_depth(depth);
+}
+
+namespace {
+
+// Every material of the site: the layers', the half-space's, the blocks'.
+std::vector<const Material*> materials(const std::vector<Layer>& layers, const Material& half,
+                                       const std::vector<SiteFeature>& features) {
+  std::vector<const Material*> all{&half};
+  for (const Layer& l : layers) all.push_back(&l.material);
+  for (const SiteFeature& f : features)
+    if (f.kind == SiteFeature::Kind::block) all.push_back(&f.material);
+  return all;
+}
+
+}  // namespace
+
 double SoilProfile::slowest_shear_speed() const {
   double c = half_space_.shear_wave_speed;
-  for (const Layer& l : layers_) c = std::min(c, l.material.shear_wave_speed);
+  for (const Material* m : materials(layers_, half_space_, features_))
+    c = std::min(c, m->shear_wave_speed);
   return c;
 }
 
 double SoilProfile::largest_damping_ratio() const {
   double xi = half_space_.damping_ratio;
-  for (const Layer& l : layers_) xi = std::max(xi, l.material.damping_ratio);
+  for (const Material* m : materials(layers_, half_space_, features_))
+    xi = std::max(xi, m->damping_ratio);
   return xi;
 }
 
 bool SoilProfile::uniform_damping() const {
-  return std::all_of(layers_.begin(), layers_.end(), [&](const Layer& l) {
-    return l.material.damping_ratio == half_space_.damping_ratio;
+  const auto all = materials(layers_, half_space_, features_);
+  return std::all_of(all.begin(), all.end(), [&](const Material* m) {
+    return m->damping_ratio == half_space_.damping_ratio;
   });
 }
 
 double SoilProfile::fastest_pressure_speed() const {
   double c = half_space_.pressure_wave_speed;
-  for (const Layer& l : layers_) c = std::max(c, l.material.pressure_wave_speed);
+  for (const Material* m : materials(layers_, half_space_, features_))
+    c = std::max(c, m->pressure_wave_speed);
   return c;
 }
 

@@ -1,6 +1,8 @@
 #pragma once
 // The ground: horizontal layers over a half-space, each linear elastic with hysteretic
-// damping ratio xi. Depth is measured downwards from the surface (z = 0, z up).
+// damping ratio xi, and the blocks and trenches in it. Depth is measured downwards from the
+// surface (z = 0, z up).
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -27,10 +29,30 @@ struct Layer {
   Material material;
 };
 
+// The ground's geometry beyond its layers, aligned with the axes (x along the road, y across,
+// depth down): a block of its own material (a wave barrier, a filled trench, a foundation, a
+// pipe's surround), or an open trench (no ground at all: its walls and floor free surfaces).
+struct SiteFeature {
+  enum class Kind { block, trench };
+  Kind kind = Kind::block;
+  std::string name;  // where it was given, e.g. "site.features[0]"
+  std::array<double, 2> x{}, y{}, depth{};  // [min, max] [m]; a trench's depth from 0
+  Material material{};                      // a block's
+  // Strictly inside (a point on a face belongs to neither side: callers nudge into a cell).
+  bool contains(double px, double py, double pdepth) const {
+    return px > x[0] && px < x[1] && py > y[0] && py < y[1] && pdepth > depth[0] &&
+           pdepth < depth[1];
+  }
+};
+
 class SoilProfile {
  public:
   SoilProfile(std::vector<Layer> layers, Material half_space);
   const Material& at_depth(double depth) const;
+  // The material at a point: a block's where one holds it, else its layer's.
+  const Material& at(double x, double y, double depth) const;
+  void set_features(std::vector<SiteFeature> features) { features_ = std::move(features); }
+  const std::vector<SiteFeature>& features() const { return features_; }
   const std::vector<Layer>& layers() const { return layers_; }
   const Material& half_space() const { return half_space_; }
   double slowest_shear_speed() const;
@@ -46,6 +68,7 @@ class SoilProfile {
  private:
   std::vector<Layer> layers_;
   Material half_space_;
+  std::vector<SiteFeature> features_;
   std::optional<double> reference_frequency_;
 };
 

@@ -79,7 +79,22 @@ json mesh(const PreparedRun& p, const SimulationSummary& s) {
     json refined = json::array();
     for (const RefinedRegion& r : p.layout.box.refined)
       refined.push_back({{"x_m", {r.x_min, r.x_max}}, {"y_m", {r.y_min, r.y_max}}, {"depth_m", r.depth}});
+    json features = json::array();
+    for (const SiteFeature& f : p.run.site.features()) {
+      json j = {{"name", f.name},
+                {"kind", f.kind == SiteFeature::Kind::trench ? "trench" : "block"},
+                {"x_m", f.x},
+                {"y_m", f.y},
+                {"depth_m", f.depth}};
+      if (f.kind == SiteFeature::Kind::block)
+        j["material"] = {{"cs_m_s", f.material.shear_wave_speed},
+                         {"cp_m_s", f.material.pressure_wave_speed},
+                         {"rho_kg_m3", f.material.density},
+                         {"damping", f.material.damping_ratio}};
+      features.push_back(j);
+    }
     return {{"kind", p.layout.mesh.half ? "half box" : "box"},
+            {"features", features},
             {"extent_m", {m.extent.x(), m.extent.y(), m.extent.z()}},
             {"centre_m", {m.centre.x(), m.centre.y()}},
             {"hexahedra", m.elements.size()},

@@ -18,7 +18,7 @@ ViscoelasticDamping damping_for(const SoilProfile& site, double max_frequency) {
 MaterialAt unrelaxed(const SoilProfile& site, const ViscoelasticDamping& damping) {
   const double largest = site.largest_damping_ratio();
   return [&site, &damping, largest](const Eigen::Vector3d& p) {
-    const Material& m = site.at_depth(-p.z());
+    const Material& m = site.at(p.x(), p.y(), -p.z());
     const double scale = largest > 0 ? m.damping_ratio / largest : 0.0;
     const double factor = damping.active() ? damping.unrelaxed_factor(scale) : 1.0;
     return PointMaterial{factor * m.lame_lambda(), factor * m.shear_modulus(), m.density, scale};

@@ -181,3 +181,35 @@ TEST_CASE("box: a load held near the absorbing layer settles, the layer's field 
     CHECK(late < 0.01 * peak);
   }
 }
+
+namespace {
+
+// A homogeneous site (c_s 150) with an open trench and a stiffer block between two points, a
+// Ricker of 12 Hz at one, v_z at the other, on a whole box of 12 m, 1 m cells of order 3.
+std::vector<double> feature_trace(const std::array<double, 2>& source,
+                                  const std::array<double, 2>& receiver) {
+  const Receivers rec = run(fmt::format(
+      R"({{"site": {{"halfspace": {{"cs": 150, "nu": 0.3333333333333333, "rho": 1800, "damping": 0}},
+           "features": [{{"kind": "trench", "x": [-1, 1], "y": [1, 2], "depth": 2}},
+                        {{"kind": "block", "x": [-3, 0], "y": [-3, -2], "depth": [0, 1.5],
+                          "cs": 300, "nu": 0.25, "rho": 2200, "damping": 0}}]}},
+          "domain": {{"shape": "box", "radius": 12, "symmetry": false}},
+          "resolution": {{"fmax": 30, "order": 3, "element_size": 1}},
+          "time": {{"duration": 0.2}},
+          "load": {{"pulse": {{"kind": "ricker", "frequency": 12, "amplitude": 1000, "half_size": 0.05, "x": {}, "y": {}}}}},
+          "receivers": {{"points": [[{}, {}]]}}}})",
+      source[0], source[1], receiver[0], receiver[1]));
+  return vertical(rec, 0, 5);
+}
+
+}  // namespace
+
+// Betti-Rayleigh reciprocity, whatever the geometry: the vertical response at B to a vertical
+// load at A is that at A to the load at B. Measured: see docs/validation.md.
+TEST_CASE("box: reciprocity across an open trench and a block, source and receiver swapped") {
+  const std::array<double, 2> a{-0.5, 4.5}, b{-1.5, -5};
+  const auto ab = feature_trace(a, b), ba = feature_trace(b, a);
+  const double e = rms_error(ab, ba);
+  INFO("RMS difference " << 100 * e << " %");
+  CHECK(e < 0.01);
+}

@@ -102,3 +102,31 @@ TEST_CASE("box mesh: sizes that are not positive are refused") {
   s.element_size = -1;
   CHECK_THROWS_AS(box_element_count(s), std::invalid_argument);
 }
+
+TEST_CASE("box mesh: a trench's cells left out, features' faces on node planes") {
+  BoxSpec s = layered_box(false);
+  s.refined.clear();
+  s.x_planes = {2.3, 3.4}, s.y_planes = {-2.2, 1.7};
+  s.interfaces.push_back(1.8);
+  std::sort(s.interfaces.begin(), s.interfaces.end());
+  s.voids = {{2.3, 3.4, -2.2, 1.7, 1.8}};
+  const HexMesh m = make_box_mesh(s);
+  double volume = 0;
+  for (int e = 0; e < static_cast<int>(m.elements.size()); ++e) {
+    const Eigen::Vector3d lo = lowest(m, e), hi = highest(m, e), c = 0.5 * (lo + hi);
+    volume += (hi - lo).prod();
+    CHECK_FALSE((c.x() > 2.3 && c.x() < 3.4 && c.y() > -2.2 && c.y() < 1.7 && -c.z() < 1.8));
+    // No cell straddles a face of the trench.
+    for (double x : {2.3, 3.4}) CHECK_FALSE((lo.x() < x - 1e-9 && hi.x() > x + 1e-9 && -lo.z() < 1.8 + 1e-9 && hi.y() > -2.2 && lo.y() < 1.7));
+    for (double y : {-2.2, 1.7}) CHECK_FALSE((lo.y() < y - 1e-9 && hi.y() > y + 1e-9 && -lo.z() < 1.8 + 1e-9 && hi.x() > 2.3 && lo.x() < 3.4));
+  }
+  const double box = 2 * s.half_length * 2 * s.half_width * s.depth;
+  CHECK(volume == Approx(box - 1.1 * 3.9 * 1.8).epsilon(1e-12));
+  // The surface faces leave the trench's mouth open.
+  double top = 0;
+  for (const SurfaceFace& f : m.surface) top += quad_area(m, f.nodes);
+  CHECK(top == Approx(2 * s.half_length * 2 * s.half_width - 1.1 * 3.9).epsilon(1e-12));
+  // Two faces that would take one node plane are refused.
+  s.x_planes = {2.3, 2.5};
+  CHECK_THROWS_AS(make_box_mesh(s), std::invalid_argument);
+}

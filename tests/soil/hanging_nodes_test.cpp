@@ -141,7 +141,7 @@ std::vector<double> layered_ppv(int order, const std::string& coarsening) {
   const std::string json = R"({
     "site": {"layers": [{"thickness": 2, "cs": 150, "nu": 0.3333, "rho": 1800, "damping": 0.03}],
              "halfspace": {"cs": 400, "nu": 0.3333, "rho": 2000, "damping": 0.02}},
-    "domain": {"radius": 24},
+    "domain": {"shape": "hemisphere", "radius": 24},
     "resolution": {"fmax": 40, "element_size": 3, "order": )" +
                            std::to_string(order) + coarsening + R"(},
     "time": {"duration": 0.2},

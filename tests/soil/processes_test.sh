@@ -43,7 +43,7 @@ JSON
 cat >"$work/coarse.json" <<'JSON'
 {"site": {"layers": [{"thickness": 2, "cs": 100, "nu": 0.3333333333333333, "rho": 1800, "damping": 0.03}],
           "halfspace": {"cs": 250, "nu": 0.3333333333333333, "rho": 1900, "damping": 0.02}},
- "domain": {"radius": 16, "centre": [3, 0]}, "resolution": {"fmax": 25, "coarsening_depth": 2},
+ "domain": {"shape": "hemisphere", "radius": 16, "centre": [3, 0]}, "resolution": {"fmax": 25, "coarsening_depth": 2},
  "time": {"duration": 0.3}, "load": {"file": "loads.csv"},
  "receivers": {"line": {"x": 3, "distances": [2, 4, 8]}}}
 JSON
@@ -51,7 +51,7 @@ JSON
 cat >"$work/levels.json" <<'JSON'
 {"site": {"layers": [{"thickness": 1, "cs": 100, "nu": 0.3333333333333333, "rho": 1800, "damping": 0.03}],
           "halfspace": {"cs": 450, "nu": 0.3333333333333333, "rho": 2000, "damping": 0.02}},
- "domain": {"radius": 20, "symmetry": false},
+ "domain": {"shape": "hemisphere", "radius": 20, "symmetry": false},
  "resolution": {"fmax": 25, "element_size": 1.0, "order": 2, "coarsening_depth": [2, 4]},
  "time": {"duration": 0.15},
  "load": {"pulse": {"kind": "ricker", "amplitude": 1000, "frequency": 12, "x": 0.5, "y": 0.3}},
@@ -60,7 +60,7 @@ JSON
 cat >"$work/pulse.json" <<'JSON'
 {"site": {"layers": [{"thickness": 2, "cs": 100, "nu": 0.3333333333333333, "rho": 1800, "damping": 0.04}],
           "halfspace": {"cs": 150, "nu": 0.3333333333333333, "rho": 1900, "damping": 0.02}},
- "domain": {"radius": 12}, "resolution": {"fmax": 15},
+ "domain": {"shape": "hemisphere", "radius": 12}, "resolution": {"fmax": 15},
  "time": {"duration": 0.2},
  "load": {"pulse": {"kind": "ricker", "amplitude": 1000, "frequency": 10, "x": 0.5, "y": 0.3}},
  "receivers": {"points": [[2, 0], [3, 4], [-5, -1], [0, -6]]},

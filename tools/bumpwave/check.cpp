@@ -75,6 +75,9 @@ Prediction check(const PredictOptions& o, const Programs& programs) {
   within("--fmax", o.fmax, "0", "200", o);
   within("--radius", o.radius, "0", "500", o);
   if (!o.duration.empty()) within("--duration", o.duration, "0", "60", o);
+  if (!o.domain.empty() && o.domain != "box" && o.domain != "hemisphere")
+    fail(fmt::format("{} must be box or hemisphere, got '{}'",
+                     named("--domain", o, "or soil.domain"), o.domain));
   if (!o.centre.empty() && !std::regex_match(o.centre, signed_decimal))
     fail("--centre must be a number, got '" + o.centre + "'");
   if (!o.coarsening.empty()) {

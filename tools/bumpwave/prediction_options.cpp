@@ -19,7 +19,12 @@ const OptionHelp predict_option_help[17] = {
      "reference (tools/scenarios/reference.json's site) or layered (default reference, or the "
      "scenario file's own)"},
     {"fmax", "HZ", "highest frequency resolved, in (0, 200] Hz (default 50)"},
-    {"radius", "M", "the soil hemisphere's radius in (0, 500] m (default 32)"},
+    {"radius", "M",
+     "the soil domain's radius in (0, 500] m: a hemisphere's, or a box's half-length, "
+     "half-width and depth (default 32)"},
+    {"domain", "SHAPE",
+     "box or hemisphere (default: a box on a layered site, whose cells no interface cuts; a "
+     "hemisphere on a homogeneous one)"},
     {"duration", "S",
      "soil time stepped in (0, 60] s (default: until every tyre's load has settled after the "
      "road, within 5 % of its start, plus 0.5 s, at least 1.5 s)"},
@@ -47,6 +52,7 @@ bool set_option(PredictOptions& o, const std::string& name, const std::string& v
       {"site", [](auto& o, auto& v) { o.site = v; }},
       {"fmax", [](auto& o, auto& v) { o.fmax = v; }},
       {"radius", [](auto& o, auto& v) { o.radius = v; }},
+      {"domain", [](auto& o, auto& v) { o.domain = v; }},
       {"duration", [](auto& o, auto& v) { o.duration = v; }},
       {"coarsening-depth", [](auto& o, auto& v) { o.coarsening = v; }},
       {"distances", [](auto& o, auto& v) { o.distances = v, o.receivers_json = nullptr; }},

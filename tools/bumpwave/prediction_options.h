@@ -10,7 +10,8 @@ namespace bumpwave::driver {
 struct PredictOptions {
   std::string out = "results", vehicle = "fl6", speed = "30", shape = "trapezoid", height = "0.054",
               site = "reference", fmax = "50", radius = "32", duration, distances = "2, 4, 8, 16",
-              build_dir, stage = "all", load_json, centre, bump, receivers_x, coarsening;
+              build_dir, stage = "all", load_json, centre, bump, receivers_x, coarsening,
+              domain;  // empty: soilfe's default (a box on a layered site, else a hemisphere)
   std::string scenario;  // the scenario file read first, if any
   // The scenario file's own site and receivers in soilfe's format (null: none), and the
   // site's description for the report.

@@ -65,9 +65,10 @@ void read_scenario(PredictOptions& o, const std::string& file) {
   }
   if (root.has("soil")) {
     const JsonObject soil =
-        root.object("soil", {"fmax", "radius", "duration", "centre", "coarsening_depth"});
+        root.object("soil", {"fmax", "radius", "domain", "duration", "centre", "coarsening_depth"});
     set_if_given(o.fmax, number(soil, "fmax"));
     set_if_given(o.radius, number(soil, "radius"));
+    set_if_given(o.domain, text(soil, "domain"));
     set_if_given(o.duration, number(soil, "duration"));
     set_if_given(o.centre, number(soil, "centre"));
     set_if_given(o.coarsening, number(soil, "coarsening_depth"));

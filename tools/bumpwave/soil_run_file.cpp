@@ -34,6 +34,7 @@ ordered_json soil_run(const Prediction& p, const ordered_json& load, const std::
                       std::optional<double> placed_middle) {
   const PredictOptions& o = p.given;
   ordered_json domain = {{"radius", number_json(o.radius)}};
+  if (!o.domain.empty()) domain["shape"] = o.domain;
   if (!o.centre.empty()) domain["centre"] = {number_json(o.centre), 0};
   ordered_json resolution = {{"fmax", number_json(o.fmax)}};
   if (!o.coarsening.empty()) resolution["coarsening_depth"] = number_json(o.coarsening);

@@ -47,6 +47,44 @@ nlohmann::json read_soil_record(const std::string& soil) {
 }
 
 // The soil model in a few lines, from the run's record.
+namespace {
+
+// A hemisphere's record names its core and radius, a box's its extents and features.
+bool is_box(const nlohmann::json& mesh) { return mesh.contains("extent_m"); }
+
+std::string mesh_text(const nlohmann::json& r, const nlohmann::json& m) {
+  const std::string shape =
+      is_box(m) ? (m.at("refined_near_loads").empty() ? "interfaces on node planes"
+                                                      : "interfaces on node planes, cells "
+                                                        "halved near the loads")
+                : fmt::format("{:.2f} m core half-width", m.at("core_half_width_m").get<double>());
+  return fmt::format("| mesh | {:.3f} m cells, {}; {}th-order spectral elements, {} DOFs |\n",
+                     r.at("element_size_m").get<double>(), shape, r.at("order").get<int>(),
+                     3 * m.at("gll_nodes").get<long>());
+}
+
+std::string domain_text(const nlohmann::json& m, const nlohmann::json& border) {
+  if (!is_box(m))
+    return fmt::format("| domain | {} of radius {:.1f} m around the bump; {} |\n",
+                       m.at("kind").get<std::string>(), m.at("radius_m").get<double>(),
+                       border_text(border));
+  const auto& e = m.at("extent_m");
+  std::string features;
+  for (const auto& f : m.value("features", nlohmann::json::array()))
+    features += fmt::format("; {} {} (x {}-{} m, y {}-{} m, depth {}-{} m)",
+                            f.at("kind").get<std::string>(), f.at("name").get<std::string>(),
+                            f.at("x_m")[0].get<double>(), f.at("x_m")[1].get<double>(),
+                            f.at("y_m")[0].get<double>(), f.at("y_m")[1].get<double>(),
+                            f.at("depth_m")[0].get<double>(), f.at("depth_m")[1].get<double>());
+  return fmt::format(
+      "| domain | {} of half-length {:.1f} m, half-width {:.1f} m, depth {:.1f} m around the "
+      "bump{}; {} |\n",
+      m.at("kind").get<std::string>(), e[0].get<double>(), e[1].get<double>(), e[2].get<double>(),
+      features, border_text(border));
+}
+
+}  // namespace
+
 void write_soil_model(std::ostream& out, const nlohmann::json& record, const std::string& site) {
   const auto& r = record.at("resolution");
   const auto& m = record.at("mesh");
@@ -57,14 +95,7 @@ void write_soil_model(std::ostream& out, const nlohmann::json& record, const std
       << "| site | " << site << " |\n"
       << "| damping | " << damping_text(record.at("damping"), r.at("fmax_hz").get<double>())
       << " |\n"
-      << fmt::format(
-             "| mesh | {:.3f} m cells, {:.2f} m core half-width; {}th-order spectral "
-             "elements, {} DOFs |\n",
-             r.at("element_size_m").get<double>(), m.at("core_half_width_m").get<double>(),
-             r.at("order").get<int>(), 3 * m.at("gll_nodes").get<long>())
-      << fmt::format("| domain | {} of radius {:.1f} m around the bump; {} |\n",
-                     m.at("kind").get<std::string>(), m.at("radius_m").get<double>(),
-                     border_text(record.at("border")))
+      << mesh_text(r, m) << domain_text(m, record.at("border"))
       << fmt::format(
              "| time | {:.0f} steps of {:.3g} s: setup {:.1f} s, stepping {:.1f} s "
              "({:.3g} s per step), peak memory {:.0f} MB |\n\n",
