@@ -4,7 +4,7 @@ find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
 bumpwave_soil_room(operator SOURCES
   coarse_stiffness.cpp elastic_operator.cpp element_kernel.cpp share_plan.cpp
   static_preconditioner.cpp
-  viscoelastic_damping.cpp
+  viscoelastic_damping.cpp hysteretic_damping_fit.cpp
   DEPENDS soil_boundary soil_parallel soil_setup soil_mesh)
 target_include_directories(soil_operator PRIVATE ${CHOLMOD_INCLUDE_DIR})
 target_link_libraries(soil_operator PRIVATE OpenMP::OpenMP_CXX ${CHOLMOD_LIBRARY})

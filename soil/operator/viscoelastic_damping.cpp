@@ -7,14 +7,18 @@
 
 namespace soil {
 
-std::complex<double> ViscoelasticDamping::modulus_ratio(double f, double scale) const {
-  const double w = 2 * std::numbers::pi * f;
+std::complex<double> ViscoelasticDamping::ratio_at_angular(std::complex<double> w,
+                                                           double scale) const {
   std::complex<double> r = 1;
   for (std::size_t l = 0; l < weights.size(); ++l) {
     const double wl = relaxation_frequencies[l];
-    r -= scale * weights[l] * wl * std::complex<double>(wl, -w) / (wl * wl + w * w);
+    r -= scale * weights[l] * wl / (wl + std::complex<double>(0, 1) * w);
   }
   return r;
+}
+
+std::complex<double> ViscoelasticDamping::modulus_ratio(double f, double scale) const {
+  return ratio_at_angular(2 * std::numbers::pi * f, scale);
 }
 
 double ViscoelasticDamping::ratio_at(double f, double scale) const {
@@ -23,6 +27,19 @@ double ViscoelasticDamping::ratio_at(double f, double scale) const {
 }
 
 double ViscoelasticDamping::unrelaxed_factor(double scale) const {
+  if (model == DampingModel::hysteretic) {
+    // The least-squares a of a (M / M_U) against 1 + 2 i s xi at the fit's frequencies: the
+    // fit's own a at scale 1 (it is optimal along its own direction), its first-order
+    // continuation for the other layers.
+    const std::complex<double> target(1, 2 * scale * damping_ratio);
+    double num = 0, den = 0;
+    for (std::size_t k = 0; k < fit_frequencies.size(); ++k) {
+      const std::complex<double> g = modulus_ratio(fit_frequencies[k], scale);
+      num += fit_weights[k] * std::real(std::conj(g) * target);
+      den += fit_weights[k] * std::norm(g);
+    }
+    return num / den;
+  }
   // The phase speed is sqrt(M_U / rho) / Re(r^(-1/2)): the given speed at the reference
   // frequency asks M_U = rho c^2 Re(r^(-1/2))^2.
   const double re = std::real(std::pow(modulus_ratio(reference_frequency, scale), -0.5));
@@ -47,6 +64,7 @@ ViscoelasticDamping fit_constant_q(double xi, double f1, double f2, int mechanis
   ViscoelasticDamping d;
   d.damping_ratio = xi;
   d.reference_frequency = std::sqrt(f1 * f2);
+  d.band_low = f1, d.band_high = f2;
   if (xi == 0) return d;
   const double two_pi = 2 * std::numbers::pi;
   for (int l = 0; l < mechanisms; ++l)

@@ -1,33 +1,47 @@
 #pragma once
-// Damping of the ground as a viscoelastic solid with near-constant Q over the band, instead
-// of Rayleigh damping (whose stiffness part, far past critical at the mesh's highest
-// frequencies, shortened the explicit step): a generalised Maxwell body (Emmerich and Korn
-// 1987; Moczo and Kristek 2005) of L mechanisms with relaxation frequencies w_l spread over
-// the band,
+// Damping of the ground as a viscoelastic solid, instead of Rayleigh damping (whose stiffness
+// part, far past critical at the mesh's highest frequencies, shortened the explicit step): a
+// generalised Maxwell body (Emmerich and Korn 1987; Moczo and Kristek 2005) of L mechanisms
+// with relaxation frequencies w_l,
 //   sigma = C_U : (eps - sum_l Y_l zeta_l),   d zeta_l / dt + w_l zeta_l = w_l eps,
-// one set of weights Y_l for P and S waves (Q_P = Q_S = 1 / (2 xi)). The weights are fitted
-// by least squares to Q^-1 = 2 xi over the band; the unrelaxed moduli C_U are set so that the
-// given wave speeds hold at the reference frequency (the band's geometric centre).
+// one set of weights Y_l for P and S waves (Q_P = Q_S = 1 / (2 xi)), so that
+//   M(w) / M_U = 1 - sum_l Y_l w_l / (w_l + i w)   (time factor exp(i w t)).
+// Two fits of the weights (site.damping_model):
+//  - constant Q (fit_constant_q): Q^-1 = 2 xi over [1 Hz, f_max], the unrelaxed moduli set so
+//    that the given speeds hold at the reference frequency; dispersive across the band, as
+//    any causal constant Q (Kramers-Kronig);
+//  - hysteretic (hysteretic_damping_fit.h): M(w) / M_h = 1 + 2 i xi itself, real and imaginary
+//    parts, over the band where the loads have their energy, M_h the given speeds' modulus.
 #include <complex>
 #include <vector>
+
+#include "setup/damping_choice.h"
 
 namespace soil {
 
 struct ViscoelasticDamping {
+  DampingModel model = DampingModel::constant_q;
   double damping_ratio = 0;                    // the xi it was fitted to
-  double reference_frequency = 1;              // [Hz] where the given speeds hold
+  double reference_frequency = 1;              // [Hz] constant Q: where the given speeds hold
+  double band_low = 1, band_high = 2;          // [Hz] the band fitted over
   std::vector<double> relaxation_frequencies;  // w_l [rad/s]
   std::vector<double> weights;                 // Y_l, for xi (scaled for other ratios)
+  // Hysteretic: the fit's frequencies [Hz] and their weights, for each layer's M_U.
+  std::vector<double> fit_frequencies, fit_weights;
 
   bool active() const { return !weights.empty(); }
-  // M(f) / M_U with the weights scaled by `scale` (a layer's xi over this xi).
+  // M / M_U at the angular frequency w (complex allowed: w - i eta) with the weights scaled by
+  // `scale` (a layer's xi over this xi).
+  std::complex<double> ratio_at_angular(std::complex<double> w, double scale = 1) const;
+  // M(f) / M_U.
   std::complex<double> modulus_ratio(double frequency, double scale = 1) const;
   // The damping ratio achieved at f: Im M / (2 Re M).
   double ratio_at(double frequency, double scale = 1) const;
-  // M_U over the modulus of the given speed at the reference frequency (>= 1).
+  // M_U over the given speed's modulus M_h: constant Q, the given speed at the reference
+  // frequency (>= 1); hysteretic, M / M_h closest to 1 + 2 i scale xi over the fit's band.
   double unrelaxed_factor(double scale = 1) const;
   double weight_sum() const;  // sum of Y_l: the relaxed modulus is M_U (1 - this)
-  // The phase speed at f over the given speed (1 at the reference frequency).
+  // The phase speed at f over the given speed (constant Q: 1 at the reference frequency).
   double speed_ratio(double frequency, double scale = 1) const;
 };
 
