@@ -35,7 +35,15 @@ PreparedRun prepare(const RunDescription& run, const PrepareOptions& options) {
   }
   // Where the given speeds hold: as the site says, where the loads' response has its energy
   // (asked for with "loads"), or the damping band's centre.
-  if (run.reference_frequency_from_loads) {
+  if (run.site.damping_model() == DampingModel::hysteretic) {
+    if (run.damping_band) {
+      p.run.site.set_damping_band({(*run.damping_band)[0], (*run.damping_band)[1], {}, {}});
+      p.reference_frequency_source = "site.damping_band";
+    } else {
+      p.run.site.set_damping_band(loads_band(p.run, p.loads));
+      p.reference_frequency_source = "the band of the loads' energy";
+    }
+  } else if (run.reference_frequency_from_loads) {
     p.run.site.set_reference_frequency(response_frequency(p.run, p.loads));
     p.reference_frequency_source = "where the loads' response has its energy";
   } else if (run.site.reference_frequency()) {

@@ -20,7 +20,8 @@ struct PreparedRun {
   DomainLayout layout;
   RunEstimate estimate;
   HexMesh mesh;  // empty when the estimate exceeded the bounds and only a check was asked
-  // Where run.site's reference frequency came from (the site, the loads, the band's centre).
+  // Where run.site's reference frequency came from (the site, the loads, the band's centre),
+  // or the hysteretic damping's band (the site, the loads).
   std::string reference_frequency_source;
 };
 

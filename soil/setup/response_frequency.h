@@ -18,4 +18,9 @@ namespace soil {
 // load, or every case's summed), within the damping's band. 23.5 Hz for a 20 Hz Ricker.
 double response_frequency(const RunDescription& run, const std::vector<LoadHistory>& loads);
 
+// The hysteretic damping's band (site.damping_model "hysteretic"): where 98 % of the same
+// spectrum's energy lies (1 % below, 1 % above; at least a factor 2 wide), and its weight per
+// log f, f^3 (2 pi f |F|)^2: 11.1-42.8 Hz for a 20 Hz Ricker.
+DampingBand loads_band(const RunDescription& run, const std::vector<LoadHistory>& loads);
+
 }  // namespace soil

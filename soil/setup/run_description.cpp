@@ -69,7 +69,8 @@ RunDescription parse_run_description(const std::string& text, const std::string&
   const Object root(j, "", file,
                     {"site", "domain", "resolution", "time", "load", "receivers", "outputs"});
   // Site: layers over a half-space.
-  const Object s = root.object("site", {"layers", "halfspace", "reference_frequency"});
+  const Object s = root.object(
+      "site", {"layers", "halfspace", "reference_frequency", "damping_model", "damping_band"});
   std::vector<Layer> layers;
   if (s.has("layers")) {
     if (!s.at("layers").is_array()) s.fail("layers", "must be an array");
@@ -117,10 +118,10 @@ RunDescription parse_run_description(const std::string& text, const std::string&
     if (!d.at("symmetry").is_boolean()) d.fail("symmetry", "must be true or false");
     r.use_symmetry = d.at("symmetry").get<bool>();
   }
-  const Object res = root.object(
-      "resolution", {"fmax", "order", "points_per_wavelength", "elements_per_wavelength",
-                     "element_size", "path_split", "path_depth", "coarsening_depth",
-                     "near_load_refinement"});
+  const Object res =
+      root.object("resolution", {"fmax", "order", "points_per_wavelength",
+                                 "elements_per_wavelength", "element_size", "path_split",
+                                 "path_depth", "coarsening_depth", "near_load_refinement"});
   r.max_frequency = res.positive("fmax");
   // Within the band the damping is fitted over, where the model is constant-Q.
   if (s.has("reference_frequency") && s.at("reference_frequency") == "loads")
@@ -131,6 +132,35 @@ RunDescription parse_run_description(const std::string& text, const std::string&
                    fmt::format("must lie in the damping's band [1, {:g}] Hz (resolution.fmax)",
                                std::max(r.max_frequency, 2.0))
                        .c_str()));
+  if (s.has("damping_model")) {
+    const std::string model = s.text("damping_model");
+    if (model == "hysteretic")
+      r.site.set_damping_model(DampingModel::hysteretic);
+    else if (model != "constant_q")
+      s.fail("damping_model",
+             fmt::format("must be \"constant_q\" or \"hysteretic\" (got \"{}\")", model));
+  }
+  const bool hysteretic = r.site.damping_model() == DampingModel::hysteretic;
+  // The hysteretic fit holds the given speeds over its whole band: no reference frequency.
+  if (hysteretic && s.has("reference_frequency"))
+    s.fail("reference_frequency",
+           "is the constant-Q model's (site.damping_model \"constant_q\"): the hysteretic fit "
+           "holds the given speeds over its band");
+  if (s.has("damping_band")) {
+    if (!hysteretic)
+      s.fail("damping_band", "is the hysteretic model's (site.damping_model \"hysteretic\")");
+    const auto& b = s.at("damping_band");
+    const double top = std::max(r.max_frequency, 2.0);
+    if (!b.is_array() || b.size() != 2 || !b[0].is_number() || !b[1].is_number())
+      s.fail("damping_band", "must be [f1, f2] in Hz");
+    const double f1 = b[0].get<double>(), f2 = b[1].get<double>();
+    if (!(f1 >= 0.1 && f2 <= top * (1 + 1e-12) && f2 >= 1.5 * f1))
+      s.fail("damping_band",
+             fmt::format("must be [f1, f2] with 0.1 Hz <= f1, f2 >= 1.5 f1 and f2 <= {:g} Hz "
+                         "(resolution.fmax) (got [{:g}, {:g}])",
+                         top, f1, f2));
+    r.damping_band = std::array<double, 2>{f1, f2};
+  }
   if (res.has("order")) {
     const double order = res.number("order");
     if (order == 1)

@@ -62,6 +62,8 @@ struct RunDescription {
   std::optional<double> snapshot_interval;       // surface VTU snapshots every so often [s]
   // site.reference_frequency "loads": where the loads' response has its energy.
   bool reference_frequency_from_loads = false;
+  // site.damping_band of the hysteretic model [Hz]; unset: the loads' band.
+  std::optional<std::array<double, 2>> damping_band;
 };
 
 // Throws std::invalid_argument with "file: field: message".

@@ -44,7 +44,14 @@ void print_report(const PreparedRun& p) {
                p.loads[i].tyres.size(), p.loads[i].times.size(), p.loads[i].times.front(),
                p.loads[i].times.back(), bumpwave::file_checksum(run.load_cases[i].file));
   print_site(run);
-  if (run.site.largest_damping_ratio() > 0)
+  if (run.site.largest_damping_ratio() > 0 && run.site.damping_model() == DampingModel::hysteretic)
+    fmt::print(
+        "damping: the hysteretic modulus fitted over {:.3g}-{:.3g} Hz ({}; viscoelastic "
+        "mechanisms from {:.3g} to {:.3g} Hz){}\n",
+        run.site.damping_band().low, run.site.damping_band().high, p.reference_frequency_source,
+        run.site.damping_band().low / 4, run.site.damping_band().high * 4,
+        run.site.uniform_damping() ? "" : ", each layer's weights scaled by its xi");
+  else if (run.site.largest_damping_ratio() > 0)
     fmt::print(
         "damping: constant Q over 1-{:.0f} Hz (3 viscoelastic mechanisms){}; the given speeds "
         "at {:.3g} Hz ({})\n",
@@ -71,17 +78,16 @@ void print_report(const PreparedRun& p) {
         "{} of half-length {:.1f} m, half-width {:.1f} m, depth {:.1f} m around ({:.2f}, "
         "{:.2f}), every interface a node plane: {} hexahedra, {} vertices\n",
         p.layout.box.half ? "half box (symmetry plane y = centre)" : "box", m.extent.x(),
-        m.extent.y(), m.extent.z(), m.centre.x(), m.centre.y(), m.elements.size(),
-        m.nodes.size());
+        m.extent.y(), m.extent.z(), m.centre.x(), m.centre.y(), m.elements.size(), m.nodes.size());
     if (!p.layout.box.refined.empty())
       fmt::print("  near the loads: {} cells of {:.3f} m (halved every way, to {:.2f} m deep)\n",
                  fine, 0.5 * r.element_size, p.layout.box.refined.front().depth);
   } else {
     fmt::print(
-      "{} of radius {:.1f} m around ({:.2f}, {:.2f}), core half-width {:.2f} m: {} hexahedra, "
-      "{} vertices\n",
-      p.layout.mesh.half ? "half hemisphere (symmetry plane y = centre)" : "hemisphere", m.radius,
-      m.centre.x(), m.centre.y(), m.core_half_width, m.elements.size(), m.nodes.size());
+        "{} of radius {:.1f} m around ({:.2f}, {:.2f}), core half-width {:.2f} m: {} hexahedra, "
+        "{} vertices\n",
+        p.layout.mesh.half ? "half hemisphere (symmetry plane y = centre)" : "hemisphere", m.radius,
+        m.centre.x(), m.centre.y(), m.core_half_width, m.elements.size(), m.nodes.size());
   }
   if (run.use_symmetry && !p.layout.mesh.half)
     fmt::print("  symmetry not used: {}\n", p.layout.symmetry_note);

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "setup/damping_choice.h"
+
 namespace soil {
 
 struct Material {
@@ -42,11 +44,18 @@ class SoilProfile {
   // is dispersive): unset, the damping's own default (operator/viscoelastic_damping.h).
   std::optional<double> reference_frequency() const { return reference_frequency_; }
   void set_reference_frequency(double f) { reference_frequency_ = f; }
+  // site.damping_model, and the hysteretic fit's band (set by prepare()).
+  DampingModel damping_model() const { return damping_model_; }
+  void set_damping_model(DampingModel m) { damping_model_ = m; }
+  const DampingBand& damping_band() const { return damping_band_; }
+  void set_damping_band(DampingBand b) { damping_band_ = std::move(b); }
 
  private:
   std::vector<Layer> layers_;
   Material half_space_;
   std::optional<double> reference_frequency_;
+  DampingModel damping_model_ = DampingModel::constant_q;
+  DampingBand damping_band_;
 };
 
 }  // namespace soil

@@ -1,5 +1,7 @@
 #include "simulation/run_record.h"
 
+#include <numbers>
+
 #include "io/file_checksum.h"
 #include "mesh/nodal_mesh.h"
 #include "setup/resolution.h"
@@ -46,6 +48,19 @@ json damping(const PreparedRun& p, const ViscoelasticDamping& d) {
   for (double f : {1.0, 2.0, 5.0, 10.0, 20.0, 50.0, 100.0})
     if (f <= p.run.max_frequency + 1e-9)
       ratios.push_back({{"f_hz", f}, {"xi", d.ratio_at(f)}, {"speed_ratio", d.speed_ratio(f)}});
+  if (d.model == DampingModel::hysteretic) {
+    json relaxation = json::array();
+    for (double w : d.relaxation_frequencies) relaxation.push_back(w / (2 * std::numbers::pi));
+    return {{"model", "hysteretic fit"},
+            {"mechanisms", d.weights.size()},
+            {"band_hz", {d.band_low, d.band_high}},
+            {"band_from", p.reference_frequency_source},
+            {"relaxation_frequencies_hz", relaxation},
+            {"unrelaxed_factor", d.unrelaxed_factor()},
+            {"fitted_xi", d.damping_ratio},
+            {"each_layer_scaled", !p.run.site.uniform_damping()},
+            {"achieved", ratios}};
+  }
   return {{"model", "constant Q"},
           {"mechanisms", d.weights.size()},
           {"band_hz", {1.0, std::max(p.run.max_frequency, 2.0)}},
@@ -78,7 +93,8 @@ json mesh(const PreparedRun& p, const SimulationSummary& s) {
   if (m.shape == DomainShape::box) {
     json refined = json::array();
     for (const RefinedRegion& r : p.layout.box.refined)
-      refined.push_back({{"x_m", {r.x_min, r.x_max}}, {"y_m", {r.y_min, r.y_max}}, {"depth_m", r.depth}});
+      refined.push_back(
+          {{"x_m", {r.x_min, r.x_max}}, {"y_m", {r.y_min, r.y_max}}, {"depth_m", r.depth}});
     return {{"kind", p.layout.mesh.half ? "half box" : "box"},
             {"extent_m", {m.extent.x(), m.extent.y(), m.extent.z()}},
             {"centre_m", {m.centre.x(), m.centre.y()}},

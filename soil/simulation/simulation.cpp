@@ -28,19 +28,26 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 }
 
 // The damping as fitted: xi(f) and the phase speed c(f) over the given one, across the band
-// (the viscoelastic ground is dispersive: the given speeds hold at the reference frequency).
+// (the viscoelastic ground is dispersive: constant Q holds the given speeds at the reference
+// frequency, the hysteretic fit near them over its band).
 void print_damping(const ViscoelasticDamping& d, double max_frequency) {
+  std::vector<double> at = {1.0, 2.0, 5.0, 10.0, 20.0, 50.0, 100.0};
+  if (d.model == DampingModel::hysteretic)
+    at = {d.band_low, std::sqrt(d.band_low * d.band_high), d.band_high};
   std::string ratios, speeds;
-  for (double f : {1.0, 2.0, 5.0, 10.0, 20.0, 50.0, 100.0})
+  for (double f : at)
     if (f <= max_frequency + 1e-9) {
-      ratios += fmt::format(" {:.3g}% at {:g} Hz,", 100 * d.ratio_at(f), f);
-      speeds += fmt::format(" {:.4f} at {:g} Hz,", d.speed_ratio(f), f);
+      ratios += fmt::format(" {:.3g}% at {:.3g} Hz,", 100 * d.ratio_at(f), f);
+      speeds += fmt::format(" {:.4f} at {:.3g} Hz,", d.speed_ratio(f), f);
     }
-  fmt::print(
-      "viscoelastic damping ({} mechanisms, speeds as given at {:.3g} Hz):{}\n  phase speed over "
-      "the given one:{}\n",
-      d.weights.size(), d.reference_frequency, ratios.substr(0, ratios.size() - 1),
-      speeds.substr(0, speeds.size() - 1));
+  const std::string model =
+      d.model == DampingModel::hysteretic
+          ? fmt::format("fitted to the hysteretic modulus over {:.3g}-{:.3g} Hz, M_U {:.4f} M",
+                        d.band_low, d.band_high, d.unrelaxed_factor())
+          : fmt::format("speeds as given at {:.3g} Hz", d.reference_frequency);
+  fmt::print("viscoelastic damping ({} mechanisms, {}):{}\n  phase speed over the given one:{}\n",
+             d.weights.size(), model, ratios.substr(0, ratios.size() - 1),
+             speeds.substr(0, speeds.size() - 1));
 }
 
 std::optional<double> symmetry_plane(const PreparedRun& p) {

@@ -3,12 +3,30 @@
 #include <algorithm>
 
 #include "boundary/infinite_element.h"
+#include "operator/hysteretic_damping_fit.h"
 
 namespace soil {
 
 namespace {
 
+// The weight of the band's frequency f: linear between the loads' spectrum's lines.
+double band_weight(const DampingBand& b, double f) {
+  const auto& x = b.frequencies;
+  if (x.empty()) return 1;
+  const auto i = std::upper_bound(x.begin(), x.end(), f) - x.begin();
+  if (i == 0) return b.weights.front();
+  if (i == static_cast<long>(x.size())) return b.weights.back();
+  const double w = (f - x[i - 1]) / (x[i] - x[i - 1]);
+  return (1 - w) * b.weights[i - 1] + w * b.weights[i];
+}
+
 ViscoelasticDamping damping_for(const SoilProfile& site, double max_frequency) {
+  if (site.damping_model() == DampingModel::hysteretic) {
+    const DampingBand& b = site.damping_band();
+    return fit_hysteretic(
+        site.largest_damping_ratio(), b.low, b.high,
+        {.mechanisms = 4, .spread = 4, .weight = [b](double f) { return band_weight(b, f); }});
+  }
   ViscoelasticDamping d =
       fit_constant_q(site.largest_damping_ratio(), 1.0, std::max(max_frequency, 2.0));
   if (site.reference_frequency()) d.reference_frequency = *site.reference_frequency();

@@ -13,6 +13,12 @@ namespace {
 
 std::string damping_text(const nlohmann::json& d, double fmax) {
   if (d.at("model") == "none") return "none (an undamped ground)";
+  if (d.at("model") == "hysteretic fit")
+    return fmt::format(
+        "the hysteretic modulus fitted over {:.3g}-{:.3g} Hz ({} viscoelastic mechanisms){}",
+        d.at("band_hz")[0].get<double>(), d.at("band_hz")[1].get<double>(),
+        d.at("mechanisms").get<int>(),
+        d.at("each_layer_scaled").get<bool>() ? ", each layer's weights scaled by its xi" : "");
   return fmt::format(
       "constant Q over {:g}-{:.0f} Hz ({} viscoelastic mechanisms), the speeds as "
       "given at {:.3g} Hz{}",
