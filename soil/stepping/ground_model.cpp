@@ -20,7 +20,9 @@ double band_weight(const DampingBand& b, double f) {
   return (1 - w) * b.weights[i - 1] + w * b.weights[i];
 }
 
-ViscoelasticDamping damping_for(const SoilProfile& site, double max_frequency) {
+}  // namespace
+
+ViscoelasticDamping site_damping(const SoilProfile& site, double max_frequency) {
   if (site.damping_model() == DampingModel::hysteretic) {
     const DampingBand& b = site.damping_band();
     return fit_hysteretic(
@@ -32,6 +34,8 @@ ViscoelasticDamping damping_for(const SoilProfile& site, double max_frequency) {
   if (site.reference_frequency()) d.reference_frequency = *site.reference_frequency();
   return d;
 }
+
+namespace {
 
 MaterialAt unrelaxed(const SoilProfile& site, const ViscoelasticDamping& damping) {
   const double largest = site.largest_damping_ratio();
@@ -50,7 +54,7 @@ GroundModel::GroundModel(NodalMesh mesh, const SoilProfile& site, double max_fre
                          const PerfectlyMatchedLayer& layer)
     : mesh_(std::move(mesh)),
       site_(site),
-      damping_(damping_for(site, max_frequency)),
+      damping_(site_damping(site, max_frequency)),
       stiffness_(mesh_, unrelaxed(site, damping_), owner, rank, layer),
       border_(border_nodes(mesh_, site)),
       layer_(layer) {

@@ -21,6 +21,10 @@
 
 namespace soil {
 
+// The site's damping as fitted (site.damping_model, its band or reference frequency) for its
+// largest xi, each layer scaling the weights by its own.
+ViscoelasticDamping site_damping(const SoilProfile& site, double max_frequency);
+
 class GroundModel {
  public:
   // Damping fitted over [1 Hz, max_frequency] to the ground's largest xi, scaled per layer.

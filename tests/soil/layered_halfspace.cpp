@@ -20,7 +20,8 @@ constexpr cd I{0, 1};
 // with exp(i omega t), Im omega < 0 and damping, Im nu > 0 for the travelling part: outgoing).
 struct Medium {
   cd mu, kp2, ks2;
-  Medium(const LayeredMaterial& m, cd omega, double causal_reference_hz) {
+  Medium(const LayeredMaterial& m, cd omega, const ReferenceOptions& options) {
+    const double causal_reference_hz = options.causal_reference_hz;
     const double cp = m.cp > 0 ? m.cp : m.cs * std::sqrt((2 - 2 * m.nu) / (1 - 2 * m.nu));
     cd factor{1, 2 * m.xi};
     if (causal_reference_hz > 0 && m.xi > 0) {
@@ -30,6 +31,7 @@ struct Medium {
       factor = std::pow(I * omega / (2 * pi * causal_reference_hz), 2 * gamma) *
                std::pow(std::cos(pi * gamma / 2), 2);
     }
+    if (options.modulus_factor) factor = options.modulus_factor(m.xi, omega);
     mu = m.rho * m.cs * m.cs * factor;
     const cd M = m.rho * cp * cp * factor;  // lambda + 2 mu
     ks2 = m.rho * omega * omega / mu;
@@ -83,10 +85,10 @@ struct SiteAtFrequency {
   std::vector<Medium> layers;
   std::vector<double> thickness;
   Medium halfspace;
-  SiteAtFrequency(const LayeredSite& site, cd omega, double causal_reference_hz = 0)
-      : halfspace(site.halfspace, omega, causal_reference_hz) {
+  SiteAtFrequency(const LayeredSite& site, cd omega, const ReferenceOptions& options = {})
+      : halfspace(site.halfspace, omega, options) {
     for (const auto& l : site.layers)
-      layers.emplace_back(l, omega, causal_reference_hz), thickness.push_back(l.thickness);
+      layers.emplace_back(l, omega, options), thickness.push_back(l.thickness);
   }
   // The assembled stiffness condensed onto the surface node, from the bottom up; its inverse's
   // zz entry.
@@ -205,7 +207,7 @@ SurfaceMotion layered_surface_motion_z(const LayeredSite& site, const PulseSpec&
   for (int n = 0; n <= frequencies; ++n) {
     const double f = n * df;
     const cd omega{2 * pi * f, -eta};
-    const SiteAtFrequency at(site, omega, options.causal_reference_hz);
+    const SiteAtFrequency at(site, omega, options);
     const cd C = at.static_coefficient();
     const int m = std::min(intervals(f), n_k);
     std::vector<cd> sum(distances.size(), 0.0);

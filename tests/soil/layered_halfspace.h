@@ -29,6 +29,7 @@
 // n / T_period up to f_max; content above f_max is dropped, so f_max should lie where the
 // pulse's spectrum is negligible or the traces be low-passed below it).
 #include <complex>
+#include <functional>
 #include <vector>
 
 namespace soil::testing {
@@ -79,6 +80,9 @@ struct ReferenceOptions {
   // given speeds are the phase speeds at this frequency [Hz] (soilfe's convention: its band's
   // geometric centre, 7.07 Hz for 1-50 Hz); for comparing like with like.
   double causal_reference_hz = 0;
+  // Set: instead, the moduli M factor(xi, omega) (a causal model's own, at the complex
+  // frequency), for the model's error alone against the hysteretic reference.
+  std::function<std::complex<double>(double xi, std::complex<double> omega)> modulus_factor = {};
 };
 
 // Surface vertical motion (z up, a downward load pushes it down) at each distance and time:
