@@ -25,16 +25,16 @@ ViscoelasticDamping fit_hysteretic(double xi, double f1, double f2, const Hyster
   for (int l = 0; l < L; ++l)
     d.relaxation_frequencies.push_back(two_pi * low *
                                        std::pow(high / low, L == 1 ? 0.5 : double(l) / (L - 1)));
+  std::vector<double> frequencies, weights;
   for (int k = 0; k < K; ++k) {
     const double f = f1 * std::pow(f2 / f1, double(k) / (K - 1));
-    d.fit_frequencies.push_back(f);
-    d.fit_weights.push_back(o.weight ? o.weight(f) : 1.0);
+    frequencies.push_back(f), weights.push_back(o.weight ? o.weight(f) : 1.0);
   }
   // Rows: sqrt(q) (Re, Im) of [1, -phi_l(w)] x = (1, 2 xi), phi_l = w_l / (w_l + i w).
   Eigen::MatrixXd A(2 * K, L + 1);
   Eigen::VectorXd rhs(2 * K);
   for (int k = 0; k < K; ++k) {
-    const double w = two_pi * d.fit_frequencies[k], s = std::sqrt(d.fit_weights[k]);
+    const double w = two_pi * frequencies[k], s = std::sqrt(weights[k]);
     A(2 * k, 0) = s, A(2 * k + 1, 0) = 0;
     for (int l = 0; l < L; ++l) {
       const double wl = d.relaxation_frequencies[l];
@@ -68,6 +68,7 @@ ViscoelasticDamping fit_hysteretic(double xi, double f1, double f2, const Hyster
     if (x_best[l + 1] > 0)
       used.push_back(d.relaxation_frequencies[l]), d.weights.push_back(x_best[l + 1] / x_best[0]);
   d.relaxation_frequencies = used;
+  d.fitted_unrelaxed = x_best[0];
   return d;
 }
 

@@ -8,8 +8,8 @@
 // complex wavenumber by dM / (2 M) either way (speed or attenuation). Mechanisms inside the
 // band make Q flat but the speeds rise across it (Kramers-Kronig); mechanisms outside it give
 // losses like A / f + B f with little dispersion: the fit trades the two. The problem is
-// linear in xi (a - 1 and b scale with it), so a layer's weights are the fitted ones scaled by
-// its xi over the fitted xi, to first order.
+// linear in xi (a - 1 and b scale with it): a layer's modulus is the fit to its own xi exactly
+// with its weights scaled (ViscoelasticDamping::layer_scale) and its own M_U.
 #include <functional>
 
 #include "operator/viscoelastic_damping.h"
@@ -21,7 +21,7 @@ struct HysteresisFit {
   // Relaxation frequencies log-spaced from f1 / spread to f2 * spread.
   double spread = 4;
   // q(f): the weight of frequency f in the band (the loads' spectrum); empty: uniform in log f.
-  std::function<double(double)> weight;
+  std::function<double(double)> weight = {};
 };
 
 // Throws std::invalid_argument unless 0 <= xi < 0.5, 0 < f1 < f2, mechanisms in [1, 8] and

@@ -28,22 +28,18 @@ double ViscoelasticDamping::ratio_at(double f, double scale) const {
 
 double ViscoelasticDamping::unrelaxed_factor(double scale) const {
   if (model == DampingModel::hysteretic) {
-    // The least-squares a of a (M / M_U) against 1 + 2 i s xi at the fit's frequencies: the
-    // fit's own a at scale 1 (it is optimal along its own direction), its first-order
-    // continuation for the other layers.
-    const std::complex<double> target(1, 2 * scale * damping_ratio);
-    double num = 0, den = 0;
-    for (std::size_t k = 0; k < fit_frequencies.size(); ++k) {
-      const std::complex<double> g = modulus_ratio(fit_frequencies[k], scale);
-      num += fit_weights[k] * std::real(std::conj(g) * target);
-      den += fit_weights[k] * std::norm(g);
-    }
-    return num / den;
+    const double a = fitted_unrelaxed, ratio = scale / (a - scale * (a - 1));
+    return 1 + ratio * (a - 1);
   }
   // The phase speed is sqrt(M_U / rho) / Re(r^(-1/2)): the given speed at the reference
   // frequency asks M_U = rho c^2 Re(r^(-1/2))^2.
   const double re = std::real(std::pow(modulus_ratio(reference_frequency, scale), -0.5));
   return re * re;
+}
+
+double ViscoelasticDamping::layer_scale(double ratio) const {
+  if (model != DampingModel::hysteretic) return ratio;
+  return ratio * fitted_unrelaxed / (1 + ratio * (fitted_unrelaxed - 1));
 }
 
 double ViscoelasticDamping::speed_ratio(double frequency, double scale) const {

@@ -26,8 +26,7 @@ struct ViscoelasticDamping {
   double band_low = 1, band_high = 2;          // [Hz] the band fitted over
   std::vector<double> relaxation_frequencies;  // w_l [rad/s]
   std::vector<double> weights;                 // Y_l, for xi (scaled for other ratios)
-  // Hysteretic: the fit's frequencies [Hz] and their weights, for each layer's M_U.
-  std::vector<double> fit_frequencies, fit_weights;
+  double fitted_unrelaxed = 1;                 // hysteretic: the fit's a = M_U / M_h
 
   bool active() const { return !weights.empty(); }
   // M / M_U at the angular frequency w (complex allowed: w - i eta) with the weights scaled by
@@ -37,8 +36,13 @@ struct ViscoelasticDamping {
   std::complex<double> modulus_ratio(double frequency, double scale = 1) const;
   // The damping ratio achieved at f: Im M / (2 Re M).
   double ratio_at(double frequency, double scale = 1) const;
+  // The weights' scale for a layer of damping ratio `ratio` times this xi: constant Q, the
+  // ratio; hysteretic, the ratio a / (1 + ratio (a - 1)), so that the layer's modulus is the
+  // fit to its own xi exactly (the fit is linear in xi: a - 1 and b scale with it, Y = b / a
+  // does not).
+  double layer_scale(double ratio) const;
   // M_U over the given speed's modulus M_h: constant Q, the given speed at the reference
-  // frequency (>= 1); hysteretic, M / M_h closest to 1 + 2 i scale xi over the fit's band.
+  // frequency (>= 1); hysteretic, 1 + ratio (a - 1) for the layer of this scale.
   double unrelaxed_factor(double scale = 1) const;
   double weight_sum() const;  // sum of Y_l: the relaxed modulus is M_U (1 - this)
   // The phase speed at f over the given speed (constant Q: 1 at the reference frequency).

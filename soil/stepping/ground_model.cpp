@@ -41,7 +41,7 @@ MaterialAt unrelaxed(const SoilProfile& site, const ViscoelasticDamping& damping
   const double largest = site.largest_damping_ratio();
   return [&site, &damping, largest](const Eigen::Vector3d& p) {
     const Material& m = site.at_depth(-p.z());
-    const double scale = largest > 0 ? m.damping_ratio / largest : 0.0;
+    const double scale = largest > 0 ? damping.layer_scale(m.damping_ratio / largest) : 0.0;
     const double factor = damping.active() ? damping.unrelaxed_factor(scale) : 1.0;
     return PointMaterial{factor * m.lame_lambda(), factor * m.shear_modulus(), m.density, scale};
   };

@@ -139,7 +139,7 @@ std::function<std::complex<double>(double, std::complex<double>)> moduli_of(
     const soil::ViscoelasticDamping& d) {
   return [d](double xi, std::complex<double> omega) -> std::complex<double> {
     if (xi == 0) return 1.0;
-    const double s = xi / d.damping_ratio;
+    const double s = d.layer_scale(xi / d.damping_ratio);
     return d.unrelaxed_factor(s) * d.ratio_at_angular(omega, s);
   };
 }
