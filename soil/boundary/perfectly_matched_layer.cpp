@@ -25,7 +25,8 @@ PerfectlyMatchedLayer PerfectlyMatchedLayer::design_box(const Eigen::Vector3d& c
     throw std::invalid_argument(
         "perfectly matched layer: the thickness must be positive and less than the box's "
         "half-length, half-width and depth");
-  PerfectlyMatchedLayer layer = design(centre, extent.minCoeff(), thickness, fastest_speed, reflection);
+  PerfectlyMatchedLayer layer =
+      design(centre, extent.minCoeff(), thickness, fastest_speed, reflection);
   layer.shape = DomainShape::box;
   layer.frequency_shift = 2 * std::numbers::pi * 5;
   layer.inner_extent = extent - Eigen::Vector3d::Constant(thickness);

@@ -51,8 +51,8 @@ struct PerfectlyMatchedLayer {
   double frequency_shift = 0;  // w0 [1/s]
 
   struct Point {
-    Eigen::Vector3d direction;  // sphere: n, outward
-    double d = 0, a = 0;        // sphere [1/s]
+    Eigen::Vector3d direction;                       // sphere: n, outward
+    double d = 0, a = 0;                             // sphere [1/s]
     Eigen::Vector3d axes = Eigen::Vector3d::Zero();  // box: d_x, d_y, d_z [1/s]
     // The mass term's coefficients: of u', of u, of int u.
     double damping() const;

@@ -48,9 +48,9 @@ void snap(std::vector<double>& lines, const std::vector<double>& planes, const c
     int i = static_cast<int>(it - lines.begin());
     if (i > 0 && v - lines[i - 1] < lines[i] - v) --i;
     if (i == 0 || i == static_cast<int>(lines.size()) - 1)
-      throw std::invalid_argument(
-          std::string("box mesh: a feature's face at ") + axis + " = " + std::to_string(v) +
-          " m lies within an element of the box's border");
+      throw std::invalid_argument(std::string("box mesh: a feature's face at ") + axis + " = " +
+                                  std::to_string(v) +
+                                  " m lies within an element of the box's border");
     if (std::find(taken.begin(), taken.end(), i) != taken.end() && lines[i] != v)
       throw std::invalid_argument(std::string("box mesh: two features' faces along ") + axis +
                                   " lie within an element size of each other (at " +
@@ -74,7 +74,8 @@ Lattice lattice(const BoxSpec& s) {
   const int nx = cells_along(2 * s.half_length, h, levels);
   const double width = s.half ? s.half_width : 2 * s.half_width;
   const int ny = cells_along(width, h, levels);
-  const double x0 = s.centre.x() - s.half_length, y0 = s.half ? s.centre.y() : s.centre.y() - s.half_width;
+  const double x0 = s.centre.x() - s.half_length,
+               y0 = s.half ? s.centre.y() : s.centre.y() - s.half_width;
   for (int i = 0; i <= nx; ++i) l.x.push_back(x0 + 2 * s.half_length * i / nx);
   for (int j = 0; j <= ny; ++j) l.y.push_back(y0 + width * j / ny);
   snap(l.x, s.x_planes, "x");
@@ -118,11 +119,13 @@ class BoxBuilder {
       const int step = 1 << level;
       const auto& z = l_.depths[level];
       // Refined cells keep off the last layer above a coarser level (2:1 between neighbours).
-      const int refinable = levels > 1 ? static_cast<int>(z.size()) - 2 : static_cast<int>(z.size()) - 1;
+      const int refinable =
+          levels > 1 ? static_cast<int>(z.size()) - 2 : static_cast<int>(z.size()) - 1;
       for (std::size_t k = 0; k + 1 < z.size(); ++k)
         for (std::size_t j = 0; j + step < l_.y.size(); j += step)
           for (std::size_t i = 0; i + step < l_.x.size(); i += step) {
-            const Eigen::Vector3d lo(l_.x[i], l_.y[j], -z[k + 1]), hi(l_.x[i + step], l_.y[j + step], -z[k]);
+            const Eigen::Vector3d lo(l_.x[i], l_.y[j], -z[k + 1]),
+                hi(l_.x[i + step], l_.y[j + step], -z[k]);
             if (in_void(s_, 0.5 * (lo + hi))) continue;
             if (level == 0 && static_cast<int>(k) < refinable && refined(s_, 0.5 * (lo + hi)))
               add_split_cell(lo, hi);
@@ -141,7 +144,8 @@ class BoxBuilder {
     const auto [it, added] = index_.try_emplace(key, static_cast<int>(mesh_.nodes.size()));
     if (added) {
       mesh_.nodes.push_back(p);
-      if (s_.half && std::abs(p.y() - s_.centre.y()) <= q_) mesh_.symmetry_nodes.push_back(it->second);
+      if (s_.half && std::abs(p.y() - s_.centre.y()) <= q_)
+        mesh_.symmetry_nodes.push_back(it->second);
     }
     return it->second;
   }
@@ -164,7 +168,8 @@ class BoxBuilder {
   void add_cell(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, int level) {
     std::array<int, 8> c;
     for (int v = 0; v < 8; ++v) {
-      const bool px = v == 1 || v == 2 || v == 5 || v == 6, py = v == 2 || v == 3 || v == 6 || v == 7;
+      const bool px = v == 1 || v == 2 || v == 5 || v == 6,
+                 py = v == 2 || v == 3 || v == 6 || v == 7;
       c[v] = node({px ? hi.x() : lo.x(), py ? hi.y() : lo.y(), v >= 4 ? hi.z() : lo.z()});
     }
     mesh_.elements.push_back(c);
@@ -192,7 +197,8 @@ class BoxBuilder {
 void check(const BoxSpec& s) {
   if (!(s.half_length > 0 && s.half_width > 0 && s.depth > 0))
     throw std::invalid_argument("box mesh: the half-length, half-width and depth must be positive");
-  if (!(s.element_size > 0)) throw std::invalid_argument("box mesh: the element size must be positive");
+  if (!(s.element_size > 0))
+    throw std::invalid_argument("box mesh: the element size must be positive");
 }
 
 }  // namespace

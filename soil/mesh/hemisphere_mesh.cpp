@@ -340,7 +340,8 @@ long hemisphere_element_count(const MeshSpec& spec) {
 
 void move_outer_cells_last(HexMesh& mesh, double radius) {
   // The distance from the centre is convex: its largest over a cell is at a vertex.
-  move_cells_last(mesh, [&](const Eigen::Vector3d& v) { return (v - mesh.centre).norm() > radius; });
+  move_cells_last(mesh,
+                  [&](const Eigen::Vector3d& v) { return (v - mesh.centre).norm() > radius; });
 }
 
 }  // namespace soil

@@ -45,7 +45,6 @@ struct MeshSpec {
   std::vector<double> coarsening_depths;
 };
 
-
 // Throws std::invalid_argument for a radius or size that are not positive.
 HexMesh make_hemisphere_mesh(const MeshSpec& spec);
 // Moves the cells reaching beyond `radius` from the centre (the absorbing layer's) after the

@@ -145,7 +145,8 @@ inline void box_layer_stress(const KernelBatch& b, int q, int o, const double* l
     float* first = M + (9 + s) * Q;
     float* second = M + (15 + s) * Q;
     for (int l = 0; l < W; ++l) {
-      const double trace = lambda[o + l] * (stretched[0][0][l] + stretched[1][1][l] + stretched[2][2][l]);
+      const double trace =
+          lambda[o + l] * (stretched[0][0][l] + stretched[1][1][l] + stretched[2][2][l]);
       sigma[s][l] = mu[o + l] * (stretched[i][j][l] + stretched[j][i][l]) + (s < 3 ? trace : 0.0);
       s1[s][l] = first[l] + h * sigma[s][l];
       first[l] = static_cast<float>(leak * (s1[s][l] + h * sigma[s][l]));

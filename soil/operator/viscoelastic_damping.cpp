@@ -7,14 +7,18 @@
 
 namespace soil {
 
-std::complex<double> ViscoelasticDamping::modulus_ratio(double f, double scale) const {
-  const double w = 2 * std::numbers::pi * f;
+std::complex<double> ViscoelasticDamping::ratio_at_angular(std::complex<double> w,
+                                                           double scale) const {
   std::complex<double> r = 1;
   for (std::size_t l = 0; l < weights.size(); ++l) {
     const double wl = relaxation_frequencies[l];
-    r -= scale * weights[l] * wl * std::complex<double>(wl, -w) / (wl * wl + w * w);
+    r -= scale * weights[l] * wl / (wl + std::complex<double>(0, 1) * w);
   }
   return r;
+}
+
+std::complex<double> ViscoelasticDamping::modulus_ratio(double f, double scale) const {
+  return ratio_at_angular(2 * std::numbers::pi * f, scale);
 }
 
 double ViscoelasticDamping::ratio_at(double f, double scale) const {
@@ -23,10 +27,19 @@ double ViscoelasticDamping::ratio_at(double f, double scale) const {
 }
 
 double ViscoelasticDamping::unrelaxed_factor(double scale) const {
+  if (model == DampingModel::hysteretic) {
+    const double a = fitted_unrelaxed, ratio = scale / (a - scale * (a - 1));
+    return 1 + ratio * (a - 1);
+  }
   // The phase speed is sqrt(M_U / rho) / Re(r^(-1/2)): the given speed at the reference
   // frequency asks M_U = rho c^2 Re(r^(-1/2))^2.
   const double re = std::real(std::pow(modulus_ratio(reference_frequency, scale), -0.5));
   return re * re;
+}
+
+double ViscoelasticDamping::layer_scale(double ratio) const {
+  if (model != DampingModel::hysteretic) return ratio;
+  return ratio * fitted_unrelaxed / (1 + ratio * (fitted_unrelaxed - 1));
 }
 
 double ViscoelasticDamping::speed_ratio(double frequency, double scale) const {
@@ -47,6 +60,7 @@ ViscoelasticDamping fit_constant_q(double xi, double f1, double f2, int mechanis
   ViscoelasticDamping d;
   d.damping_ratio = xi;
   d.reference_frequency = std::sqrt(f1 * f2);
+  d.band_low = f1, d.band_high = f2;
   if (xi == 0) return d;
   const double two_pi = 2 * std::numbers::pi;
   for (int l = 0; l < mechanisms; ++l)

@@ -129,8 +129,8 @@ void check_features(const RunDescription& run, const Eigen::Vector2d& c, double 
   const double ax = run.box_extent[0] - layer, ay = run.box_extent[1] - layer,
                az = run.box_extent[2] - layer;
   for (const SiteFeature& f : run.site.features()) {
-    if (f.x[0] < c.x() - ax || f.x[1] > c.x() + ax || f.y[0] < c.y() - ay ||
-        f.y[1] > c.y() + ay || f.depth[1] > az)
+    if (f.x[0] < c.x() - ax || f.x[1] > c.x() + ax || f.y[0] < c.y() - ay || f.y[1] > c.y() + ay ||
+        f.depth[1] > az)
       throw std::invalid_argument(fmt::format(
           "{}: {}: lies outside the box inside its absorbing layer (|x - {}| <= {} m, |y - {}| "
           "<= {} m, depth <= {} m): enlarge the domain or move the feature",
@@ -145,12 +145,13 @@ void check_features(const RunDescription& run, const Eigen::Vector2d& c, double 
       const auto [x0, x1] = loads[i].x_range(run.duration);
       for (const auto& [y0, y1] : loads[i].lateral_bands(run.duration))
         if (x0 < f.x[1] && f.x[0] < x1 && y0 < f.y[1] && f.y[0] < y1)
-          throw std::invalid_argument(fmt::format(
-              "{}: load: the tyres of {} cross the open trench {}", run.file,
-              run.load_cases[i].file, f.name));
+          throw std::invalid_argument(
+              fmt::format("{}: load: the tyres of {} cross the open trench {}", run.file,
+                          run.load_cases[i].file, f.name));
     }
-    if (run.pulse && std::abs(run.pulse->x - 0.5 * (f.x[0] + f.x[1])) <
-                         0.5 * (f.x[1] - f.x[0]) + run.pulse->half_size &&
+    if (run.pulse &&
+        std::abs(run.pulse->x - 0.5 * (f.x[0] + f.x[1])) <
+            0.5 * (f.x[1] - f.x[0]) + run.pulse->half_size &&
         std::abs(run.pulse->y - 0.5 * (f.y[0] + f.y[1])) <
             0.5 * (f.y[1] - f.y[0]) + run.pulse->half_size)
       throw std::invalid_argument(
@@ -182,8 +183,8 @@ DomainLayout plan_domain(const RunDescription& run, const Resolution& resolution
   const Eigen::Vector2d c = default_centre(run, loads);
   layout.shape = run.domain_shape;
   const bool box = run.domain_shape == DomainShape::box;
-  const double smallest = box ? *std::min_element(run.box_extent.begin(), run.box_extent.end())
-                              : run.domain_radius;
+  const double smallest =
+      box ? *std::min_element(run.box_extent.begin(), run.box_extent.end()) : run.domain_radius;
   layout.absorbing_layer =
       run.absorbing_layer.value_or(default_absorbing_layer(smallest, resolution.element_size));
   if (box && layout.absorbing_layer >= 0.5 * smallest)
@@ -196,8 +197,7 @@ DomainLayout plan_domain(const RunDescription& run, const Resolution& resolution
   if (box) {
     check_inside_box(run, c, resolution.element_size / run.order, layout.absorbing_layer, loads);
     check_features(run, c, layout.absorbing_layer, loads);
-  }
-  else
+  } else
     check_inside(run, c, resolution.element_size / run.order, layout.absorbing_layer, loads);
   layout.mesh.centre = c;
   layout.mesh.radius = run.domain_radius;

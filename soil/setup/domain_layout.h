@@ -1,7 +1,7 @@
 #pragma once
-// Where the hemisphere (or the box) goes and whether half of it will do: centred on the middle of the load
-// path (or where the run file says), and cut at the vehicle's centre line when the loads are
-// mirror images about it and every receiver lies on one side. Checks that the loads and the
+// Where the hemisphere (or the box) goes and whether half of it will do: centred on the middle of
+// the load path (or where the run file says), and cut at the vehicle's centre line when the loads
+// are mirror images about it and every receiver lies on one side. Checks that the loads and the
 // receivers lie inside the domain, naming the field, and warns of receivers beyond half the
 // radius (where the border's echo grows past the few per cent measured within it).
 #include <string>
@@ -17,8 +17,8 @@ namespace soil {
 
 struct DomainLayout {
   DomainShape shape = DomainShape::hemisphere;
-  MeshSpec mesh;  // a hemisphere's (its centre, size and interfaces also a box's)
-  BoxSpec box;    // a box's
+  MeshSpec mesh;              // a hemisphere's (its centre, size and interfaces also a box's)
+  BoxSpec box;                // a box's
   std::string symmetry_note;  // why the full hemisphere is built, when symmetry was asked for
   std::vector<std::string> warnings;  // receivers where the border's echo is larger
   double absorbing_layer = 0;  // thickness of the border's perfectly matched layer [m] (0: none)

@@ -18,8 +18,8 @@ namespace soil {
 
 class CaseOutputs {
  public:
-  CaseOutputs(const PreparedRun& p, const SurfaceLoadIntegrator& surface,
-              const HexMesh& mesh, const SimulationOptions& options);
+  CaseOutputs(const PreparedRun& p, const SurfaceLoadIntegrator& surface, const HexMesh& mesh,
+              const SimulationOptions& options);
   long cases() const { return static_cast<long>(loads_.size()); }
   // Every case's nodal forces at t, one column each, added to f.
   void add_forces(double t, CaseMatrix& f) const;

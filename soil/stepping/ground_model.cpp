@@ -3,23 +3,45 @@
 #include <algorithm>
 
 #include "boundary/infinite_element.h"
+#include "operator/hysteretic_damping_fit.h"
 
 namespace soil {
 
 namespace {
 
-ViscoelasticDamping damping_for(const SoilProfile& site, double max_frequency) {
+// The weight of the band's frequency f: linear between the loads' spectrum's lines.
+double band_weight(const DampingBand& b, double f) {
+  const auto& x = b.frequencies;
+  if (x.empty()) return 1;
+  const auto i = std::upper_bound(x.begin(), x.end(), f) - x.begin();
+  if (i == 0) return b.weights.front();
+  if (i == static_cast<long>(x.size())) return b.weights.back();
+  const double w = (f - x[i - 1]) / (x[i] - x[i - 1]);
+  return (1 - w) * b.weights[i - 1] + w * b.weights[i];
+}
+
+}  // namespace
+
+ViscoelasticDamping site_damping(const SoilProfile& site, double max_frequency) {
+  if (site.damping_model() == DampingModel::hysteretic) {
+    const DampingBand& b = site.damping_band();
+    return fit_hysteretic(
+        site.largest_damping_ratio(), b.low, b.high,
+        {.mechanisms = 4, .spread = 4, .weight = [b](double f) { return band_weight(b, f); }});
+  }
   ViscoelasticDamping d =
       fit_constant_q(site.largest_damping_ratio(), 1.0, std::max(max_frequency, 2.0));
   if (site.reference_frequency()) d.reference_frequency = *site.reference_frequency();
   return d;
 }
 
+namespace {
+
 MaterialAt unrelaxed(const SoilProfile& site, const ViscoelasticDamping& damping) {
   const double largest = site.largest_damping_ratio();
   return [&site, &damping, largest](const Eigen::Vector3d& p) {
     const Material& m = site.at(p.x(), p.y(), -p.z());
-    const double scale = largest > 0 ? m.damping_ratio / largest : 0.0;
+    const double scale = largest > 0 ? damping.layer_scale(m.damping_ratio / largest) : 0.0;
     const double factor = damping.active() ? damping.unrelaxed_factor(scale) : 1.0;
     return PointMaterial{factor * m.lame_lambda(), factor * m.shear_modulus(), m.density, scale};
   };
@@ -32,7 +54,7 @@ GroundModel::GroundModel(NodalMesh mesh, const SoilProfile& site, double max_fre
                          const PerfectlyMatchedLayer& layer)
     : mesh_(std::move(mesh)),
       site_(site),
-      damping_(damping_for(site, max_frequency)),
+      damping_(site_damping(site, max_frequency)),
       stiffness_(mesh_, unrelaxed(site, damping_), owner, rank, layer),
       border_(border_nodes(mesh_, site)),
       layer_(layer) {

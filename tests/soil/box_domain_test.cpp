@@ -37,14 +37,13 @@ double rms_error(const std::vector<double>& computed, const std::vector<double>&
   return std::sqrt(misfit / norm);
 }
 
-Receivers run(const std::string& json) {
+Receivers run(const std::string& json, bool half = true) {
   const PreparedRun prepared = prepare(parse_run_description(json, "box.json"));
   REQUIRE(prepared.mesh.shape == DomainShape::box);
-  REQUIRE(prepared.layout.box.half);
-  return simulate(prepared, {.progress = false,
-                             .output_interval = 0,
-                             .output_directory = "",
-                             .limit_band = false})
+  REQUIRE(prepared.layout.box.half == half);
+  return simulate(
+             prepared,
+             {.progress = false, .output_interval = 0, .output_directory = "", .limit_band = false})
       .at(0);
 }
 
@@ -92,8 +91,7 @@ TEST_CASE("box: the two-layer site against the layered reference, undamped, 2 to
   }
 }
 
-TEST_CASE("box: the damped two-layer site against the causal constant-Q reference",
-          "[layered]") {
+TEST_CASE("box: the damped two-layer site against the causal constant-Q reference", "[layered]") {
   const auto e = layered_errors(0.03, 0.02);
   for (std::size_t k = 0; k < e.size(); ++k) {
     INFO("receiver " << k << ": RMS error " << 100 * e[k] << " %");
@@ -166,7 +164,8 @@ TEST_CASE("box: static settlement follows Boussinesq within 2 % (infinite elemen
 // frequency-shifted; unshifted, or shifted by 1 Hz, it drifts away, growing: measured -4.5e-7 m/s
 // and growing at 16 m after 2.9 s where the held state is at rest).
 TEST_CASE("box: a load held near the absorbing layer settles, the layer's field bounded") {
-  const Receivers rec = run(R"({"site": {"halfspace": {"cs": 200, "nu": 0.3333333333333333, "rho": 1800, "damping": 0.02}},
+  const Receivers rec = run(
+      R"({"site": {"halfspace": {"cs": 200, "nu": 0.3333333333333333, "rho": 1800, "damping": 0.02}},
       "domain": {"shape": "box", "radius": 24}, "resolution": {"fmax": 25, "near_load_refinement": 0},
       "time": {"duration": 3.0},
       "load": {"pulse": {"kind": "step", "duration": 0.1, "amplitude": 1000, "x": 14, "y": 0}},
@@ -185,29 +184,33 @@ TEST_CASE("box: a load held near the absorbing layer settles, the layer's field 
 namespace {
 
 // A homogeneous site (c_s 150) with an open trench and a stiffer block between two points, a
-// Ricker of 12 Hz at one, v_z at the other, on a whole box of 12 m, 1 m cells of order 3.
+// Ricker of 10 Hz at one, v_z at the other, on a whole box of 10 m, 1 m cells of order 2; one
+// mesh and one step for both directions (no refinement near the load, which would follow it).
 std::vector<double> feature_trace(const std::array<double, 2>& source,
                                   const std::array<double, 2>& receiver) {
-  const Receivers rec = run(fmt::format(
-      R"({{"site": {{"halfspace": {{"cs": 150, "nu": 0.3333333333333333, "rho": 1800, "damping": 0}},
+  const Receivers rec = run(
+      fmt::format(
+          R"({{"site": {{"halfspace": {{"cs": 150, "nu": 0.3333333333333333, "rho": 1800, "damping": 0}},
            "features": [{{"kind": "trench", "x": [-1, 1], "y": [1, 2], "depth": 2}},
                         {{"kind": "block", "x": [-3, 0], "y": [-3, -2], "depth": [0, 1.5],
                           "cs": 300, "nu": 0.25, "rho": 2200, "damping": 0}}]}},
-          "domain": {{"shape": "box", "radius": 12, "symmetry": false}},
-          "resolution": {{"fmax": 30, "order": 3, "element_size": 1}},
-          "time": {{"duration": 0.2}},
-          "load": {{"pulse": {{"kind": "ricker", "frequency": 12, "amplitude": 1000, "half_size": 0.05, "x": {}, "y": {}}}}},
+          "domain": {{"shape": "box", "radius": 10, "centre": [0, 0], "symmetry": false}},
+          "resolution": {{"fmax": 20, "order": 2, "element_size": 1, "near_load_refinement": 0}},
+          "time": {{"duration": 0.2, "step": 2e-4}},
+          "load": {{"pulse": {{"kind": "ricker", "frequency": 10, "amplitude": 1000, "half_size": 0.05, "x": {}, "y": {}}}}},
           "receivers": {{"points": [[{}, {}]]}}}})",
-      source[0], source[1], receiver[0], receiver[1]));
+          source[0], source[1], receiver[0], receiver[1]),
+      false);
   return vertical(rec, 0, 5);
 }
 
 }  // namespace
 
 // Betti-Rayleigh reciprocity, whatever the geometry: the vertical response at B to a vertical
-// load at A is that at A to the load at B. Measured: see docs/validation.md.
+// load at A is that at A to the load at B. Measured: 0.014 % RMS (the same mesh and step both
+// ways; the near-load cells, which follow the load, turned off).
 TEST_CASE("box: reciprocity across an open trench and a block, source and receiver swapped") {
-  const std::array<double, 2> a{-0.5, 4.5}, b{-1.5, -5};
+  const std::array<double, 2> a{-0.5, 4.5}, b{-1.5, -5.5};
   const auto ab = feature_trace(a, b), ba = feature_trace(b, a);
   const double e = rms_error(ab, ba);
   INFO("RMS difference " << 100 * e << " %");

@@ -1,10 +1,11 @@
 // The box of hexahedra (mesh/box_mesh.h) against checks by hand: its cells fill the box, no cell
 // is cut by an interface, the surface and border faces cover the box's top, sides and bottom,
 // and where sizes meet the hanging nodes interpolate a linear field exactly.
+#include "mesh/box_mesh.h"
+
 #include <catch2/catch.hpp>
 #include <cmath>
 
-#include "mesh/box_mesh.h"
 #include "mesh/nodal_mesh.h"
 
 using namespace soil;
@@ -117,8 +118,12 @@ TEST_CASE("box mesh: a trench's cells left out, features' faces on node planes")
     volume += (hi - lo).prod();
     CHECK_FALSE((c.x() > 2.3 && c.x() < 3.4 && c.y() > -2.2 && c.y() < 1.7 && -c.z() < 1.8));
     // No cell straddles a face of the trench.
-    for (double x : {2.3, 3.4}) CHECK_FALSE((lo.x() < x - 1e-9 && hi.x() > x + 1e-9 && -lo.z() < 1.8 + 1e-9 && hi.y() > -2.2 && lo.y() < 1.7));
-    for (double y : {-2.2, 1.7}) CHECK_FALSE((lo.y() < y - 1e-9 && hi.y() > y + 1e-9 && -lo.z() < 1.8 + 1e-9 && hi.x() > 2.3 && lo.x() < 3.4));
+    for (double x : {2.3, 3.4})
+      CHECK_FALSE((lo.x() < x - 1e-9 && hi.x() > x + 1e-9 && -lo.z() < 1.8 + 1e-9 &&
+                   hi.y() > -2.2 && lo.y() < 1.7));
+    for (double y : {-2.2, 1.7})
+      CHECK_FALSE((lo.y() < y - 1e-9 && hi.y() > y + 1e-9 && -lo.z() < 1.8 + 1e-9 && hi.x() > 2.3 &&
+                   lo.x() < 3.4));
   }
   const double box = 2 * s.half_length * 2 * s.half_width * s.depth;
   CHECK(volume == Approx(box - 1.1 * 3.9 * 1.8).epsilon(1e-12));

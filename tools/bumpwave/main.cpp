@@ -113,8 +113,8 @@ int main(int argc, char** argv) {
   study->add_flag("--resume", study_options.resume,
                   "keep the scenarios an earlier run of the same study completed");
   add_options(study, given,
-              {"vehicle", "fmax", "radius", "duration", "distances", "centre", "coarsening-depth",
-               "site", "build-dir"});
+              {"vehicle", "fmax", "radius", "domain", "duration", "distances", "centre",
+               "coarsening-depth", "site", "build-dir"});
   const char* name = "bumpwave";
   try {
     try {

@@ -5,7 +5,7 @@
 
 namespace bumpwave::driver {
 
-const OptionHelp predict_option_help[17] = {
+const OptionHelp predict_option_help[18] = {
     {"out", "DIR", "output folder (default results); written whole or not at all"},
     {"vehicle", "NAME", "any vehicle models/CMakeLists.txt builds (default fl6)"},
     {"speed", "KMH", "forward speed in (0, 250] km/h (default 30)"},

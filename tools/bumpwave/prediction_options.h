@@ -11,7 +11,7 @@ struct PredictOptions {
   std::string out = "results", vehicle = "fl6", speed = "30", shape = "trapezoid", height = "0.054",
               site = "reference", fmax = "50", radius = "32", duration, distances = "2, 4, 8, 16",
               build_dir, stage = "all", load_json, centre, bump, receivers_x, coarsening,
-              domain;  // empty: soilfe's default (a box on a layered site, else a hemisphere)
+              domain;    // empty: soilfe's default (a box on a layered site, else a hemisphere)
   std::string scenario;  // the scenario file read first, if any
   // The scenario file's own site and receivers in soilfe's format (null: none), and the
   // site's description for the report.
@@ -30,6 +30,6 @@ struct OptionHelp {
   const char* value;
   const char* help;
 };
-extern const OptionHelp predict_option_help[17];
+extern const OptionHelp predict_option_help[18];
 
 }  // namespace bumpwave::driver

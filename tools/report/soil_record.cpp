@@ -13,6 +13,12 @@ namespace {
 
 std::string damping_text(const nlohmann::json& d, double fmax) {
   if (d.at("model") == "none") return "none (an undamped ground)";
+  if (d.at("model") == "hysteretic fit")
+    return fmt::format(
+        "the hysteretic modulus fitted over {:.3g}-{:.3g} Hz ({} viscoelastic mechanisms){}",
+        d.at("band_hz")[0].get<double>(), d.at("band_hz")[1].get<double>(),
+        d.at("mechanisms").get<int>(),
+        d.at("each_layer_scaled").get<bool>() ? ", each layer's weights scaled by its xi" : "");
   return fmt::format(
       "constant Q over {:g}-{:.0f} Hz ({} viscoelastic mechanisms), the speeds as "
       "given at {:.3g} Hz{}",
@@ -50,7 +56,9 @@ nlohmann::json read_soil_record(const std::string& soil) {
 namespace {
 
 // A hemisphere's record names its core and radius, a box's its extents and features.
-bool is_box(const nlohmann::json& mesh) { return mesh.contains("extent_m"); }
+bool is_box(const nlohmann::json& mesh) {
+  return mesh.contains("extent_m");
+}
 
 std::string mesh_text(const nlohmann::json& r, const nlohmann::json& m) {
   const std::string shape =
