@@ -39,30 +39,43 @@ std::vector<double> depth_planes(double top, double bottom, double h,
   return planes;
 }
 
-// Moves the nearest inner plane onto each of `planes` (ascending lines, spacing h).
-void snap(std::vector<double>& lines, const std::vector<double>& planes, const char* axis) {
-  std::vector<int> taken;
+// A node plane on each of `planes`: the nearest inner line of `base` moves onto it when within
+// 0.3 h (its cells stay within 0.7-1.3 h, every level's the same), else a plane is added to
+// the surface level's lines only (`fine`), its cells' nodes hanging on the coarser level's faces
+// below (the features lie above it). Refuses a face on the border or planes closer than h / 20.
+void place_planes(std::vector<double>& base, std::vector<double>& fine,
+                  const std::vector<double>& planes, double h, const char* axis) {
+  std::vector<char> moved(base.size(), 0);
+  std::vector<double> added;
   for (double v : planes) {
-    if (!(v > lines.front() && v < lines.back())) continue;  // (the caller checks the extent)
-    const auto it = std::lower_bound(lines.begin(), lines.end(), v);
-    int i = static_cast<int>(it - lines.begin());
-    if (i > 0 && v - lines[i - 1] < lines[i] - v) --i;
-    if (i == 0 || i == static_cast<int>(lines.size()) - 1)
+    if (!(v > base.front() + 0.05 * h && v < base.back() - 0.05 * h))
       throw std::invalid_argument(std::string("box mesh: a feature's face at ") + axis + " = " +
-                                  std::to_string(v) +
-                                  " m lies within an element of the box's border");
-    if (std::find(taken.begin(), taken.end(), i) != taken.end() && lines[i] != v)
-      throw std::invalid_argument(std::string("box mesh: two features' faces along ") + axis +
-                                  " lie within an element size of each other (at " +
-                                  std::to_string(lines[i]) + " and " + std::to_string(v) +
-                                  " m): refine the mesh (resolution.element_size)");
-    lines[i] = v;
-    taken.push_back(i);
+                                  std::to_string(v) + " m lies on or beyond the box's border");
+    const auto it = std::lower_bound(base.begin(), base.end(), v);
+    int i = static_cast<int>(it - base.begin());
+    if (i > 0 && v - base[i - 1] < base[i] - v) --i;
+    const bool inner = i > 0 && i < static_cast<int>(base.size()) - 1;
+    if (inner && std::abs(base[i] - v) <= 0.3 * h && (!moved[i] || base[i] == v)) {
+      base[i] = v, moved[i] = 1;
+    } else {
+      added.push_back(v);
+    }
   }
+  fine = base;
+  fine.insert(fine.end(), added.begin(), added.end());
+  std::sort(fine.begin(), fine.end());
+  fine.erase(std::unique(fine.begin(), fine.end()), fine.end());
+  for (std::size_t i = 0; i + 1 < fine.size(); ++i)
+    if (fine[i + 1] - fine[i] < 0.05 * h)
+      throw std::invalid_argument(std::string("box mesh: two features' faces along ") + axis +
+                                  " lie within " + std::to_string(fine[i + 1] - fine[i]) +
+                                  " m of each other or of a node plane (at least " +
+                                  std::to_string(0.05 * h) + " m)");
 }
 
 struct Lattice {
   std::vector<double> x, y;                 // the surface level's planes
+  std::vector<double> x_base, y_base;       // the lattice the coarser levels take every 2^L-th of
   std::vector<std::vector<double>> depths;  // per level, its z planes (depths, top down)
 };
 
@@ -76,10 +89,10 @@ Lattice lattice(const BoxSpec& s) {
   const int ny = cells_along(width, h, levels);
   const double x0 = s.centre.x() - s.half_length,
                y0 = s.half ? s.centre.y() : s.centre.y() - s.half_width;
-  for (int i = 0; i <= nx; ++i) l.x.push_back(x0 + 2 * s.half_length * i / nx);
-  for (int j = 0; j <= ny; ++j) l.y.push_back(y0 + width * j / ny);
-  snap(l.x, s.x_planes, "x");
-  snap(l.y, s.y_planes, "y");
+  for (int i = 0; i <= nx; ++i) l.x_base.push_back(x0 + 2 * s.half_length * i / nx);
+  for (int j = 0; j <= ny; ++j) l.y_base.push_back(y0 + width * j / ny);
+  place_planes(l.x_base, l.x, s.x_planes, h, "x");
+  place_planes(l.y_base, l.y, s.y_planes, h, "y");
   for (int level = 0; level <= levels; ++level) {
     const double bottom = level < levels ? tops[level + 1] : s.depth;
     l.depths.push_back(depth_planes(tops[level], bottom, h * (1 << level), s.interfaces));
@@ -116,16 +129,20 @@ class BoxBuilder {
     const bool any_refined = !s_.refined.empty();
     for (int level = 0; level < levels; ++level) {
       if (level > 0) mesh_.coarsened_below.push_back(l_.depths[level].front());
-      const int step = 1 << level;
       const auto& z = l_.depths[level];
       // Refined cells keep off the last layer above a coarser level (2:1 between neighbours).
       const int refinable =
           levels > 1 ? static_cast<int>(z.size()) - 2 : static_cast<int>(z.size()) - 1;
+      // The surface level on its lines, features' planes included; coarser levels on the
+      // base lattice's every 2^level-th.
+      const std::vector<double>& xs = level == 0 ? l_.x : l_.x_base;
+      const std::vector<double>& ys = level == 0 ? l_.y : l_.y_base;
+      const std::size_t step = level == 0 ? 1 : std::size_t(1) << level;
       for (std::size_t k = 0; k + 1 < z.size(); ++k)
-        for (std::size_t j = 0; j + step < l_.y.size(); j += step)
-          for (std::size_t i = 0; i + step < l_.x.size(); i += step) {
-            const Eigen::Vector3d lo(l_.x[i], l_.y[j], -z[k + 1]),
-                hi(l_.x[i + step], l_.y[j + step], -z[k]);
+        for (std::size_t j = 0; j + step < ys.size(); j += step)
+          for (std::size_t i = 0; i + step < xs.size(); i += step) {
+            const Eigen::Vector3d lo(xs[i], ys[j], -z[k + 1]),
+                hi(xs[i + step], ys[j + step], -z[k]);
             if (in_void(s_, 0.5 * (lo + hi))) continue;
             if (level == 0 && static_cast<int>(k) < refinable && refined(s_, 0.5 * (lo + hi)))
               add_split_cell(lo, hi);
@@ -214,8 +231,10 @@ long box_element_count(const BoxSpec& spec) {
   long cells = 0;
   for (std::size_t level = 0; level < l.depths.size(); ++level) {
     const long step = 1L << level;
-    cells += static_cast<long>(l.depths[level].size() - 1) * ((l.x.size() - 1) / step) *
-             ((l.y.size() - 1) / step);
+    const auto& xs = level == 0 ? l.x : l.x_base;
+    const auto& ys = level == 0 ? l.y : l.y_base;
+    cells += static_cast<long>(l.depths[level].size() - 1) * ((xs.size() - 1) / step) *
+             ((ys.size() - 1) / step);
   }
   // Each refined region adds seven cells per surface-level cell it holds, roughly.
   const double h = spec.element_size;

@@ -109,8 +109,11 @@ BoxSpec box_spec(const RunDescription& run, const DomainLayout& layout,
   b.refined = near_load_regions(run, run.near_load_refinement.value_or(b.element_size), loads);
   double deepest = 0;
   for (const SiteFeature& f : run.site.features()) {
+    // A half box holds the features at y >= centre (their mirror images are the others').
+    if (b.half && f.y[1] <= b.centre.y() + 1e-9) continue;
     b.x_planes.insert(b.x_planes.end(), f.x.begin(), f.x.end());
-    b.y_planes.insert(b.y_planes.end(), f.y.begin(), f.y.end());
+    for (double y : f.y)
+      if (!b.half || y > b.centre.y() + 1e-9) b.y_planes.push_back(y);
     for (double d : f.depth)
       if (d > 0) b.interfaces.push_back(d);
     if (f.kind == SiteFeature::Kind::trench)
@@ -167,9 +170,22 @@ std::string symmetry_obstacle(const RunDescription& run, const Eigen::Vector2d& 
       return "the tyre loads of " + run.load_cases[i].file +
              " are not mirror images about the centre line";
   if (run.pulse && std::abs(run.pulse->y - c.y()) > 1e-12) return "the test load is off the plane";
-  for (const SiteFeature& f : run.site.features())
-    if (std::abs(f.y[0] + f.y[1] - 2 * c.y()) > 1e-9)
-      return f.name + " is not symmetric about the centre line";
+  // Each feature its own mirror image, or another's (a trench on each side of the road).
+  const auto& features = run.site.features();
+  auto mirrors = [&](const SiteFeature& a, const SiteFeature& b) {
+    return a.kind == b.kind && a.x == b.x && a.depth == b.depth &&
+           std::abs(a.y[0] + b.y[1] - 2 * c.y()) < 1e-9 &&
+           std::abs(a.y[1] + b.y[0] - 2 * c.y()) < 1e-9 &&
+           (a.kind == SiteFeature::Kind::trench ||
+            (a.material.shear_wave_speed == b.material.shear_wave_speed &&
+             a.material.pressure_wave_speed == b.material.pressure_wave_speed &&
+             a.material.density == b.material.density &&
+             a.material.damping_ratio == b.material.damping_ratio));
+  };
+  for (const SiteFeature& f : features)
+    if (std::none_of(features.begin(), features.end(),
+                     [&](const SiteFeature& g) { return mirrors(f, g); }))
+      return f.name + " has no mirror image about the centre line";
   for (const auto& r : run.receivers)
     if (r[1] < c.y() - 1e-12) return "receivers lie on both sides of the plane";
   return "";

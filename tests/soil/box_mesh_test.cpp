@@ -131,7 +131,7 @@ TEST_CASE("box mesh: a trench's cells left out, features' faces on node planes")
   double top = 0;
   for (const SurfaceFace& f : m.surface) top += quad_area(m, f.nodes);
   CHECK(top == Approx(2 * s.half_length * 2 * s.half_width - 1.1 * 3.9).epsilon(1e-12));
-  // Two faces that would take one node plane are refused.
-  s.x_planes = {2.3, 2.5};
+  // Faces closer than h / 20 are refused (a sliver of a cell).
+  s.x_planes = {2.3, 2.32};
   CHECK_THROWS_AS(make_box_mesh(s), std::invalid_argument);
 }

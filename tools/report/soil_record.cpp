@@ -79,7 +79,7 @@ std::string domain_text(const nlohmann::json& m, const nlohmann::json& border) {
   const auto& e = m.at("extent_m");
   std::string features;
   for (const auto& f : m.value("features", nlohmann::json::array()))
-    features += fmt::format("; {} {} (x {}-{} m, y {}-{} m, depth {}-{} m)",
+    features += fmt::format("; {} {} (x {} to {} m, y {} to {} m, depth {} to {} m)",
                             f.at("kind").get<std::string>(), f.at("name").get<std::string>(),
                             f.at("x_m")[0].get<double>(), f.at("x_m")[1].get<double>(),
                             f.at("y_m")[0].get<double>(), f.at("y_m")[1].get<double>(),
