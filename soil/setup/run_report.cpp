@@ -90,8 +90,9 @@ void print_report(const PreparedRun& p) {
                             f.material.shear_wave_speed, f.material.pressure_wave_speed,
                             f.material.density, f.material.damping_ratio));
     if (!p.layout.box.refined.empty() && fine > 0)
-      fmt::print("  near the loads: {} cells of {:.3f} m (halved every way, to {:.2f} m deep)\n",
-                 fine, 0.5 * r.element_size, p.layout.box.refined.front().depth);
+      fmt::print("  near the loads{}: {} cells of {:.3f} m (halved every way)\n",
+                 run.site.features().empty() ? "" : " and the features", fine,
+                 0.5 * r.element_size);
   } else {
     fmt::print(
         "{} of radius {:.1f} m around ({:.2f}, {:.2f}), core half-width {:.2f} m: {} hexahedra, "

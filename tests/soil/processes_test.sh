@@ -3,7 +3,8 @@
 # the initial loads, the damped ground's memory variables and the border's absorbing layer), and
 # the same on a coarsened mesh (hanging nodes), a pulse over two coarser levels, a test pulse on
 # the whole hemisphere (receivers on both sides of the road, surface
-# snapshots), and the truck's loads on a layered box. Every receiver's history must be the same to the last digit written (the bar is
+# snapshots), and the truck's loads on a layered box, with a trench and a block on another.
+# Every receiver's history must be the same to the last digit written (the bar is
 # 1e-10 relative; the sums run in the same order on any number of processes, so they are bit
 # for bit equal); snapshots to 1e-10 of each field's largest value (components that vanish by
 # symmetry can differ at 1e-14 of it: docs/soil-engine.md).
@@ -76,7 +77,20 @@ cat >"$work/box.json" <<'JSON'
  "time": {"duration": 0.3}, "load": {"file": "loads.csv"},
  "receivers": {"line": {"x": 3, "distances": [2, 4, 8]}}}
 JSON
-for run in truck coarse levels pulse box; do
+# Features: an open trench and a block beside the road on a layered box (whole: the trench on
+# one side only), the truck's loads.
+cat >"$work/features.json" <<'JSON'
+{"site": {"layers": [{"thickness": 2, "cs": 100, "nu": 0.3333333333333333, "rho": 1800, "damping": 0.03}],
+          "halfspace": {"cs": 250, "nu": 0.3333333333333333, "rho": 1900, "damping": 0.02},
+          "features": [{"kind": "trench", "x": [0, 6], "y": [3, 4], "depth": 1.5},
+                       {"kind": "block", "x": [0, 4], "y": [-5, -4], "depth": [0, 1],
+                        "cs": 300, "nu": 0.25, "rho": 2200, "damping": 0.01}]},
+ "domain": {"radius": 12, "centre": [3, 0]},
+ "resolution": {"fmax": 20},
+ "time": {"duration": 0.2}, "load": {"file": "loads.csv"},
+ "receivers": {"points": [[3, 2], [3, 6], [3, -6]]}}
+JSON
+for run in truck coarse levels pulse box features; do
   "$build/soil/soilfe" "$work/$run.json" --out "$work/$run-1" --quiet >"$work/$run-1.log"
   "${mpi[@]}" "$build/soil/soilfe" "$work/$run.json" --out "$work/$run-2" --quiet >"$work/$run-2.log"
   grep -q "on 2 processes" "$work/$run-2.log" || fail "$run: soilfe did not run on 2 processes"
