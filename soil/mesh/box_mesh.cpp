@@ -225,6 +225,18 @@ HexMesh make_box_mesh(const BoxSpec& spec) {
   return BoxBuilder(spec).build();
 }
 
+double box_thinnest_cell(const BoxSpec& spec) {
+  check(spec);
+  const Lattice l = lattice(spec);
+  double thinnest = spec.element_size;
+  auto scan = [&](const std::vector<double>& lines) {
+    for (std::size_t i = 0; i + 1 < lines.size(); ++i)
+      thinnest = std::min(thinnest, std::abs(lines[i + 1] - lines[i]));
+  };
+  scan(l.x), scan(l.y), scan(l.depths.front());
+  return spec.refined.empty() ? thinnest : 0.5 * thinnest;
+}
+
 long box_element_count(const BoxSpec& spec) {
   check(spec);
   const Lattice l = lattice(spec);

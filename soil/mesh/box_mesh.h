@@ -48,5 +48,8 @@ struct BoxSpec {
 HexMesh make_box_mesh(const BoxSpec& spec);
 // How many hexahedra it would have (cheap: for estimates before building).
 long box_element_count(const BoxSpec& spec);
+// Its thinnest cell's thinnest side [m] (the features' planes and thin layers make it thinner
+// than the element size; refined cells are half their parent): what sets the stable step.
+double box_thinnest_cell(const BoxSpec& spec);
 
 }  // namespace soil

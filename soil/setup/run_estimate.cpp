@@ -51,7 +51,12 @@ RunEstimate estimate_run(const RunDescription& run, const Resolution& resolution
   const double points = e.hexahedra * (p + 1) * (p + 1) * (p + 1);
   const bool layer = layout.absorbing_layer > 0;
   // The step the run will take: the mesh's stable one, or a smaller one the run file gives.
-  const double step = std::min(0.47 * resolution.explicit_stable_step,
+  // A box's thinnest cell (a feature's slab, a thin layer, the halved cells) sets its step:
+  // measured 1.25-1.32 of the cubes' limit for its thinnest cell (the two-layer site, the open
+  // trench), the hemisphere's O-grid 0.47 of its element size's.
+  const double thinness =
+      box ? 1.2 * std::min(1.0, box_thinnest_cell(layout.box) / resolution.element_size) : 0.47;
+  const double step = std::min(thinness * resolution.explicit_stable_step,
                                run.time_step.value_or(resolution.explicit_stable_step));
   e.steps = std::ceil(run.duration / step);
   e.memory_mb = 2.5 * ((14 + (layer ? 6 * cases : 0)) * points + 15 * e.dofs * cases) * 8 / 1e6 +
