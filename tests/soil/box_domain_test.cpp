@@ -50,16 +50,19 @@ Receivers run(const std::string& json, bool half = true) {
 // The two-layer site: 3 m of c_s 150 over c_s 250, a Ricker of 20 Hz on a 0.2 m square, v_z at
 // 2, 4, 8, 16 m; RMS errors against the reference (hysteretic, or Kjartansson's causal constant
 // Q with the speeds at 7.07 Hz: soilfe's own convention, to test the engine, not the model).
-std::vector<double> layered_errors(double xi_layer, double xi_halfspace) {
+// `model`: soilfe's site.damping_model; "hysteretic" is compared with the hysteretic reference.
+std::vector<double> layered_errors(double xi_layer, double xi_halfspace,
+                                   const std::string& model = "constant_q") {
   const std::vector<double> distances = {2, 4, 8, 16};
   const Receivers rec = run(fmt::format(
       R"({{"site": {{"layers": [{{"thickness": 3, "cs": 150, "nu": 0.3333333333333333, "rho": 1800, "damping": {}}}],
-           "halfspace": {{"cs": 250, "nu": 0.3333333333333333, "rho": 1900, "damping": {}}}}},
+           "halfspace": {{"cs": 250, "nu": 0.3333333333333333, "rho": 1900, "damping": {}}},
+           "damping_model": "{}"}},
           "domain": {{"shape": "box", "radius": 24}}, "resolution": {{"fmax": 50}},
           "time": {{"duration": 0.25}},
           "load": {{"pulse": {{"kind": "ricker", "frequency": 20, "amplitude": 1000, "half_size": 0.1}}}},
           "receivers": {{"line": {{"x": 0, "distances": [2, 4, 8, 16]}}}}}})",
-      xi_layer, xi_halfspace));
+      xi_layer, xi_halfspace, model));
   const auto& t = rec.times();
   const double dt = t[1] - t[0];
   using namespace soil::testing;
@@ -68,7 +71,9 @@ std::vector<double> layered_errors(double xi_layer, double xi_halfspace) {
   const PulseSpec load{PulseShape::ricker, 1000, 0, 20, 0.1, 0};
   const auto ref = layered_surface_motion_z(
                        site, load, distances, t,
-                       {.f_max = 80, .causal_reference_hz = xi_layer > 0 ? std::sqrt(50.0) : 0})
+                       {.f_max = 80,
+                        .causal_reference_hz =
+                            xi_layer > 0 && model == "constant_q" ? std::sqrt(50.0) : 0})
                        .velocity;
   std::vector<double> errors;
   for (std::size_t k = 0; k < distances.size(); ++k)
@@ -215,4 +220,16 @@ TEST_CASE("box: reciprocity across an open trench and a block, source and receiv
   const double e = rms_error(ab, ba);
   INFO("RMS difference " << 100 * e << " %");
   CHECK(e < 0.01);
+}
+
+// The issue's bar: damped, against the hysteretic (frequency-independent) reference that soil
+// dynamics uses, RMS <= 5 % at 2-16 m, with the ground fitted to the hysteretic modulus over the
+// loads' band. Measured 2.0, 1.9, 2.1, 4.2 % (constant Q, the default: 8.4, 16, 29, 53 %).
+TEST_CASE("box: the damped two-layer site, the hysteretic fit against the hysteretic reference",
+          "[layered]") {
+  const auto e = layered_errors(0.03, 0.02, "hysteretic");
+  for (std::size_t k = 0; k < e.size(); ++k) {
+    INFO("receiver " << k << ": RMS error " << 100 * e[k] << " %");
+    CHECK(e[k] < 0.05);
+  }
 }
