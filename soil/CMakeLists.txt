@@ -1,7 +1,7 @@
-# soilfe, the soil step: reads a run file and a vehicle's load file, builds the hemisphere of
-# spectral elements, steps it in time and writes the receivers. Each room is a library, each
+# soilfe, the soil step: reads a run file and a vehicle's load file, builds the hemisphere or
+# the box of spectral elements, steps it in time and writes the receivers. Each room is a library, each
 # depending only on the rooms listed before it (includes are "room/file.h"):
-#   mesh       hexahedra, GLL nodes, hanging nodes of coarser cells
+#   mesh       hexahedra (hemisphere or box), GLL nodes, hanging nodes where sizes meet
 #   loads      load files, tyre patches on the surface, test pulses
 #   setup      the run description, the site, the resolution, the layout, the estimate
 #   boundary   infinite elements, dashpots and springs, the perfectly matched layer

@@ -27,8 +27,8 @@ int cells_along(double length, double h, int levels) {
 std::vector<double> depth_planes(double top, double bottom, double h,
                                  const std::vector<double>& interfaces) {
   std::vector<double> stops{top};
-  for (double d : interfaces)
-    if (d > top + 1e-9 * h && d < bottom - 1e-9 * h) stops.push_back(d);
+  for (double d : interfaces)  // (ascending; one stop for planes closer than 1e-9 h)
+    if (d > stops.back() + 1e-9 * h && d < bottom - 1e-9 * h) stops.push_back(d);
   stops.push_back(bottom);
   std::vector<double> planes{top};
   for (std::size_t i = 0; i + 1 < stops.size(); ++i) {

@@ -111,7 +111,7 @@ BoxSpec box_spec(const RunDescription& run, const DomainLayout& layout,
   for (const SiteFeature& f : run.site.features()) {
     // A half box holds the features at y >= centre (their mirror images are the others').
     if (b.half && f.y[1] <= b.centre.y() + 1e-9) continue;
-    b.x_planes.insert(b.x_planes.end(), f.x.begin(), f.x.end());
+    if (!f.along_road) b.x_planes.insert(b.x_planes.end(), f.x.begin(), f.x.end());
     for (double y : f.y)
       if (!b.half || y > b.centre.y() + 1e-9) b.y_planes.push_back(y);
     for (double d : f.depth)
@@ -121,10 +121,15 @@ BoxSpec box_spec(const RunDescription& run, const DomainLayout& layout,
     // The cells within an element of a feature halved, like the loads' (its corners and the
     // waves it sends back: measured, 25 % at a receiver 1.5 m in front of a trench without).
     const double m = b.element_size;
-    b.refined.push_back({f.x[0] - m, f.x[1] + m, f.y[0] - m, f.y[1] + m, f.depth[1] + m});
+    if (!f.along_road)
+      b.refined.push_back({f.x[0] - m, f.x[1] + m, f.y[0] - m, f.y[1] + m, f.depth[1] + m});
     deepest = std::max(deepest, f.depth[1]);
   }
+  // (Features that touch share a depth: one plane.)
   std::sort(b.interfaces.begin(), b.interfaces.end());
+  b.interfaces.erase(std::unique(b.interfaces.begin(), b.interfaces.end(),
+                                 [](double a, double c) { return std::abs(a - c) < 1e-9; }),
+                     b.interfaces.end());
   // The features' planes are the surface level's: coarser cells only a cell below them.
   std::erase_if(b.coarsening_depths, [&](double d) { return d < deepest + 3 * b.element_size; });
   return b;
@@ -136,8 +141,8 @@ void check_features(const RunDescription& run, const Eigen::Vector2d& c, double 
   const double ax = run.box_extent[0] - layer, ay = run.box_extent[1] - layer,
                az = run.box_extent[2] - layer;
   for (const SiteFeature& f : run.site.features()) {
-    if (f.x[0] < c.x() - ax || f.x[1] > c.x() + ax || f.y[0] < c.y() - ay || f.y[1] > c.y() + ay ||
-        f.depth[1] > az)
+    if ((!f.along_road && (f.x[0] < c.x() - ax || f.x[1] > c.x() + ax)) || f.y[0] < c.y() - ay ||
+        f.y[1] > c.y() + ay || f.depth[1] > az)
       throw std::invalid_argument(fmt::format(
           "{}: {}: lies outside the box inside its absorbing layer (|x - {}| <= {} m, |y - {}| "
           "<= {} m, depth <= {} m): enlarge the domain or move the feature",

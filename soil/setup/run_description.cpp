@@ -79,6 +79,37 @@ std::vector<SiteFeature> features(const Object& site, const std::string& file) {
   return all;
 }
 
+// site.pavement: the road's layers from its surface down, {"layers": [...], "width": w}:
+// without a width the site's top layers; with one a strip of blocks w wide about the vehicle's
+// centre line y = 0, along the whole box.
+void add_pavement(const Object& s, const std::string& file, std::vector<Layer>& layers,
+                  std::vector<SiteFeature>& strips) {
+  const Object p = s.object("pavement", {"layers", "width"});
+  if (!p.has("layers") || !p.at("layers").is_array() || p.at("layers").empty())
+    p.fail("layers", "must be a non-empty array of layers (thickness, cs, cp or nu, rho, damping)");
+  std::vector<Layer> road;
+  for (std::size_t i = 0; i < p.at("layers").size(); ++i) {
+    const Object l(p.at("layers")[i], fmt::format("site.pavement.layers[{}]", i), file,
+                   {"thickness", "cs", "cp", "nu", "rho", "damping"});
+    road.push_back({l.positive("thickness"), material(l)});
+  }
+  if (!p.has("width")) {
+    layers.insert(layers.begin(), road.begin(), road.end());
+    return;
+  }
+  const double half = 0.5 * p.positive("width");
+  double top = 0;
+  for (std::size_t i = 0; i < road.size(); ++i) {
+    SiteFeature f;
+    f.name = fmt::format("site.pavement.layers[{}]", i);
+    f.along_road = true;
+    f.x = {-1e300, 1e300}, f.y = {-half, half}, f.depth = {top, top + road[i].thickness};
+    f.material = road[i].material;
+    top += road[i].thickness;
+    strips.push_back(f);
+  }
+}
+
 }  // namespace
 
 namespace {
@@ -115,7 +146,7 @@ RunDescription parse_run_description(const std::string& text, const std::string&
                     {"site", "domain", "resolution", "time", "load", "receivers", "outputs"});
   // Site: layers over a half-space.
   const Object s = root.object("site", {"layers", "halfspace", "reference_frequency",
-                                        "damping_model", "damping_band", "features"});
+                                        "damping_model", "damping_band", "features", "pavement"});
   std::vector<Layer> layers;
   if (s.has("layers")) {
     if (!s.at("layers").is_array()) s.fail("layers", "must be an array");
@@ -125,9 +156,20 @@ RunDescription parse_run_description(const std::string& text, const std::string&
       layers.push_back({l.positive("thickness"), material(l)});
     }
   }
+  std::vector<SiteFeature> strips;
+  if (s.has("pavement")) add_pavement(s, file, layers, strips);
   r.site = SoilProfile(std::move(layers),
                        material(s.object("halfspace", {"cs", "cp", "nu", "rho", "damping"})));
-  if (s.has("features")) r.site.set_features(features(s, file));
+  std::vector<SiteFeature> all = s.has("features") ? features(s, file) : std::vector<SiteFeature>{};
+  for (const SiteFeature& strip : strips)
+    for (const SiteFeature& f : all)
+      if (strip.y[0] < f.y[1] && f.y[0] < strip.y[1] && strip.depth[0] < f.depth[1] &&
+          f.depth[0] < strip.depth[1])
+        throw std::invalid_argument(
+            fmt::format("{}: {}: overlaps the pavement's {} (features may lie beside or below it)",
+                        file, f.name, strip.name));
+  all.insert(all.end(), strips.begin(), strips.end());
+  if (!all.empty()) r.site.set_features(std::move(all));
   // Domain and resolution.
   const Object d =
       root.object("domain", {"shape", "radius", "half_length", "half_width", "depth", "centre",

@@ -81,8 +81,11 @@ void print_report(const PreparedRun& p) {
         m.extent.y(), m.extent.z(), m.centre.x(), m.centre.y(), m.elements.size(), m.nodes.size());
     for (const SiteFeature& f : run.site.features())
       fmt::print(
-          "  {}: {} over x {:.2f} to {:.2f} m, y {:.2f} to {:.2f} m, depth {:.2f} to {:.2f} m{}\n",
-          f.name, f.kind == SiteFeature::Kind::trench ? "open trench" : "block", f.x[0], f.x[1],
+          "  {}: {} over {}, y {:.2f} to {:.2f} m, depth {:.2f} to {:.2f} m{}\n", f.name,
+          f.kind == SiteFeature::Kind::trench ? "open trench"
+          : f.along_road                      ? "pavement"
+                                              : "block",
+          f.along_road ? "the box's length" : fmt::format("x {:.2f} to {:.2f} m", f.x[0], f.x[1]),
           f.y[0], f.y[1], f.depth[0], f.depth[1],
           f.kind == SiteFeature::Kind::trench
               ? " (free walls and floor)"

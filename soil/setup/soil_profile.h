@@ -39,7 +39,8 @@ struct SiteFeature {
   Kind kind = Kind::block;
   std::string name;                         // where it was given, e.g. "site.features[0]"
   std::array<double, 2> x{}, y{}, depth{};  // [min, max] [m]; a trench's depth from 0
-  Material material{};                      // a block's
+  bool along_road = false;  // a pavement strip: x unbounded (the whole box's length)
+  Material material{};      // a block's
   // Strictly inside (a point on a face belongs to neither side: callers nudge into a cell).
   bool contains(double px, double py, double pdepth) const {
     return px > x[0] && px < x[1] && py > y[0] && py < y[1] && pdepth > depth[0] &&

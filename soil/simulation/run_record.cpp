@@ -98,8 +98,10 @@ json mesh(const PreparedRun& p, const SimulationSummary& s) {
     json features = json::array();
     for (const SiteFeature& f : p.run.site.features()) {
       json j = {{"name", f.name},
-                {"kind", f.kind == SiteFeature::Kind::trench ? "trench" : "block"},
-                {"x_m", f.x},
+                {"kind", f.kind == SiteFeature::Kind::trench ? "trench"
+                         : f.along_road                      ? "pavement"
+                                                             : "block"},
+                {"x_m", f.along_road ? json(nullptr) : json(f.x)},
                 {"y_m", f.y},
                 {"depth_m", f.depth}};
       if (f.kind == SiteFeature::Kind::block)

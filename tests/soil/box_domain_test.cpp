@@ -69,12 +69,12 @@ std::vector<double> layered_errors(double xi_layer, double xi_halfspace,
   const LayeredSite site{{{3, 150, 0, 1.0 / 3.0, 1800, xi_layer}},
                          {0, 250, 0, 1.0 / 3.0, 1900, xi_halfspace}};
   const PulseSpec load{PulseShape::ricker, 1000, 0, 20, 0.1, 0};
-  const auto ref = layered_surface_motion_z(
-                       site, load, distances, t,
-                       {.f_max = 80,
-                        .causal_reference_hz =
-                            xi_layer > 0 && model == "constant_q" ? std::sqrt(50.0) : 0})
-                       .velocity;
+  const auto ref =
+      layered_surface_motion_z(
+          site, load, distances, t,
+          {.f_max = 80,
+           .causal_reference_hz = xi_layer > 0 && model == "constant_q" ? std::sqrt(50.0) : 0})
+          .velocity;
   std::vector<double> errors;
   for (std::size_t k = 0; k < distances.size(); ++k)
     errors.push_back(rms_error(bumpwave::low_pass(vertical(rec, k, 5), dt, 50),

@@ -13,6 +13,7 @@
 // the arrival shift (the lag of the largest cross-correlation, soilfe later positive).
 //
 //   bench_layered_site [--write-runs DIR] [--from UNDAMPED DAMPED DAMPED_HYSTERETIC]
+//   bench_layered_site --paved DIR     (soilfe's receivers of the paved site of issue 23)
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -155,8 +156,34 @@ soil::ViscoelasticDamping fitted(const Case& c) {
 
 }  // namespace
 
+// The paved site of issue 23 (0.2 m of asphalt c_s 1000, nu 0.35, rho 2300 and 0.3 m of base
+// c_s 300, nu 0.3, rho 2000 over c_s 200, nu 1/3, rho 1800; undamped; the same pulse and
+// receivers) from soilfe's receivers.csv in `dir`, against the layered reference.
+int paved(const std::string& dir) {
+  const Traces fe = read_receivers(dir);
+  const LayeredSite site{{{0.2, 1000, 0, 0.35, 2300, 0}, {0.3, 300, 0, 0.3, 2000, 0}},
+                         {0, 200, 0, 1.0 / 3.0, 1800, 0}};
+  const soil::testing::PulseSpec load{soil::testing::PulseShape::ricker, P, 0, f0, half_size, 0};
+  const auto ref =
+      soil::testing::layered_surface_motion_z(site, load, distances, fe.t, {.f_max = 80}).velocity;
+  const double dt = fe.t[1] - fe.t[0];
+  std::printf("### paved site (0.2 m asphalt, 0.3 m base over c_s 200), undamped; soilfe: %s\n\n",
+              fe.model.c_str());
+  std::printf(
+      "| r [m] | peak soilfe [mm/s] | peak reference [mm/s] | peak error | RMS error | "
+      "arrival shift [ms] |\n|---|---|---|---|---|---|\n");
+  for (std::size_t i = 0; i < distances.size(); ++i) {
+    const auto r = compare(fe.vz.at(i), bumpwave::low_pass(ref[i], dt, cutoff), dt);
+    std::printf("| %.0f | %.4f | %.4f | %+.2f %% | %.2f %% | %+.2f |\n", distances[i],
+                1e3 * r.peak_fe, 1e3 * r.peak_ref, 100 * (r.peak_fe / r.peak_ref - 1), 100 * r.rms,
+                1e3 * r.shift);
+  }
+  return 0;
+}
+
 int main(int argc, char** argv) {
   std::vector<std::string> args(argv + 1, argv + argc);
+  if (args.size() == 2 && args[0] == "--paved") return paved(args[1]);
   std::vector<std::string> from;
   const Case cases[] = {
       {"undamped", 0, 0}, {"damped", 0.03, 0.02}, {"damped_hysteretic", 0.03, 0.02, "hysteretic"}};

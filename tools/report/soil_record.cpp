@@ -78,12 +78,15 @@ std::string domain_text(const nlohmann::json& m, const nlohmann::json& border) {
                        border_text(border));
   const auto& e = m.at("extent_m");
   std::string features;
-  for (const auto& f : m.value("features", nlohmann::json::array()))
-    features += fmt::format("; {} {} (x {} to {} m, y {} to {} m, depth {} to {} m)",
-                            f.at("kind").get<std::string>(), f.at("name").get<std::string>(),
-                            f.at("x_m")[0].get<double>(), f.at("x_m")[1].get<double>(),
-                            f.at("y_m")[0].get<double>(), f.at("y_m")[1].get<double>(),
-                            f.at("depth_m")[0].get<double>(), f.at("depth_m")[1].get<double>());
+  for (const auto& f : m.value("features", nlohmann::json::array())) {
+    const auto& x = f.at("x_m");  // null: along the whole road (a pavement strip)
+    features += fmt::format(
+        "; {} {} ({}y {} to {} m, depth {} to {} m)", f.at("kind").get<std::string>(),
+        f.at("name").get<std::string>(),
+        x.is_null() ? "" : fmt::format("x {} to {} m, ", x[0].get<double>(), x[1].get<double>()),
+        f.at("y_m")[0].get<double>(), f.at("y_m")[1].get<double>(),
+        f.at("depth_m")[0].get<double>(), f.at("depth_m")[1].get<double>());
+  }
   return fmt::format(
       "| domain | {} of half-length {:.1f} m, half-width {:.1f} m, depth {:.1f} m around the "
       "bump{}; {} |\n",
