@@ -11,14 +11,12 @@
 #include <numbers>
 #include <string>
 
+#include "boussinesq_settlement.h"
 #include "io/spectra.h"
 #include "lamb_closed_form.h"
 #include "layered_halfspace.h"
-#include "loads/surface_load.h"
 #include "mesh/box_mesh.h"
 #include "simulation/simulation.h"
-#include "stepping/ground_model.h"
-#include "stepping/static_solve.h"
 
 using namespace soil;
 
@@ -142,26 +140,11 @@ TEST_CASE("box: static settlement follows Boussinesq within 2 % (infinite elemen
   spec.half_length = spec.half_width = spec.depth = 8;
   spec.element_size = 1;
   spec.refined = {{-2, 2, -2, 2, 1}};  // the cells near the load halved, as soilfe does
-  const Material elastic{200, Material::pressure_speed_from(200, 1.0 / 3.0), 1800, 0.0};
-  const GroundModel model(make_nodal_mesh(make_box_mesh(spec), 4), SoilProfile({}, elastic), 50);
-  SurfaceLoadIntegrator surface(model.mesh().hex.surface);
-  surface.use_gll_faces(model.mesh().surface_nodes, model.mesh().basis);
-  CaseMatrix f = CaseMatrix::Zero(model.dofs(), 1);
-  const double P = 10e3;
-  surface.add({0, 0, 0.15, 0.15, P, 0, 0}, f.col(0));
-  const CaseMatrix u = solve_static(model, f);
-  const double G = elastic.shear_modulus(), nu = 1.0 / 3.0;
-  std::vector<int> nodes;
-  std::vector<double> values;
-  for (double r : {1.0, 2.0, 3.0, 5.0}) {
-    double xi = 0, eta = 0;
-    const int face = surface.locate({r, 0.1}, xi, eta);
-    surface.shape(face, xi, eta, nodes, values);
-    double w = 0;
-    for (std::size_t k = 0; k < nodes.size(); ++k) w -= values[k] * u(3 * nodes[k] + 2, 0);
-    const double expected = P * (1 - nu) / (2 * std::numbers::pi * G * std::hypot(r, 0.1));
-    INFO("r = " << r << " m: settlement " << w << " m, Boussinesq " << expected << " m");
-    CHECK(w == Approx(expected).epsilon(0.02));
+  for (const auto& s : soil::testing::boussinesq_settlements(
+           make_nodal_mesh(make_box_mesh(spec), 4), {1.0, 2.0, 3.0, 5.0})) {
+    INFO("r = " << s.r << " m: settlement " << s.computed << " m, Boussinesq " << s.boussinesq
+                << " m");
+    CHECK(s.computed == Approx(s.boussinesq).epsilon(0.02));
   }
 }
 

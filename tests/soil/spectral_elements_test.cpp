@@ -7,6 +7,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "boussinesq_settlement.h"
 #include "loads/surface_load.h"
 #include "spectral_test_fields.h"
 #include "stepping/explicit_stepper.h"
@@ -163,26 +164,11 @@ TEST_CASE("spectral elements: static settlement follows Boussinesq within 2 %") 
   // w(r) = P (1 - nu) / (2 pi G r) on an elastic half-space under a point load; the infinite
   // elements carry the ground beyond R = 8 m. Measured (order 4, 1 m cells): -1.9, 0.0, 0.0 %
   // at 1, 2, 3 m; order 2: -9.3, +0.5, -0.2 %; 0.5 m cells, order 4: +0.07, +0.02, +0.01 %.
-  const Material elastic{200, Material::pressure_speed_from(200, 1.0 / 3.0), 1800, 0.0};
-  const GroundModel model(small_mesh(4, 8, 1.0), SoilProfile({}, elastic), 50);
-  SurfaceLoadIntegrator surface(model.mesh().hex.surface);
-  surface.use_gll_faces(model.mesh().surface_nodes, model.mesh().basis);
-  CaseMatrix f = CaseMatrix::Zero(model.dofs(), 1);
-  const double P = 10e3;
-  surface.add({0, 0, 0.15, 0.15, P, 0, 0}, f.col(0));
-  const CaseMatrix u = solve_static(model, f);
-  const double G = elastic.shear_modulus(), nu = 1.0 / 3.0;
-  std::vector<int> nodes;
-  std::vector<double> values;
-  for (double r : {1.0, 2.0, 3.0}) {
-    double xi = 0, eta = 0;
-    const int face = surface.locate({r, 0.1}, xi, eta);
-    surface.shape(face, xi, eta, nodes, values);
-    double w = 0;
-    for (std::size_t k = 0; k < nodes.size(); ++k) w -= values[k] * u(3 * nodes[k] + 2, 0);
-    const double expected = P * (1 - nu) / (2 * std::numbers::pi * G * std::hypot(r, 0.1));
-    INFO("r = " << r << " m: settlement " << w << " m, Boussinesq " << expected << " m");
-    CHECK(w == Approx(expected).epsilon(0.02));
+  for (const auto& s :
+       soil::testing::boussinesq_settlements(small_mesh(4, 8, 1.0), {1.0, 2.0, 3.0})) {
+    INFO("r = " << s.r << " m: settlement " << s.computed << " m, Boussinesq " << s.boussinesq
+                << " m");
+    CHECK(s.computed == Approx(s.boussinesq).epsilon(0.02));
   }
 }
 
