@@ -38,7 +38,9 @@ void ElasticOperator::take_elements(const NodalMesh& m, const std::vector<int>& 
   for (int e = 0; e < m.elements(); ++e)
     if ((owner.empty() ? 0 : owner[e]) == rank) elements_list_.push_back(e);
   elements_ = static_cast<int>(elements_list_.size());
-  if (elements_ == 0) throw std::invalid_argument("spectral elements: a process without elements");
+  const bool part_of_mesh = std::any_of(owner.begin(), owner.end(), [](int o) { return o < 0; });
+  if (elements_ == 0 && !part_of_mesh)
+    throw std::invalid_argument("spectral elements: a process without elements");
   for (int e : elements_list_)
     element_nodes_.insert(element_nodes_.end(), m.element_nodes.begin() + std::size_t(e) * q_,
                           m.element_nodes.begin() + std::size_t(e + 1) * q_);
@@ -84,6 +86,7 @@ std::vector<double> ElasticOperator::store_geometry(const NodalMesh& m,
           if (e < elements_) point_mass[std::size_t(e) * q_ + p] = mat.density * wdet;
         }
   }
+  if (scale.empty()) return point_mass;  // no element here (a part of the mesh)
   uniform_scale_ = scale.front();
   if (std::any_of(scale.begin(), scale.end(), [&](double s) { return s != uniform_scale_; }))
     scale_ = std::move(scale);

@@ -42,7 +42,8 @@ struct LayerState {
 
 class ElasticOperator {
  public:
-  // `owner` (element -> process, empty: all this one's) and this process's rank. With a
+  // `owner` (element -> process, empty: all this one's; negative: not in this operator, which
+  // then covers part of the mesh and may hold no element here) and this process's rank. With a
   // layer, the batches that hold a point inside it step its stress (apply with a LayerState).
   ElasticOperator(const NodalMesh& mesh, const MaterialAt& material,
                   const std::vector<int>& owner = {}, int rank = 0,

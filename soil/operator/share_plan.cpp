@@ -69,7 +69,7 @@ SharePlan::SharePlan(const NodalMesh& m, const std::vector<int>& owner, int rank
   std::vector<std::vector<int>> touching(node_count);
   std::vector<char> reads(node_count, 0);
   for (int e = 0; e < all; ++e)
-    for (int p = 0; p < q; ++p) {
+    for (int p = 0; p < q && owner_of(e) >= 0; ++p) {
       if (owner_of(e) == rank) reads[node_of(e, p)] = 1;
       targets.visit(node_of(e, p), [&](int t, double) {
         auto& who = touching[t];
@@ -105,7 +105,7 @@ SharePlan::SharePlan(const NodalMesh& m, const std::vector<int>& owner, int rank
   int received = 3 * own * q;
   std::map<int, int> receive_count, cursor;
   for (int e = 0; e < all; ++e)
-    if (owner_of(e) != rank)
+    if (owner_of(e) != rank && owner_of(e) >= 0)
       for (int p = 0; p < q; ++p)
         if (reaches_here(e, p)) ++receive_count[owner_of(e)];
   for (auto& [r, n] : neighbours) {
@@ -123,7 +123,7 @@ SharePlan::SharePlan(const NodalMesh& m, const std::vector<int>& owner, int rank
         shares[local[t]].push_back({elements[le], 3 * (le * q + p), w});
       });
   for (int e = 0; e < all; ++e)
-    if (owner_of(e) != rank)
+    if (owner_of(e) != rank && owner_of(e) >= 0)
       for (int p = 0; p < q; ++p)
         if (reaches_here(e, p)) {
           targets.visit(node_of(e, p), [&](int t, double w) {

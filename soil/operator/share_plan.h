@@ -17,7 +17,7 @@ class SharePlan {
  public:
   SharePlan() = default;
   // `elements`: this process's (ascending, by `owner` and `rank`), `element_nodes` their
-  // nodes, nodes_per_element each.
+  // nodes, nodes_per_element each. Elements whose owner is negative are not in the operator.
   SharePlan(const NodalMesh& mesh, const std::vector<int>& owner, int rank,
             const std::vector<int>& elements, const std::vector<int>& element_nodes);
 

@@ -289,9 +289,13 @@ RunDescription parse_run_description(const std::string& text, const std::string&
   }
   if (res.has("coarsening_depth")) r.coarsening_depths = coarsening_depths(res, r.domain_radius);
   // Time.
-  const Object t = root.object("time", {"duration", "step", "scheme", "hht_alpha"});
+  const Object t = root.object("time", {"duration", "step", "scheme", "hht_alpha", "local_steps"});
   r.duration = t.positive("duration");
   if (t.has("step")) r.time_step = t.positive("step");
+  if (t.has("local_steps")) {
+    if (!t.at("local_steps").is_boolean()) t.fail("local_steps", "must be true or false");
+    r.local_steps = t.at("local_steps").get<bool>();
+  }
   // Earlier run files name the scheme; explicit is the only one (Newmark went with the
   // trilinear hexahedra in 0.7).
   if (t.has("scheme") && t.text("scheme") != "explicit")

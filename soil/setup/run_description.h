@@ -54,6 +54,9 @@ struct RunDescription {
   std::optional<double> element_size;
   double duration = 0;
   std::optional<double> time_step;
+  // time.local_steps: the stiff elements substepped (stepping/time_levels.h); unset: where
+  // that evaluates at most half as many elements per simulated second.
+  std::optional<bool> local_steps;
   // Vehicles' load files (resolved against the run file), stepped together on one mesh; a
   // single `load.file` is one case with an empty name (its outputs go straight into DIR).
   std::vector<LoadCase> load_cases;

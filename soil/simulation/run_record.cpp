@@ -167,6 +167,13 @@ json run_record(const PreparedRun& p, const SimulationSummary& s) {
                    {"stepping_s", s.seconds_stepping},
                    {"peak_memory_mb", peak_memory_mb()}}}};
   if (p.run.pulse) record["pulse"] = {{"amplitude_n", p.run.pulse->amplitude}};
+  if (s.substeps > 1)  // local time stepping: each level's step
+    record["time"]["levels"] =
+        json::array({{{"step_s", s.time_step}, {"elements", s.elements - s.fine_elements}},
+                     {{"step_s", s.time_step / s.substeps},
+                      {"elements", s.fine_elements},
+                      {"substeps", s.substeps},
+                      {"evaluated_each_substep", s.substepped_elements}}});
   return record;
 }
 

@@ -17,8 +17,10 @@
 #include "simulation/case_outputs.h"
 #include "stepping/explicit_stepper.h"
 #include "stepping/ground_model.h"
+#include "stepping/local_time_stepper.h"
 #include "stepping/stable_time_step.h"
 #include "stepping/static_solve.h"
+#include "stepping/time_levels.h"
 
 namespace soil {
 namespace {
@@ -118,6 +120,27 @@ PerfectlyMatchedLayer absorbing_layer(const PreparedRun& p) {
                                        p.run.site.fastest_pressure_speed(), p.run.layer_reflection);
 }
 
+// Local time stepping where the run asks for it or where it evaluates at most half as many
+// elements per simulated second (time.local_steps); decided on the whole model, so the same on
+// every process. One level (inactive) otherwise.
+TimeLevels time_levels(const GroundModel& whole, const RunDescription& run, double limit) {
+  if ((run.time_step && run.local_steps != true) || run.local_steps == false) return {};
+  TimeLevels levels = choose_time_levels(whole.mesh(), run.site, limit);
+  if (!levels.active() || (!run.local_steps && levels.estimated_speedup < 2)) return {};
+  // The coarse step as the coarse part of the operator allows it (the estimate took the cells'
+  // spacing only).
+  const double coarse =
+      std::min({levels.step, coarse_stable_step(whole, levels), run.time_step.value_or(INFINITY)});
+  const int elements = whole.mesh().elements();
+  levels.ratio = static_cast<int>(std::ceil(coarse / limit * (1 - 1e-12)));
+  levels.step = coarse;
+  if (levels.ratio < 2) return {};
+  levels.estimated_speedup =
+      (elements / limit) /
+      ((elements - levels.fine_elements + double(levels.ratio) * levels.inner_elements) / coarse);
+  return levels;
+}
+
 std::vector<Receivers> simulate_cases(const PreparedRun& p, const SimulationOptions& options,
                                       SimulationSummary* summary) {
   const auto start = std::chrono::steady_clock::now();
@@ -132,7 +155,8 @@ std::vector<Receivers> simulate_cases(const PreparedRun& p, const SimulationOpti
   surface.use_gll_faces(whole->mesh().surface_nodes, whole->mesh().basis);
   CaseOutputs outputs(p, surface, p.mesh, options);
   const double limit = stable_time_step(*whole);
-  const double dt = std::min(run.time_step.value_or(limit), limit);
+  const TimeLevels levels = time_levels(*whole, run, limit);
+  const double dt = levels.active() ? levels.step : std::min(run.time_step.value_or(limit), limit);
   const long steps = std::lround(std::ceil(run.duration / dt));
   // The estimate's bound, on the step the mesh allows (a finer mesh than estimated, or a
   // smaller step given, must not step for days).
@@ -148,6 +172,14 @@ std::vector<Receivers> simulate_cases(const PreparedRun& p, const SimulationOpti
         "{:.3g} s), {} steps{}\n",
         run.order, whole->dofs(), seconds_since(start), dt, limit, steps,
         processes.size > 1 ? fmt::format(", on {} processes", processes.size) : "");
+    if (levels.active())
+      fmt::print(
+          "local time stepping: {} of {} elements step {:.3g} s ({} substeps per step of {:.3g} "
+          "s), {} evaluated at each substep; estimated {:.1f}x fewer element evaluations\n",
+          levels.fine_elements, whole->mesh().elements(), dt / levels.ratio, levels.ratio, dt,
+          levels.inner_elements, levels.estimated_speedup);
+    else if (run.local_steps == true)
+      fmt::print("local time stepping: nothing to gain, one step for all elements\n");
     if (layer.active() && layer.axis_aligned())
       fmt::print(
           "absorbing layer: {:.2f} m on the sides and bottom (from |x| {:.2f}, |y| {:.2f} m and "
@@ -200,17 +232,22 @@ std::vector<Receivers> simulate_cases(const PreparedRun& p, const SimulationOpti
   }
   outputs.start_stepping(dt);
   if (layer.active()) outputs.add_static_state(u0);
-  step_central_differences(
-      model, dt, run.duration,
-      [&](double t, CaseMatrix& f) {
-        outputs.add_forces(t, f);
-        for (long d : offset_rows) f.row(d) += offset.row(d);
-      },
-      [&](const SteppingState& s) { outputs.sample(s); },
-      layer.active() ? CaseMatrix::Zero(model.dofs(), outputs.cases()) : u0);
+  const CaseForces forces = [&](double t, CaseMatrix& f) {
+    outputs.add_forces(t, f);
+    for (long d : offset_rows) f.row(d) += offset.row(d);
+  };
+  const StateSampler sample = [&](const SteppingState& s) { outputs.sample(s); };
+  const CaseMatrix initial = layer.active() ? CaseMatrix::Zero(model.dofs(), outputs.cases()) : u0;
+  if (levels.active())
+    step_local_time_steps(model, levels, run.duration, forces, sample, initial);
+  else
+    step_central_differences(model, dt, run.duration, forces, sample, initial);
   if (summary) {
     summary->steps = steps, summary->time_step = dt, summary->dofs = model.dofs();
     summary->stable_time_step = limit, summary->static_iterations = iterations;
+    summary->substeps = levels.ratio, summary->fine_elements = levels.fine_elements;
+    summary->substepped_elements = levels.inner_elements;
+    summary->elements = static_cast<int>(p.mesh.elements.size());
     summary->processes = processes.size, summary->damping = model.damping();
     summary->absorbing_layer = layer.active() ? layer.thickness : 0.0;
     summary->seconds_setup = setup, summary->seconds_stepping = outputs.seconds_stepping();

@@ -17,6 +17,9 @@ struct SimulationSummary {
   int dofs = 0, static_iterations = 0, processes = 1;
   ViscoelasticDamping damping;  // as fitted to the site (inactive: undamped)
   double absorbing_layer = 0;   // the border's perfectly matched layer [m] (0: none)
+  // Local time stepping (stepping/time_levels.h): substeps per step of time_step (1: none),
+  // the elements that set them, those evaluated at each substep.
+  int substeps = 1, fine_elements = 0, substepped_elements = 0, elements = 0;
 };
 
 // Steps the prepared run's load cases together and returns their receivers, one per case

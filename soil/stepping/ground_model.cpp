@@ -57,7 +57,9 @@ GroundModel::GroundModel(NodalMesh mesh, const SoilProfile& site, double max_fre
       damping_(site_damping(site, max_frequency)),
       stiffness_(mesh_, unrelaxed(site, damping_), owner, rank, layer),
       border_(border_nodes(mesh_, site)),
-      layer_(layer) {
+      layer_(layer),
+      owner_(owner),
+      rank_(rank) {
   std::vector<char> hanging(mesh_.nodes.size(), 0);
   for (const HangingNode& h : mesh_.hanging) hanging[h.node] = 1;
   if (layer_.active())
@@ -102,6 +104,15 @@ GroundModel::GroundModel(NodalMesh mesh, const SoilProfile& site, double max_fre
   far_field_static_.makeCompressed();
   for (const BorderNode& b : border_)
     for (int c = 0; c < 3; ++c) border_dofs_.push_back(3L * b.node + c);
+}
+
+ElasticOperator GroundModel::part_stiffness(const std::vector<char>& included,
+                                            bool without_layer) const {
+  std::vector<int> owner(mesh_.elements());
+  for (int e = 0; e < mesh_.elements(); ++e)
+    owner[e] = included[e] ? (owner_.empty() ? 0 : owner_[e]) : -1;
+  return ElasticOperator(mesh_, unrelaxed(site_, damping_), owner, rank_,
+                         without_layer ? PerfectlyMatchedLayer{} : layer_);
 }
 
 void GroundModel::add_far_field(const CaseMatrix& x, CaseMatrix& y) const {

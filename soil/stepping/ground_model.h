@@ -37,6 +37,11 @@ class GroundModel {
 
   const NodalMesh& mesh() const { return mesh_; }
   const ElasticOperator& stiffness() const { return stiffness_; }
+  // The stiffness of the elements marked in `included` alone (this process's of them), with
+  // the same material and, unless `without_layer`, layer: local time stepping's levels
+  // (stepping/time_levels.h).
+  ElasticOperator part_stiffness(const std::vector<char>& included,
+                                 bool without_layer = false) const;
   const ViscoelasticDamping& damping() const { return damping_; }
   const std::vector<BorderNode>& border() const { return border_; }  // this process's
   // y += (the infinite elements' stiffness less the springs') x: the static border's part,
@@ -82,6 +87,8 @@ class GroundModel {
   Eigen::SparseMatrix<double, Eigen::RowMajor> far_field_static_;
   std::vector<long> border_dofs_;
   std::vector<int> constrained_dofs_;
+  std::vector<int> owner_;
+  int rank_ = 0;
 };
 
 }  // namespace soil

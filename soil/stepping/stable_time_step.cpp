@@ -6,7 +6,7 @@
 
 namespace soil {
 
-double stable_time_step(const GroundModel& model) {
+double stable_time_step(const GroundModel& model, const StiffnessProduct& product) {
   // M^-1/2 (K + springs) M^-1/2 is symmetric: its largest eigenvalue by power iteration, from a
   // fixed pseudo-random start (so that runs repeat bit for bit).
   const Eigen::VectorXd& mass = model.stiffness().lumped_mass();
@@ -25,13 +25,18 @@ double stable_time_step(const GroundModel& model) {
     x /= x.norm();
     CaseMatrix scaled = s.asDiagonal() * x;
     model.fill_hanging(scaled);
-    model.internal_forces(scaled, nullptr, y);
+    product(scaled, y);
     y = s.asDiagonal() * y;
     model.constrain(y);
     lambda = x.col(0).dot(y.col(0));
     x = y;
   }
   return 0.85 * 2 / std::sqrt(lambda);
+}
+
+double stable_time_step(const GroundModel& model) {
+  return stable_time_step(
+      model, [&](const CaseMatrix& x, CaseMatrix& y) { model.internal_forces(x, nullptr, y); });
 }
 
 }  // namespace soil

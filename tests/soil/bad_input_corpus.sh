@@ -42,6 +42,7 @@ cases=(
   "receiver over a trench|s/\"damping\": 0.02}}/\"damping\": 0.02}, \"features\": [{\"kind\": \"trench\", \"x\": [-1, 1], \"y\": [3, 5], \"depth\": 1}]}/|-|lies over the open trench site.features[0]"
   "features on a hemisphere|s/\"radius\": 12/\"shape\": \"hemisphere\", \"radius\": 12/; s/\"damping\": 0.02}}/\"damping\": 0.02}, \"features\": [{\"kind\": \"trench\", \"x\": [0, 2], \"y\": [3, 4], \"depth\": 1}]}/|-|a hemisphere cannot hold site.features"
   "pavement without layers|s/\"damping\": 0.02}}/\"damping\": 0.02}, \"pavement\": {\"width\": 7}}/|-|site.pavement.layers: must be a non-empty array"
+  "local steps a word|s/\"duration\": 0.2}/\"duration\": 0.2, \"local_steps\": \"yes\"}/|-|time.local_steps: must be true or false"
   "zero duration|s/\"duration\": 0.2/\"duration\": 0/|-|time.duration: must be positive"
   "run longer than loads|s/\"duration\": 0.2/\"duration\": 0.5/|-|before the run's time.duration = 0.5 s"
   "too large|s/\"fmax\": 10/\"fmax\": 2000/|-|of memory, more than 80 % of this machine's"

@@ -3,7 +3,8 @@
 # the initial loads, the damped ground's memory variables and the border's absorbing layer), and
 # the same on a coarsened mesh (hanging nodes), a pulse over two coarser levels, a test pulse on
 # the whole hemisphere (receivers on both sides of the road, surface
-# snapshots), and the truck's loads on a layered box, with a trench and a block on another.
+# snapshots), and the truck's loads on a layered box, with a trench and a block on another, and
+# on a paved one (local time stepping).
 # Every receiver's history must be the same to the last digit written (the bar is
 # 1e-10 relative; the sums run in the same order on any number of processes, so they are bit
 # for bit equal); snapshots to 1e-10 of each field's largest value (components that vanish by
@@ -90,13 +91,26 @@ cat >"$work/features.json" <<'JSON'
  "time": {"duration": 0.2}, "load": {"file": "loads.csv"},
  "receivers": {"points": [[3, 2], [3, 6], [3, -6]]}}
 JSON
-for run in truck coarse levels pulse box features; do
+# A paved road (a stiff thin layer over the whole box, damped): its elements substepped
+# (local time stepping) under the truck's loads.
+cat >"$work/paved.json" <<'JSON'
+{"site": {"layers": [{"thickness": 0.15, "cs": 800, "nu": 0.35, "rho": 2300, "damping": 0.02},
+                     {"thickness": 0.3, "cs": 250, "nu": 0.3, "rho": 2000, "damping": 0.03}],
+          "halfspace": {"cs": 200, "nu": 0.3333333333333333, "rho": 1800, "damping": 0.02}},
+ "domain": {"radius": 12, "centre": [3, 0]},
+ "resolution": {"fmax": 20},
+ "time": {"duration": 0.1, "local_steps": true}, "load": {"file": "loads.csv"},
+ "receivers": {"line": {"x": 3, "distances": [2, 4, 8]}}}
+JSON
+for run in truck coarse levels pulse box features paved; do
   "$build/soil/soilfe" "$work/$run.json" --out "$work/$run-1" --quiet >"$work/$run-1.log"
   "${mpi[@]}" "$build/soil/soilfe" "$work/$run.json" --out "$work/$run-2" --quiet >"$work/$run-2.log"
   grep -q "on 2 processes" "$work/$run-2.log" || fail "$run: soilfe did not run on 2 processes"
   [ "$run" != coarse ] || grep -q "coarser cells" "$work/$run-1.log" || fail "coarse: no coarser cells"
   [ "$run" != box ] || grep -q "half box.*near the loads" <(tr '\n' ' ' <"$work/$run-1.log") ||
     fail "box: not a half box refined near the loads"
+  [ "$run" != paved ] || grep -q "local time stepping: .* substeps" "$work/$run-1.log" ||
+    fail "paved: no local time stepping"
   [ "$run" != levels ] || [ "$(grep -c "coarser cells" "$work/$run-1.log")" -eq 2 ] ||
     fail "levels: not two coarser levels"
   files=(receivers.csv ppv.csv spectra.csv)

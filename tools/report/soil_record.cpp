@@ -96,6 +96,23 @@ std::string domain_text(const nlohmann::json& m, const nlohmann::json& border) {
 
 }  // namespace
 
+namespace {
+
+// Local time stepping: each level's step and its elements (none: one step for all).
+std::string levels_text(const nlohmann::json& time) {
+  if (!time.contains("levels")) return "";
+  const auto& coarse = time.at("levels").at(0);
+  const auto& fine = time.at("levels").at(1);
+  return fmt::format(
+      "Local time stepping: {} elements step {:.3g} s, {} stiff ones {:.3g} s ({} substeps; {} "
+      "evaluated at each).\n\n",
+      coarse.at("elements").get<int>(), coarse.at("step_s").get<double>(),
+      fine.at("elements").get<int>(), fine.at("step_s").get<double>(),
+      fine.at("substeps").get<int>(), fine.at("evaluated_each_substep").get<int>());
+}
+
+}  // namespace
+
 void write_soil_model(std::ostream& out, const nlohmann::json& record, const std::string& site) {
   const auto& r = record.at("resolution");
   const auto& m = record.at("mesh");
@@ -113,6 +130,7 @@ void write_soil_model(std::ostream& out, const nlohmann::json& record, const std
              steps, t.at("time_step_s").get<double>(), timing.at("setup_s").get<double>(),
              timing.at("stepping_s").get<double>(), timing.at("stepping_s").get<double>() / steps,
              timing.at("peak_memory_mb").get<double>())
+      << levels_text(t)
       << "soilfe's record: `soil/run_record.json`; its full report: `soil/soilfe.log`.\n\n";
 }
 
