@@ -19,10 +19,17 @@ ElasticOperator::ElasticOperator(const NodalMesh& m, const MaterialAt& material,
   derivative_.resize(n_ * n_);
   for (int i = 0; i < n_; ++i)
     for (int j = 0; j < n_; ++j) derivative_[i * n_ + j] = m.basis.derivative(i, j);
-  take_elements(m, owner, rank);
+  // Part of the mesh: whole batches of the mesh's (so that every element keeps its lane on any
+  // number of processes, and with it its rounding), the elements outside the part among
+  // them evaluated with no stiffness and no mass.
+  const std::vector<int> batch_owner = whole_batches(owner);
+  take_elements(m, batch_owner, rank);
+  active_.resize(elements_list_.size());
+  for (std::size_t i = 0; i < active_.size(); ++i)
+    active_[i] = owner.empty() || owner[elements_list_[i]] >= 0;
   const std::vector<double> point_mass = store_geometry(m, material);
   store_layer(m, layer);
-  plan_ = SharePlan(m, owner, rank, elements_list_, element_nodes_);
+  plan_ = SharePlan(m, batch_owner, rank, elements_list_, element_nodes_);
   // The mass, summed like the forces.
   double* shares = plan_.own_shares();
   for (int le = 0; le < elements_; ++le)
@@ -32,6 +39,19 @@ ElasticOperator::ElasticOperator(const NodalMesh& m, const MaterialAt& material,
   plan_.exchange();
   mass_ = Eigen::VectorXd::Zero(3 * static_cast<Eigen::Index>(m.nodes.size()));
   plan_.gather(mass_.data(), 1);
+}
+
+std::vector<int> ElasticOperator::whole_batches(const std::vector<int>& owner) {
+  std::vector<int> batch_owner = owner;
+  const int elements = static_cast<int>(owner.size());
+  for (int first = 0; first < elements; first += kernel_lanes) {
+    const int last = std::min(first + kernel_lanes, elements);
+    const bool any =
+        std::any_of(owner.begin() + first, owner.begin() + last, [](int o) { return o >= 0; });
+    for (int e = first; e < last && any; ++e)
+      batch_owner[e] = owner[e] >= 0 ? owner[e] : -2 - owner[e];
+  }
+  return batch_owner;
 }
 
 void ElasticOperator::take_elements(const NodalMesh& m, const std::vector<int>& owner, int rank) {
@@ -74,16 +94,20 @@ std::vector<double> ElasticOperator::store_geometry(const NodalMesh& m,
           if (!(det > 0))
             throw std::invalid_argument("spectral elements: an inverted or degenerate cell");
           const double wdet = w[i] * w[j] * w[k] * det;
-          const Eigen::Matrix3d B = wdet * J.inverse();  // B(k, j) = w det J dxi_k / dx_j
+          // B(k, j) = w det J dxi_k / dx_j; none outside the part (no forces, no mass).
+          const bool inside = active_[std::min(e, elements_ - 1)];
+          const Eigen::Matrix3d B =
+              inside ? Eigen::Matrix3d(wdet * J.inverse()) : Eigen::Matrix3d::Zero();
           for (int a = 0; a < 3; ++a)
             for (int b = 0; b < 3; ++b) geometry(e, 3 * a + b, p) = B(a, b);
           // Just inside the cell: a point on a layer interface takes this cell's layer.
           const PointMaterial mat = material(m.position(source, (1 - 1e-9) * r));
-          geometry(e, 9, p) = mat.lambda / wdet;
-          geometry(e, 10, p) = mat.mu / wdet;
+          geometry(e, 9, p) = inside ? mat.lambda / wdet : 0.0;
+          geometry(e, 10, p) = inside ? mat.mu / wdet : 0.0;
           scale[(static_cast<std::size_t>(e / kernel_lanes) * q_ + p) * kernel_lanes +
                 e % kernel_lanes] = mat.damping_scale;
-          if (e < elements_) point_mass[std::size_t(e) * q_ + p] = mat.density * wdet;
+          if (e < elements_)
+            point_mass[std::size_t(e) * q_ + p] = inside ? mat.density * wdet : 0.0;
         }
   }
   if (scale.empty()) return point_mass;  // no element here (a part of the mesh)

@@ -42,8 +42,9 @@ struct LayerState {
 
 class ElasticOperator {
  public:
-  // `owner` (element -> process, empty: all this one's; negative: not in this operator, which
-  // then covers part of the mesh and may hold no element here) and this process's rank. With a
+  // `owner` (element -> process, empty: all this one's; -2 - r: process r's, not in this
+  // operator, which then covers part of the mesh and may hold no element here) and this
+  // process's rank. With a
   // layer, the batches that hold a point inside it step its stress (apply with a LayerState).
   ElasticOperator(const NodalMesh& mesh, const MaterialAt& material,
                   const std::vector<int>& owner = {}, int rank = 0,
@@ -75,6 +76,8 @@ class ElasticOperator {
 
  private:
   void take_elements(const NodalMesh& mesh, const std::vector<int>& owner, int rank);
+  // The owners with every batch of the mesh's that holds an element of the part taken whole.
+  static std::vector<int> whole_batches(const std::vector<int>& owner);
   void store_layer(const NodalMesh& mesh, const PerfectlyMatchedLayer& layer);
   void run_kernel(const double* x, const double* z, double* y, long stride, LayerState* layer,
                   int column) const;
@@ -83,6 +86,7 @@ class ElasticOperator {
 
   int n_ = 0, q_ = 0, elements_ = 0, batches_ = 0;
   std::vector<int> elements_list_;  // this process's elements, ascending
+  std::vector<char> active_;        // per element of the list: in the part (else no stiffness)
   std::vector<int> element_nodes_;  // theirs, q_ each
   std::vector<int> batch_nodes_;    // per batch of kernel_lanes elements, lane after lane
   std::vector<double> derivative_;  // D(i, m) at [i n + m]

@@ -68,12 +68,16 @@ SharePlan::SharePlan(const NodalMesh& m, const std::vector<int>& owner, int rank
   // its elements read).
   std::vector<std::vector<int>> touching(node_count);
   std::vector<char> reads(node_count, 0);
+  // An element outside the operator (owner -2 - r: process r's) adds no shares, but its
+  // process still keeps the nodes it touches, with the operator's sums there.
+  auto process_of = [&](int e) { return owner_of(e) >= 0 ? owner_of(e) : -2 - owner_of(e); };
   for (int e = 0; e < all; ++e)
-    for (int p = 0; p < q && owner_of(e) >= 0; ++p) {
-      if (owner_of(e) == rank) reads[node_of(e, p)] = 1;
+    for (int p = 0; p < q; ++p) {
+      if (process_of(e) == rank) reads[node_of(e, p)] = 1;
       targets.visit(node_of(e, p), [&](int t, double) {
         auto& who = touching[t];
-        if (std::find(who.begin(), who.end(), owner_of(e)) == who.end()) who.push_back(owner_of(e));
+        if (std::find(who.begin(), who.end(), process_of(e)) == who.end())
+          who.push_back(process_of(e));
       });
     }
   std::vector<int> local(node_count, -1);

@@ -17,7 +17,8 @@ class SharePlan {
  public:
   SharePlan() = default;
   // `elements`: this process's (ascending, by `owner` and `rank`), `element_nodes` their
-  // nodes, nodes_per_element each. Elements whose owner is negative are not in the operator.
+  // nodes, nodes_per_element each. An owner of -2 - r: the element is not in the operator, but
+  // process r keeps its nodes (the operator's sums there, from the others' shares).
   SharePlan(const NodalMesh& mesh, const std::vector<int>& owner, int rank,
             const std::vector<int>& elements, const std::vector<int>& element_nodes);
 

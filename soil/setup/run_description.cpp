@@ -82,8 +82,9 @@ std::vector<SiteFeature> features(const Object& site, const std::string& file) {
 // site.pavement: the road's layers from its surface down, {"layers": [...], "width": w}:
 // without a width the site's top layers; with one a strip of blocks w wide about the vehicle's
 // centre line y = 0, along the whole box.
-void add_pavement(const Object& s, const std::string& file, std::vector<Layer>& layers,
-                  std::vector<SiteFeature>& strips) {
+RunDescription::Pavement add_pavement(const Object& s, const std::string& file,
+                                      std::vector<Layer>& layers,
+                                      std::vector<SiteFeature>& strips) {
   const Object p = s.object("pavement", {"layers", "width"});
   if (!p.has("layers") || !p.at("layers").is_array() || p.at("layers").empty())
     p.fail("layers", "must be a non-empty array of layers (thickness, cs, cp or nu, rho, damping)");
@@ -93,9 +94,10 @@ void add_pavement(const Object& s, const std::string& file, std::vector<Layer>& 
                    {"thickness", "cs", "cp", "nu", "rho", "damping"});
     road.push_back({l.positive("thickness"), material(l)});
   }
+  RunDescription::Pavement given{static_cast<int>(road.size()), {}};
   if (!p.has("width")) {
     layers.insert(layers.begin(), road.begin(), road.end());
-    return;
+    return given;
   }
   const double half = 0.5 * p.positive("width");
   double top = 0;
@@ -108,6 +110,8 @@ void add_pavement(const Object& s, const std::string& file, std::vector<Layer>& 
     top += road[i].thickness;
     strips.push_back(f);
   }
+  given.width = 2 * half;
+  return given;
 }
 
 }  // namespace
@@ -157,7 +161,7 @@ RunDescription parse_run_description(const std::string& text, const std::string&
     }
   }
   std::vector<SiteFeature> strips;
-  if (s.has("pavement")) add_pavement(s, file, layers, strips);
+  if (s.has("pavement")) r.pavement = add_pavement(s, file, layers, strips);
   r.site = SoilProfile(std::move(layers),
                        material(s.object("halfspace", {"cs", "cp", "nu", "rho", "damping"})));
   std::vector<SiteFeature> all = s.has("features") ? features(s, file) : std::vector<SiteFeature>{};

@@ -54,6 +54,12 @@ struct RunDescription {
   std::optional<double> element_size;
   double duration = 0;
   std::optional<double> time_step;
+  // site.pavement as given: its layers' count and its strip's width (none: the full width).
+  struct Pavement {
+    int layers = 0;
+    std::optional<double> width;
+  };
+  std::optional<Pavement> pavement;
   // time.local_steps: the stiff elements substepped (stepping/time_levels.h); unset: where
   // that evaluates at most half as many elements per simulated second.
   std::optional<bool> local_steps;

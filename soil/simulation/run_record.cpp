@@ -19,14 +19,19 @@ json material(const Material& m) {
           {"damping", m.damping_ratio}};
 }
 
-json site(const SoilProfile& profile) {
+json site(const SoilProfile& profile, const std::optional<RunDescription::Pavement>& pavement) {
   json layers = json::array();
   for (const auto& l : profile.layers()) {
     json layer = material(l.material);
     layer["thickness_m"] = l.thickness;
     layers.push_back(layer);
   }
-  return {{"layers", layers}, {"halfspace", material(profile.half_space())}};
+  json j = {{"layers", layers}, {"halfspace", material(profile.half_space())}};
+  // The road's layers: the site's top ones (full width) or the strip's blocks (mesh.features).
+  if (pavement)
+    j["pavement"] = {{"layers", pavement->layers},
+                     {"width_m", pavement->width ? json(*pavement->width) : json(nullptr)}};
+  return j;
 }
 
 json load_cases(const PreparedRun& p) {
@@ -150,7 +155,7 @@ json run_record(const PreparedRun& p, const SimulationSummary& s) {
                  {"version", BUMPWAVE_VERSION},
                  {"run_file", p.run.file},
                  {"load_cases", load_cases(p)},
-                 {"site", site(p.run.site)},
+                 {"site", site(p.run.site, p.run.pavement)},
                  {"damping", damping(p, s.damping)},
                  {"resolution", resolution(p)},
                  {"mesh", mesh(p, s)},

@@ -109,8 +109,10 @@ GroundModel::GroundModel(NodalMesh mesh, const SoilProfile& site, double max_fre
 ElasticOperator GroundModel::part_stiffness(const std::vector<char>& included,
                                             bool without_layer) const {
   std::vector<int> owner(mesh_.elements());
-  for (int e = 0; e < mesh_.elements(); ++e)
-    owner[e] = included[e] ? (owner_.empty() ? 0 : owner_[e]) : -1;
+  for (int e = 0; e < mesh_.elements(); ++e) {
+    const int process = owner_.empty() ? 0 : owner_[e];
+    owner[e] = included[e] ? process : -2 - process;  // (elastic_operator.h)
+  }
   return ElasticOperator(mesh_, unrelaxed(site_, damping_), owner, rank_,
                          without_layer ? PerfectlyMatchedLayer{} : layer_);
 }

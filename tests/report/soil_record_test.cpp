@@ -78,3 +78,42 @@ TEST_CASE("report: soil results of other loads refused by the record's checksums
   CHECK_THROWS_WITH(report::check_same_run("/dev/null", "soil", record(true, true, false)),
                     Catch::Contains("computed from another load file (checksum 0123456789abcdef"));
 }
+
+TEST_CASE("report: the pavement and the foundations as the run had them, none otherwise") {
+  json r = record(true, true, false);
+  r["mesh"]["features"] = json::array();
+  CHECK_THAT(report::pavement_assumption(r.at("site")),
+             Catch::Contains("Loads straight on the soil"));
+  CHECK_THAT(report::buildings_assumption(r), Catch::Contains("free field, no buildings"));
+  CHECK(report::foundation_under(r, 3, 12).empty());
+  r["site"]["pavement"] = {{"layers", 2}, {"width_m", nullptr}};
+  CHECK_THAT(report::pavement_assumption(r.at("site")),
+             Catch::Contains("its 2 layers modelled") && Catch::Contains("whole width"));
+  r["site"]["pavement"]["width_m"] = 7.0;
+  CHECK_THAT(report::pavement_assumption(r.at("site")), Catch::Contains("a strip 7.0 m wide"));
+  // A slab at the surface and a buried block: only the slab is a foundation.
+  r["mesh"]["features"].push_back({{"name", "site.features[0]"},
+                                   {"kind", "block"},
+                                   {"x_m", {-2.0, 8.0}},
+                                   {"y_m", {8.0, 16.0}},
+                                   {"depth_m", {0.0, 0.4}}});
+  r["mesh"]["features"].push_back({{"name", "site.features[1]"},
+                                   {"kind", "block"},
+                                   {"x_m", {-2.0, 8.0}},
+                                   {"y_m", {-16.0, -8.0}},
+                                   {"depth_m", {1.0, 2.0}}});
+  CHECK(report::foundation_under(r, 3, 12) == "site.features[0]");
+  CHECK(report::foundation_under(r, 3, 6).empty());
+  CHECK(report::foundation_under(r, 3, -12).empty());
+  CHECK_THAT(report::buildings_assumption(r), Catch::Contains("1 block at the surface"));
+}
+
+TEST_CASE("report: each level's step under local time stepping, nothing without it") {
+  json r = record(true, true, true);
+  CHECK_THAT(soil_model(r), !Catch::Contains("Local time stepping"));
+  r["time"]["levels"] = {
+      {{"step_s", 5.76e-5}, {"elements", 1098}},
+      {{"step_s", 5.76e-6}, {"elements", 165}, {"substeps", 10}, {"evaluated_each_substep", 309}}};
+  CHECK_THAT(soil_model(r), Catch::Contains("1098 elements step 5.76e-05 s, 165 stiff ones "
+                                            "5.76e-06 s (10 substeps; 309 evaluated at each)"));
+}

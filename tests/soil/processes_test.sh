@@ -97,7 +97,7 @@ cat >"$work/paved.json" <<'JSON'
 {"site": {"layers": [{"thickness": 0.15, "cs": 800, "nu": 0.35, "rho": 2300, "damping": 0.02},
                      {"thickness": 0.3, "cs": 250, "nu": 0.3, "rho": 2000, "damping": 0.03}],
           "halfspace": {"cs": 200, "nu": 0.3333333333333333, "rho": 1800, "damping": 0.02}},
- "domain": {"radius": 12, "centre": [3, 0]},
+ "domain": {"radius": 14, "centre": [3, 0]},
  "resolution": {"fmax": 20},
  "time": {"duration": 0.1, "local_steps": true}, "load": {"file": "loads.csv"},
  "receivers": {"line": {"x": 3, "distances": [2, 4, 8]}}}

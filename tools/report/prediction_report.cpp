@@ -113,14 +113,16 @@ std::vector<double> wheel_tracks(const std::string& loads) {
 // (its Eq. 5); the vector sum is the largest of all.
 struct Assessed {
   double distance, track, vector, component, vertical, frequency;
+  std::string foundation;  // the surface block the receiver stands on (none: free field)
 };
 
 std::vector<Assessed> write_ppv(std::ostream& out, const std::string& soil,
-                                const std::vector<double>& tracks) {
+                                const std::vector<double>& tracks, const nlohmann::json& record) {
   const Table ppv(soil + "/ppv.csv"), spectra(soil + "/spectra.csv");
-  const int id = ppv.column("receiver"), y = ppv.column("y_m"), d = ppv.column("distance_m"),
-            px = ppv.column("ppv_x_m_s"), py = ppv.column("ppv_y_m_s"),
-            pz = ppv.column("ppv_z_m_s"), vector = ppv.column("ppv_m_s");
+  const int id = ppv.column("receiver"), x = ppv.column("x_m"), y = ppv.column("y_m"),
+            d = ppv.column("distance_m"), px = ppv.column("ppv_x_m_s"),
+            py = ppv.column("ppv_y_m_s"), pz = ppv.column("ppv_z_m_s"),
+            vector = ppv.column("ppv_m_s");
   out << "## Peak particle velocity\n\nDistances from the vehicle's centre line, and from the "
          "nearest wheel track.\n\n"
          "| from the centre line [m] | from the nearest track [m] | PPV x [mm/s] | PPV y [mm/s] | "
@@ -139,7 +141,8 @@ std::vector<Assessed> write_ppv(std::ostream& out, const std::string& soil,
     out << fmt::format(
         "| {:.1f} | {:.1f} | {:.3f} | {:.3f} | {:.3f} | {:.3f} | {:.3f} | {:.1f} |\n", r[d], track,
         1e3 * r[px], 1e3 * r[py], 1e3 * r[pz], largest, 1e3 * r[vector], f);
-    assessed.push_back({r[d], track, 1e3 * r[vector], largest, 1e3 * r[pz], f});
+    assessed.push_back({r[d], track, 1e3 * r[vector], largest, 1e3 * r[pz], f,
+                        report::foundation_under(record, r[x], r[y])});
   }
   out << "\n![PPV against distance](soil/ppv_distance.png)\n"
          "![velocity history](soil/velocity_history.png)\n"
@@ -161,13 +164,16 @@ void write_assessment(std::ostream& out, const std::vector<Assessed>& assessed) 
     return fmt::format("{:.1f} mm/s ({:.0f} %)", limit, 100 * ppv / limit);
   };
   double worst_share = 0, worst_distance = 0;
+  bool on_foundation = false;
   for (const Assessed& a : assessed) {
+    on_foundation = on_foundation || !a.foundation.empty();
     const double line3 = report::din4150_guide_value(3, a.frequency);
     if (a.component / line3 > worst_share)
       worst_share = a.component / line3, worst_distance = a.distance;
     out << fmt::format(
-        "| {:.1f} | {:.3f} | {:.1f} | {} | {} | {} | {}{} | {} |\n", a.distance, a.component,
-        a.frequency, share(a.component, report::din4150_guide_value(1, a.frequency)),
+        "| {:.1f}{} | {:.3f} | {:.1f} | {} | {} | {} | {}{} | {} |\n", a.distance,
+        a.foundation.empty() ? "" : fmt::format(" (on the foundation {})", a.foundation),
+        a.component, a.frequency, share(a.component, report::din4150_guide_value(1, a.frequency)),
         share(a.component, report::din4150_guide_value(2, a.frequency)), share(a.component, line3),
         share(a.component, report::bs7385_guide_value(2, a.frequency)),
         a.frequency < 4 ? " (below 4 Hz: 4 Hz value)" : "", report::bs5228_perception(a.component));
@@ -176,8 +182,14 @@ void write_assessment(std::ostream& out, const std::vector<Assessed>& assessed) 
   for (std::size_t i = 0; i < assessed.size(); ++i)
     out << fmt::format("{}{:.3f} mm/s at {:.0f} m", i ? ", " : "", assessed[i].vertical,
                        assessed[i].distance);
-  out << ".\n\nDIN 4150-3 and BS 7385-2 values apply to the foundation of a building; these are "
-         "free-field predictions, without the building's own response.\n\n";
+  if (on_foundation)
+    out << ".\n\nDIN 4150-3 and BS 7385-2 values apply to the foundation of a building: at the "
+           "receivers on a foundation they are assessed as written (the slab's own motion on "
+           "the ground, the building above it not modelled); the others are free-field "
+           "predictions, beside them.\n\n";
+  else
+    out << ".\n\nDIN 4150-3 and BS 7385-2 values apply to the foundation of a building; these "
+           "are free-field predictions, without the building's own response.\n\n";
   const Assessed& nearest = assessed.front();
   out << fmt::format(
       "**Conclusion.** The largest component of the ground's velocity is {:.2f} mm/s at {:.0f} m "
@@ -259,9 +271,8 @@ void write_assumptions(std::ostream& out, const std::string& loads, const nlohma
                    "the same profile under both tracks; no roll.\n"
                  : "- **Vehicle model**: spatial (bounce, pitch and roll), each tyre on the "
                    "road under its own track and lateral position.\n")
-      << "- **Loads straight on the soil**: the tyre pressures act on the ground's surface; "
-         "the pavement's layers and stiffness are not modelled.\n"
-      << report::damping_assumption(record.at("damping")) << "free field, no buildings.\n"
+      << report::pavement_assumption(record.at("site"))
+      << report::damping_assumption(record.at("damping")) << report::buildings_assumption(record)
       << "- **The window**: the soil model steps the time span of its run file (by default until "
          "every tyre's load has settled after the road, at least 1.5 s); motion after it is "
          "not in the PPV.\n"
@@ -299,7 +310,7 @@ int main(int argc, char** argv) {
     out << "- site: " << site << "\n\n";
     write_axles(out, axles);
     report::write_soil_model(out, record, site);
-    const auto assessed = write_ppv(out, soil, wheel_tracks(loads));
+    const auto assessed = write_ppv(out, soil, wheel_tracks(loads), record);
     write_assessment(out, assessed);
     write_human_response(out, soil);
     write_assumptions(out, loads, record);

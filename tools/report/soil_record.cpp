@@ -175,7 +175,56 @@ std::string resolution_assumption(const nlohmann::json& record) {
 
 std::string damping_assumption(const nlohmann::json& damping) {
   if (damping.at("model") == "none") return "- **Linear, undamped ground**, layered as given; ";
+  if (damping.at("model") == "hysteretic fit") {
+    const auto& band = damping.at("band_hz");
+    return fmt::format(
+        "- **Linear, damped ground** (the hysteretic damping ratio fitted over {:.1f}-{:.1f} "
+        "Hz), layered as given; ",
+        band[0].get<double>(), band[1].get<double>());
+  }
   return "- **Linear, damped ground** (constant Q over 1 Hz-f_max), layered as given; ";
+}
+
+// The block at the surface (a foundation slab or footing, site.features) under (x, y), by its
+// name in the run file; empty where there is none.
+std::string foundation_under(const nlohmann::json& record, double x, double y) {
+  for (const auto& f : record.at("mesh").value("features", nlohmann::json::array())) {
+    if (f.at("kind") != "block" || f.at("x_m").is_null()) continue;
+    const auto& fx = f.at("x_m");
+    const auto& fy = f.at("y_m");
+    if (f.at("depth_m")[0].get<double>() <= 1e-9 && x >= fx[0].get<double>() &&
+        x <= fx[1].get<double>() && y >= fy[0].get<double>() && y <= fy[1].get<double>())
+      return f.at("name").get<std::string>();
+  }
+  return "";
+}
+
+// The road: its pavement's layers where the run gave them, else the loads on the soil.
+std::string pavement_assumption(const nlohmann::json& site) {
+  if (!site.contains("pavement"))
+    return "- **Loads straight on the soil**: the tyre pressures act on the ground's surface; "
+           "the pavement's layers and stiffness are not modelled.\n";
+  const auto& p = site.at("pavement");
+  return fmt::format(
+      "- **Pavement**: its {} layer{} modelled as ground of their own materials, {}; the tyre "
+      "pressures act on its surface.\n",
+      p.at("layers").get<int>(), p.at("layers").get<int>() > 1 ? "s" : "",
+      p.at("width_m").is_null()
+          ? "over the whole width"
+          : fmt::format("a strip {:.1f} m wide along the road", p.at("width_m").get<double>()));
+}
+
+// The ground's geometry: free field, or the foundations (surface blocks) in it.
+std::string buildings_assumption(const nlohmann::json& record) {
+  int foundations = 0;
+  for (const auto& f : record.at("mesh").value("features", nlohmann::json::array()))
+    foundations += f.at("kind") == "block" && !f.at("x_m").is_null() &&
+                   f.at("depth_m")[0].get<double>() <= 1e-9;
+  if (foundations == 0) return "free field, no buildings.\n";
+  return fmt::format(
+      "{} block{} at the surface (foundations, site.features) in the ground, their own "
+      "material; the buildings above them not modelled.\n",
+      foundations, foundations > 1 ? "s" : "");
 }
 
 }  // namespace report

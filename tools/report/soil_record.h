@@ -16,5 +16,12 @@ void check_same_run(const std::string& loads, const std::string& soil_folder,
 std::string border_assumption(const nlohmann::json& border);
 std::string resolution_assumption(const nlohmann::json& record);
 std::string damping_assumption(const nlohmann::json& damping);
+// The road: its pavement's layers where the run gave them (site.pavement), else the loads on
+// the soil. The ground's geometry: free field, or the foundations (surface blocks) in it.
+std::string pavement_assumption(const nlohmann::json& site);
+std::string buildings_assumption(const nlohmann::json& record);
+// The block at the surface (a foundation slab or footing, site.features) under (x, y), by its
+// name in the run file; empty where there is none.
+std::string foundation_under(const nlohmann::json& record, double x, double y);
 
 }  // namespace report
