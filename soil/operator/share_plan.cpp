@@ -112,6 +112,10 @@ SharePlan::SharePlan(const NodalMesh& m, const std::vector<int>& owner, int rank
     if (owner_of(e) != rank && owner_of(e) >= 0)
       for (int p = 0; p < q; ++p)
         if (reaches_here(e, p)) ++receive_count[owner_of(e)];
+  // A process may hear from one it sends nothing to (its nodes there touched only by elements
+  // outside the operator): an empty message each way keeps the exchange paired.
+  for (const auto& [r, count] : receive_count)
+    if (count > 0) neighbours.emplace(r, Neighbour{r, {}, 0});
   for (auto& [r, n] : neighbours) {
     n.receive_at = cursor[r] = received;
     received += 3 * receive_count[r];
