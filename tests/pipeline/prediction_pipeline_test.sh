@@ -135,6 +135,25 @@ grep -q '"line": {"x": 4.5,' "$work/bus/soil/run.json" || fail "the receivers' l
 awk -F, 'NR > 1 && !($8 > 0) {exit 1}' "$work/bus/soil/ppv.csv" || fail "the bus's PPV"
 if "$here/tools/predict" --vehicle bicycle --out "$work/none" --build-dir "$build" 2>"$work/none.err"; then fail "an unknown vehicle ran"; fi
 grep -q "must be one of: quarter_car, fl6, truck3d" "$work/none.err" || fail "unknown vehicle: $(cat "$work/none.err")"
+# A mitigation side by side: an open trench beside the road, the same run without it, and the
+# insertion loss in the report, as 20 log10(without / with) of the two runs' PPV files say.
+cat >"$work/trench.json" <<'JSON'
+{"site": {"halfspace": {"cs": 200, "nu": 0.3333333333333333, "rho": 1800, "damping": 0.02},
+          "features": [{"kind": "trench", "x": [-5, 7], "y": [3, 4], "depth": 3},
+                       {"kind": "trench", "x": [-5, 7], "y": [-4, -3], "depth": 3}]},
+ "soil": {"fmax": 15, "radius": 14, "duration": 0.6, "centre": 0.5, "without_features": true},
+ "receivers": {"line": {"x": 3.85, "distances": [2, 6]}}}
+JSON
+"$here/tools/predict" "$work/trench.json" --out "$work/trench" --build-dir "$build" >/dev/null
+[ -s "$work/trench/soil-without/ppv.csv" ] || fail "no soil run without the trench"
+! grep -q "features" "$work/trench/soil-without/run.json" || fail "the run without the trench has it"
+grep -q "## With and without the ground's features" "$work/trench/report.md" ||
+  fail "the report has no insertion loss"
+expected=$(paste -d, "$work/trench/soil/ppv.csv" "$work/trench/soil-without/ppv.csv" | awk -F, '
+  function largest(a, b, c) { return a > b ? (a > c ? a : c) : (b > c ? b : c) }
+  NR == 3 { printf "%+.1f", 20 * log(largest($13, $14, $15) / largest($5, $6, $7)) / log(10) }')
+grep -q "^| 6.0 | .* | .* | $expected |$" "$work/trench/report.md" ||
+  fail "the report's insertion loss at 6 m is not $expected dB: $(grep '^| 6.0 |' "$work/trench/report.md")"
 # Every shipped scenario reads and passes predict's checks.
 for shipped in "$here"/tools/scenarios/*.json; do
   "$here/tools/predict" "$shipped" --stage check --build-dir "$build" || fail "$(basename "$shipped") does not pass the checks"

@@ -6,6 +6,8 @@
 #include <catch2/catch.hpp>
 #include <sstream>
 
+#include "insertion_loss.h"
+
 namespace {
 
 using nlohmann::json;
@@ -116,4 +118,10 @@ TEST_CASE("report: each level's step under local time stepping, nothing without 
       {{"step_s", 5.76e-6}, {"elements", 165}, {"substeps", 10}, {"evaluated_each_substep", 309}}};
   CHECK_THAT(soil_model(r), Catch::Contains("1098 elements step 5.76e-05 s, 165 stiff ones "
                                             "5.76e-06 s (10 substeps; 309 evaluated at each)"));
+}
+
+TEST_CASE("report: the insertion loss in decibels, positive where the feature reduces motion") {
+  CHECK(report::insertion_loss_db(1.0, 10.0) == Approx(20.0));
+  CHECK(report::insertion_loss_db(2.0, 1.0) == Approx(-6.0206));
+  CHECK(report::insertion_loss_db(0.0, 0.0) == 0.0);
 }

@@ -26,6 +26,26 @@ std::string title(const Prediction& p) {
                      road.substr(0, at), site);
 }
 
+// The same soil run without the site's features, on OUT/soil-without (a box as the features'
+// run is, the same resolution): the insertion loss's other half.
+void soil_without_features(const Prediction& p, const Programs& programs, const fs::path& out,
+                           const std::string& duration, std::optional<double> middle) {
+  nlohmann::ordered_json run = soil_run(p, {{"file", "../loads.csv"}}, duration, middle);
+  run["site"].erase("features");
+  run["domain"]["shape"] = "box";
+  const fs::path file = out / "soil-without/run.json";
+  fs::create_directories(file.parent_path());
+  AtomicOutputFile text(file.string());
+  text.stream() << run_file_text(run);
+  text.commit();
+  Command soilfe(programs.soilfe());
+  soilfe.name = "soilfe (without the features)";
+  for (const std::string& a : {file.string(), std::string("--out"), file.parent_path().string()})
+    soilfe.argv.push_back(a);
+  soilfe.out = (out / "soil-without/soilfe.log").string(), soilfe.tee = true;
+  run_or_fail(soilfe);
+}
+
 // soilfe on OUT/soil under OUT/loads.csv, stepping the settled window unless a duration was
 // given, its output copied to OUT/soil/soilfe.log.
 void soil_stage(const Prediction& p, const Programs& programs, const fs::path& out) {
@@ -44,6 +64,7 @@ void soil_stage(const Prediction& p, const Programs& programs, const fs::path& o
     soilfe.argv.push_back(a);
   soilfe.out = (out / "soil/soilfe.log").string(), soilfe.tee = true;
   run_or_fail(soilfe);
+  if (p.given.without_features) soil_without_features(p, programs, out, duration, middle);
 }
 
 // Its output appended to `log` (empty: to the terminal).
@@ -91,12 +112,21 @@ std::vector<Command> vehicle_stage(const Prediction& p, const Programs& programs
 std::vector<Command> report_stage(const Prediction& p, const Programs& programs,
                                   const fs::path& out, const std::string& log) {
   const auto in = [&](const char* name) { return (out / name).string(); };
+  std::vector<std::string> report = {programs.prediction_report(),
+                                     "--loads",
+                                     in("loads.csv"),
+                                     "--axles",
+                                     in("axle_loads.csv"),
+                                     "--soil",
+                                     in("soil"),
+                                     "--site",
+                                     p.site_text,
+                                     "--out",
+                                     in("report.md")};
+  if (p.given.without_features) report.insert(report.end(), {"--without", in("soil-without")});
   return {
       errors_only({programs.plot("ground-vibration"), in("soil"), "8", title(p)}, log),
-      logged({programs.prediction_report(), "--loads", in("loads.csv"), "--axles",
-              in("axle_loads.csv"), "--soil", in("soil"), "--site", p.site_text, "--out",
-              in("report.md")},
-             log),
+      logged(report, log),
   };
 }
 

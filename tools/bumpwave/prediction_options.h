@@ -13,6 +13,8 @@ struct PredictOptions {
               build_dir, stage = "all", load_json, centre, bump, receivers_x, coarsening,
               domain;    // empty: soilfe's default (a box on a layered site, else a hemisphere)
   std::string scenario;  // the scenario file read first, if any
+  // soil.without_features: a second soil run without site.features, for the insertion loss.
+  bool without_features = false;
   // The scenario file's own site and receivers in soilfe's format (null: none), and the
   // site's description for the report.
   nlohmann::ordered_json site_json, receivers_json;

@@ -64,15 +64,24 @@ void read_scenario(PredictOptions& o, const std::string& file) {
     set_if_given(o.receivers_x, number(road, "receivers_x"));
   }
   if (root.has("soil")) {
-    const JsonObject soil =
-        root.object("soil", {"fmax", "radius", "domain", "duration", "centre", "coarsening_depth"});
+    const JsonObject soil = root.object("soil", {"fmax", "radius", "domain", "duration", "centre",
+                                                 "coarsening_depth", "without_features"});
     set_if_given(o.fmax, number(soil, "fmax"));
     set_if_given(o.radius, number(soil, "radius"));
     set_if_given(o.domain, text(soil, "domain"));
     set_if_given(o.duration, number(soil, "duration"));
     set_if_given(o.centre, number(soil, "centre"));
     set_if_given(o.coarsening, number(soil, "coarsening_depth"));
+    if (soil.has("without_features")) {
+      if (!soil.at("without_features").is_boolean())
+        soil.fail("without_features", "must be true or false");
+      o.without_features = soil.at("without_features").get<bool>();
+    }
   }
+  if (o.without_features && !(root.has("site") && ordered["site"].contains("features") &&
+                              !ordered["site"]["features"].empty()))
+    root.fail("soil",
+              "without_features compares a site with features to one without: give site.features");
   // The site and the receivers in soilfe's own format, checked by soilfe's validators (check.h).
   if (root.has("site")) {
     if (!ordered["site"].is_object()) root.fail("site", "must be an object (layers, halfspace)");

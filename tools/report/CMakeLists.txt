@@ -5,7 +5,7 @@ target_link_libraries(vibration_criteria PRIVATE bumpwave_io)
 bumpwave_warnings(vibration_criteria)
 
 # What the report says of the soil run, from its record (tested on its own).
-add_library(report_soil_record STATIC soil_record.cpp)
+add_library(report_soil_record STATIC soil_record.cpp insertion_loss.cpp)
 target_include_directories(report_soil_record PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(report_soil_record PUBLIC bumpwave_io PRIVATE fmt::fmt)
 bumpwave_warnings(report_soil_record)

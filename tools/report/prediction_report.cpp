@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "html_page.h"
+#include "insertion_loss.h"
 #include "io/atomic_output_file.h"
 #include "io/csv_file.h"
 #include "io/file_checksum.h"
@@ -290,6 +291,10 @@ int main(int argc, char** argv) {
       ->required();
   app.add_option("--soil", soil, "soilfe's output directory")->required();
   app.add_option("--site", site, "a line describing the site")->required();
+  std::string without;
+  app.add_option("--without", without,
+                 "soilfe's output directory for the same loads without the site's features (the "
+                 "insertion loss, side by side)");
   app.add_option("--out", out_path,
                  "report file (Markdown); a self-contained HTML page is written beside it")
       ->required();
@@ -312,6 +317,7 @@ int main(int argc, char** argv) {
     report::write_soil_model(out, record, site);
     const auto assessed = write_ppv(out, soil, wheel_tracks(loads), record);
     write_assessment(out, assessed);
+    if (!without.empty()) report::write_insertion_loss(out, soil, without);
     write_human_response(out, soil);
     write_assumptions(out, loads, record);
     const std::filesystem::path html_path =
