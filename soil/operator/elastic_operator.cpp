@@ -13,7 +13,14 @@ constexpr int geometry_arrays = 11;
 
 ElasticOperator::ElasticOperator(const NodalMesh& m, const MaterialAt& material,
                                  const std::vector<int>& owner, int rank,
-                                 const PerfectlyMatchedLayer& layer) {
+                                 const PerfectlyMatchedLayer& layer)
+    : ElasticOperator(m, material, owner, rank, layer, {}, nullptr) {}
+
+ElasticOperator::ElasticOperator(const NodalMesh& m, const MaterialAt& material,
+                                 const std::vector<int>& owner, int rank,
+                                 const PerfectlyMatchedLayer& layer,
+                                 const std::vector<char>& elastic,
+                                 const MaterialAt& elastic_material) {
   n_ = m.order() + 1, q_ = m.nodes_per_element();
   if (!batch_kernel(n_)) throw std::invalid_argument("spectral elements: the order must be 1 to 8");
   derivative_.resize(n_ * n_);
@@ -27,7 +34,7 @@ ElasticOperator::ElasticOperator(const NodalMesh& m, const MaterialAt& material,
   active_.resize(elements_list_.size());
   for (std::size_t i = 0; i < active_.size(); ++i)
     active_[i] = owner.empty() || owner[elements_list_[i]] >= 0;
-  const std::vector<double> point_mass = store_geometry(m, material);
+  const std::vector<double> point_mass = store_geometry(m, material, elastic, elastic_material);
   store_layer(m, layer);
   plan_ = SharePlan(m, batch_owner, rank, elements_list_, element_nodes_);
   // The mass, summed like the forces.
@@ -75,8 +82,9 @@ void ElasticOperator::take_elements(const NodalMesh& m, const std::vector<int>& 
     }
 }
 
-std::vector<double> ElasticOperator::store_geometry(const NodalMesh& m,
-                                                    const MaterialAt& material) {
+std::vector<double> ElasticOperator::store_geometry(const NodalMesh& m, const MaterialAt& material,
+                                                    const std::vector<char>& elastic,
+                                                    const MaterialAt& elastic_material) {
   geometry_.assign(static_cast<std::size_t>(batches_) * kernel_lanes * geometry_arrays * q_, 0.0);
   std::vector<double> scale(static_cast<std::size_t>(batches_) * kernel_lanes * q_, 1.0);
   std::vector<double> point_mass(static_cast<std::size_t>(elements_) * q_);
@@ -101,7 +109,10 @@ std::vector<double> ElasticOperator::store_geometry(const NodalMesh& m,
           for (int a = 0; a < 3; ++a)
             for (int b = 0; b < 3; ++b) geometry(e, 3 * a + b, p) = B(a, b);
           // Just inside the cell: a point on a layer interface takes this cell's layer.
-          const PointMaterial mat = material(m.position(source, (1 - 1e-9) * r));
+          const Eigen::Vector3d inside_cell = m.position(source, (1 - 1e-9) * r);
+          const PointMaterial mat = !elastic.empty() && elastic[source]
+                                        ? elastic_material(inside_cell)
+                                        : material(inside_cell);
           geometry(e, 9, p) = inside ? mat.lambda / wdet : 0.0;
           geometry(e, 10, p) = inside ? mat.mu / wdet : 0.0;
           scale[(static_cast<std::size_t>(e / kernel_lanes) * q_ + p) * kernel_lanes +

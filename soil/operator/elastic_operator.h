@@ -49,6 +49,11 @@ class ElasticOperator {
   ElasticOperator(const NodalMesh& mesh, const MaterialAt& material,
                   const std::vector<int>& owner = {}, int rank = 0,
                   const PerfectlyMatchedLayer& layer = {});
+  // The same with the elements marked in `elastic` (per element of the mesh) taking
+  // `elastic_material` instead (local time stepping's substepped elements: no memory).
+  ElasticOperator(const NodalMesh& mesh, const MaterialAt& material, const std::vector<int>& owner,
+                  int rank, const PerfectlyMatchedLayer& layer, const std::vector<char>& elastic,
+                  const MaterialAt& elastic_material);
 
   // y = K (x - s z) for fields of 3 DOFs per node (ux, uy, uz), node after node; `stride`
   // apart when they are columns of a row-major matrix of load cases. z may be null (s z = 0);
@@ -82,7 +87,9 @@ class ElasticOperator {
   void run_kernel(const double* x, const double* z, double* y, long stride, LayerState* layer,
                   int column) const;
   // The geometry and moduli per point; returns each point's mass.
-  std::vector<double> store_geometry(const NodalMesh& mesh, const MaterialAt& material);
+  std::vector<double> store_geometry(const NodalMesh& mesh, const MaterialAt& material,
+                                     const std::vector<char>& elastic,
+                                     const MaterialAt& elastic_material);
 
   int n_ = 0, q_ = 0, elements_ = 0, batches_ = 0;
   std::vector<int> elements_list_;  // this process's elements, ascending

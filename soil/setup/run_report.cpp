@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "io/file_checksum.h"
+#include "mesh/box_mesh.h"
 #include "mesh/nodal_mesh.h"
 
 namespace soil {
@@ -30,6 +31,13 @@ void print_spectral_estimate(const PreparedRun& p) {
       "  spectral elements of order {}: {} GLL nodes, {} DOFs; estimated: {:.0f} steps, memory "
       "{:.0f} MB, stepping {:.0f} s on two cores\n",
       p.run.order, nodes, 3 * nodes, e.steps, e.memory_mb, e.stepping_seconds);
+  // The estimate takes one step for all; thin stiff cells are substepped once the run has
+  // measured them (stepping/time_levels.h), at a fraction of that cost.
+  if (p.mesh.shape == DomainShape::box && p.run.local_steps != false &&
+      box_thinnest_cell(p.layout.box) < 0.5 * p.resolution.element_size)
+    fmt::print(
+        "  (one step for all, set by the thinnest cells: local time stepping, chosen when the "
+        "run starts, may take a fraction of it)\n");
 }
 
 }  // namespace

@@ -120,6 +120,8 @@ PerfectlyMatchedLayer absorbing_layer(const PreparedRun& p) {
                                        p.run.site.fastest_pressure_speed(), p.run.layer_reflection);
 }
 
+constexpr double coarse_step_margin = 0.6;
+
 // Local time stepping where the run asks for it or where it evaluates at most half as many
 // elements per simulated second (time.local_steps); decided on the whole model, so the same on
 // every process. One level (inactive) otherwise.
@@ -127,10 +129,13 @@ TimeLevels time_levels(const GroundModel& whole, const RunDescription& run, doub
   if ((run.time_step && run.local_steps != true) || run.local_steps == false) return {};
   TimeLevels levels = choose_time_levels(whole.mesh(), run.site, limit);
   if (!levels.active() || (!run.local_steps && levels.estimated_speedup < 2)) return {};
-  // The coarse step as the coarse part of the operator allows it (the estimate took the cells'
-  // spacing only).
+  // The coarse step as the coarse part of the operator and the cells' estimate allow it, with
+  // a margin: at that step a slab's run (0.4 m of concrete at the surface) grew without bound
+  // after 0.2 s, at 0.6 of it stayed bounded and decayed (measured; Diaz & Grote note that the
+  // scheme's own limit lies below the coarse part's). A time.step given caps it as it is.
   const double coarse =
-      std::min({levels.step, coarse_stable_step(whole, levels), run.time_step.value_or(INFINITY)});
+      std::min(coarse_step_margin * std::min(levels.step, coarse_stable_step(whole, levels)),
+               run.time_step.value_or(INFINITY));
   const int elements = whole.mesh().elements();
   levels.ratio = static_cast<int>(std::ceil(coarse / limit * (1 - 1e-12)));
   levels.step = coarse;
@@ -138,6 +143,7 @@ TimeLevels time_levels(const GroundModel& whole, const RunDescription& run, doub
   levels.estimated_speedup =
       (elements / limit) /
       ((elements - levels.fine_elements + double(levels.ratio) * levels.inner_elements) / coarse);
+  if (!run.local_steps && levels.estimated_speedup < 2) return {};
   return levels;
 }
 
@@ -175,9 +181,11 @@ std::vector<Receivers> simulate_cases(const PreparedRun& p, const SimulationOpti
     if (levels.active())
       fmt::print(
           "local time stepping: {} of {} elements step {:.3g} s ({} substeps per step of {:.3g} "
-          "s), {} evaluated at each substep; estimated {:.1f}x fewer element evaluations\n",
+          "s), {} evaluated at each substep; estimated {:.1f}x fewer element evaluations{}\n",
           levels.fine_elements, whole->mesh().elements(), dt / levels.ratio, levels.ratio, dt,
-          levels.inner_elements, levels.estimated_speedup);
+          levels.inner_elements, levels.estimated_speedup,
+          whole->damping().active() ? "; the substepped elements elastic (their damping left out)"
+                                    : "");
     else if (run.local_steps == true)
       fmt::print("local time stepping: nothing to gain, one step for all elements\n");
     if (layer.active() && layer.axis_aligned())

@@ -106,15 +106,20 @@ GroundModel::GroundModel(NodalMesh mesh, const SoilProfile& site, double max_fre
     for (int c = 0; c < 3; ++c) border_dofs_.push_back(3L * b.node + c);
 }
 
-ElasticOperator GroundModel::part_stiffness(const std::vector<char>& included,
-                                            bool without_layer) const {
+ElasticOperator GroundModel::part_stiffness(const std::vector<char>& included, bool without_layer,
+                                            const std::vector<char>& elastic) const {
   std::vector<int> owner(mesh_.elements());
   for (int e = 0; e < mesh_.elements(); ++e) {
     const int process = owner_.empty() ? 0 : owner_[e];
     owner[e] = included[e] ? process : -2 - process;  // (elastic_operator.h)
   }
+  const SoilProfile& site = site_;
+  const MaterialAt given = [&site](const Eigen::Vector3d& p) {
+    const Material& m = site.at(p.x(), p.y(), -p.z());
+    return PointMaterial{m.lame_lambda(), m.shear_modulus(), m.density, 0.0};
+  };
   return ElasticOperator(mesh_, unrelaxed(site_, damping_), owner, rank_,
-                         without_layer ? PerfectlyMatchedLayer{} : layer_);
+                         without_layer ? PerfectlyMatchedLayer{} : layer_, elastic, given);
 }
 
 void GroundModel::add_far_field(const CaseMatrix& x, CaseMatrix& y) const {

@@ -40,8 +40,9 @@ class GroundModel {
   // The stiffness of the elements marked in `included` alone (this process's of them), with
   // the same material and, unless `without_layer`, layer: local time stepping's levels
   // (stepping/time_levels.h).
-  ElasticOperator part_stiffness(const std::vector<char>& included,
-                                 bool without_layer = false) const;
+  // The elements marked in `elastic` take the site's given moduli and no memory.
+  ElasticOperator part_stiffness(const std::vector<char>& included, bool without_layer = false,
+                                 const std::vector<char>& elastic = {}) const;
   const ViscoelasticDamping& damping() const { return damping_; }
   const std::vector<BorderNode>& border() const { return border_; }  // this process's
   // y += (the infinite elements' stiffness less the springs') x: the static border's part,

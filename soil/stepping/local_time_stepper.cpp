@@ -253,7 +253,11 @@ void step_local_time_steps(const GroundModel& model, const TimeLevels& levels, d
   // the layer's mass terms: where a stiff layer runs into the absorbing layer it is plain
   // ground, its waves taken by the dashpots on the border and the layer beneath. (The layer's
   // memory cannot follow the substeps, which restart from rest at every step.)
-  const ElasticOperator fine_op = model.part_stiffness(levels.inner_element, true);
+  // The fine elements elastic, at their given speeds: their memory variables' force, held
+  // over a step, would act on them at the coarse rate (the stiff layer's damping against the
+  // ground's: measured, a concrete slab's grew without bound).
+  const ElasticOperator fine_op =
+      model.part_stiffness(levels.inner_element, true, levels.fine_element);
   LayerState coarse_layer = coarse_op.start_layer(dt, static_cast<int>(k));
   LayerState fine_layer = fine_op.start_layer(substep, static_cast<int>(k));
   const NodeLists lists = node_lists(model, levels);
@@ -329,9 +333,14 @@ void step_local_time_steps(const GroundModel& model, const TimeLevels& levels, d
     model.fill_hanging(next);
     model.fill_hanging(s.v);
     if (mechanisms) model.fill_hanging(z);
-    if (step % 64 == 0 && !s.v.allFinite())
+    // Divergence, once there, fills the mesh within steps; under local time stepping it can
+    // also grow slowly from the stiff elements: a velocity no traffic gives the ground (10 m/s)
+    // is taken as its sign.
+    if (step % 64 == 0 && (!s.v.allFinite() || s.v.cwiseAbs().maxCoeff() > 10))
       throw std::runtime_error(
-          fmt::format("local time stepping: the solution diverged at t = {:.4g} s", s.t));
+          fmt::format("local time stepping: the solution diverged at t = {:.4g} s (run again with "
+                      "time.local_steps false)",
+                      s.t));
     sample(s);
     s.u.swap(next);
     s.t += dt;
