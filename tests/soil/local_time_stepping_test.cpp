@@ -85,7 +85,7 @@ TEST_CASE("local time stepping: a stiff layer substepped follows the small step 
 
 // The paved site of issue 23 (0.2 m of asphalt c_s 1000 and 0.3 m of base c_s 300 over c_s
 // 200; Ricker 20 Hz, f_max 50, box of 24 m with its absorbing layer), by itself substepped,
-// to 8 m (the benchmark's 16 m takes 0.2 s more: bench_layered_site --paved measured 0.28,
+// to 8 m (the benchmark's 16 m takes 0.2 s more: bench_layered_site --paved measured 0.20,
 // 0.42, 0.69, 2.08 % at 2, 4, 8, 16 m).
 TEST_CASE("local time stepping: a paved site against the layered reference", "[layered]") {
   const std::vector<double> distances = {2, 4, 8};
