@@ -5,8 +5,11 @@
 // part of the forces (the field with the fine unknowns masked, plus the loads) and advances
 // the unknowns the fine elements reach by `ratio` leapfrog substeps under it and the fine
 // part (the field with only the fine unknowns, evaluated each substep); every other unknown
-// takes the plain step. Undamped, the scheme keeps a discrete energy as central differences
-// do; the layer's memory, the dashpots and the viscoelastic memory go at each unknown's rate.
+// takes the plain step; u_{n+1} = 2 y_p - u_{n-1} becomes the half-step velocity's increment.
+// Undamped, the scheme keeps a discrete energy as central differences do. The dashpots, the
+// damping and the memory variables go at the coarse step for every unknown; the substepped
+// elements are elastic at their given speeds, and plain ground where they run into the
+// absorbing layer (docs/soil-engine.md: both measured necessary).
 #include "stepping/ground_model.h"
 #include "stepping/stepping_state.h"
 #include "stepping/time_levels.h"
