@@ -122,11 +122,14 @@ PerfectlyMatchedLayer absorbing_layer(const PreparedRun& p) {
 
 constexpr double coarse_step_margin = 0.6;
 
-// Local time stepping where the run asks for it or where it evaluates at most half as many
-// elements per simulated second (time.local_steps); decided on the whole model, so the same on
-// every process. One level (inactive) otherwise.
+// Local time stepping where the run asks for it or, on a site without features, where it
+// evaluates at most half as many elements per simulated second (time.local_steps); decided on
+// the whole model, so the same on every process. One level (inactive) otherwise.
 TimeLevels time_levels(const GroundModel& whole, const RunDescription& run, double limit) {
   if ((run.time_step && run.local_steps != true) || run.local_steps == false) return {};
+  // Where features are, only when asked: under the truck's loads a concrete slab's run diverged
+  // at 0.25 s even with the coarse step's margin (a pulse's had not); layers alone have held.
+  if (!run.local_steps && !run.site.features().empty()) return {};
   TimeLevels levels = choose_time_levels(whole.mesh(), run.site, limit);
   if (!levels.active() || (!run.local_steps && levels.estimated_speedup < 2)) return {};
   // The coarse step as the coarse part of the operator and the cells' estimate allow it, with
