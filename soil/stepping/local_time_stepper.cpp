@@ -43,6 +43,8 @@ void apply_cases(const ElasticOperator& op, const CaseMatrix& x, const CaseMatri
 struct Rate {
   double dt = 0, leak = 1;
   std::vector<double> keep, take;  // the memory variables' trapezoidal rule
+  // Per border node, (M + dt/2 C)^-1 and M - dt/2 C (a constrained component out of both).
+  std::vector<Eigen::Matrix3d> implicit_inverse, explicit_part;
 };
 
 // The node-by-node part of the scheme, at either rate: the springs' and the layer's forces
@@ -72,7 +74,24 @@ class NodeUpdate {
   }
 
   Rate rate(double dt) const {
-    Rate r{dt, std::exp(-shift_ * dt), {}, {}};
+    Rate r{dt, std::exp(-shift_ * dt), {}, {}, {}, {}};
+    const Eigen::VectorXd& mass = model_.stiffness().lumped_mass();
+    for (const BorderNode& border : model_.border()) {
+      const int node = border.node, i = layer_index_[node];
+      const Eigen::Matrix3d M = mass.segment<3>(3 * node).asDiagonal();
+      const Eigen::Matrix3d C =
+          border.damping() + (i >= 0 ? model_.layer_nodes()[i].damping : 0.0) * M;
+      Eigen::Matrix3d implicit = M + 0.5 * dt * C, explicit_part = M - 0.5 * dt * C;
+      for (int c = 0; c < 3; ++c)
+        if (inverse_mass_[3 * node + c] == 0) {
+          implicit.row(c).setZero(), implicit.col(c).setZero(), implicit(c, c) = 1;
+          explicit_part.row(c).setZero();
+        }
+      Eigen::Matrix3d inverse = implicit.inverse();
+      for (int c = 0; c < 3; ++c)
+        if (inverse_mass_[3 * node + c] == 0) inverse.col(c).setZero();
+      r.implicit_inverse.push_back(inverse), r.explicit_part.push_back(explicit_part);
+    }
     const ViscoelasticDamping& d = model_.damping();
     for (double frequency : d.relaxation_frequencies) {
       const double h = 0.5 * dt * frequency;
@@ -141,18 +160,9 @@ class NodeUpdate {
       }
       return;
     }
-    const Eigen::VectorXd& mass = model_.stiffness().lumped_mass();
-    const Eigen::Matrix3d M = mass.segment<3>(3 * node).asDiagonal();
-    const Eigen::Matrix3d C = model_.border()[b].damping() + layer_damping * M;
-    Eigen::Matrix3d implicit = M + 0.5 * r.dt * C, explicit_part = M - 0.5 * r.dt * C;
-    for (int c = 0; c < 3; ++c)
-      if (inverse_mass_[3 * node + c] == 0) {
-        implicit.row(c).setZero(), implicit.col(c).setZero(), implicit(c, c) = 1;
-        explicit_part.row(c).setZero();
-      }
-    Eigen::Matrix3d inverse = implicit.inverse();
-    for (int c = 0; c < 3; ++c)
-      if (inverse_mass_[3 * node + c] == 0) inverse.col(c).setZero();
+    const Eigen::Matrix3d M = model_.stiffness().lumped_mass().segment<3>(3 * node).asDiagonal();
+    const Eigen::Matrix3d& inverse = r.implicit_inverse[b];
+    const Eigen::Matrix3d& explicit_part = r.explicit_part[b];
     for (long j = 0; j < k_; ++j) {
       Eigen::Vector3d previous, increment;
       for (int c = 0; c < 3; ++c)
@@ -201,7 +211,7 @@ class NodeUpdate {
 // This process's unknowns (never a hanging node), by level: the coarse ones the fine elements
 // never reach, the inner ones, and among those the fine ones.
 struct NodeLists {
-  std::vector<int> coarse, inner, fine, not_fine;
+  std::vector<int> coarse, inner, fine;
 };
 
 NodeLists node_lists(const GroundModel& model, const TimeLevels& levels) {
@@ -211,7 +221,7 @@ NodeLists node_lists(const GroundModel& model, const TimeLevels& levels) {
   for (int node : model.stiffness().nodes()) {
     if (hanging[node]) continue;
     (levels.inner_node[node] ? lists.inner : lists.coarse).push_back(node);
-    (levels.fine_node[node] ? lists.fine : lists.not_fine).push_back(node);
+    if (levels.fine_node[node]) lists.fine.push_back(node);
   }
   return lists;
 }
