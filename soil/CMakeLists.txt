@@ -10,6 +10,7 @@
 #   stepping   the ground model, its static solve, stable step and explicit stepper
 #   output     receivers and their products, surface snapshots
 #   simulation one run from its description to its receivers and record
+#   transfer   the ground's transfer functions by reciprocity, their file, load cases from them
 # The spectral kernel shares its element batches and nodes among the cores (OpenMP).
 find_package(OpenMP REQUIRED)
 find_package(MPI REQUIRED COMPONENTS CXX)
@@ -33,8 +34,9 @@ add_subdirectory(operator)
 add_subdirectory(stepping)
 add_subdirectory(output)
 add_subdirectory(simulation)
+add_subdirectory(transfer)
 
 add_executable(soilfe main.cpp)
-target_link_libraries(soilfe PRIVATE soil_simulation CLI11::CLI11 MPI::MPI_CXX OpenMP::OpenMP_CXX)
+target_link_libraries(soilfe PRIVATE soil_transfer CLI11::CLI11 MPI::MPI_CXX OpenMP::OpenMP_CXX)
 bumpwave_warnings(soilfe)
 bumpwave_install_program(soilfe)

@@ -24,6 +24,10 @@
 #include "setup/run_report.h"
 #include "simulation/run_record.h"
 #include "simulation/simulation.h"
+#include "transfer/transfer_file.h"
+#include "transfer/transfer_key.h"
+#include "transfer/transfer_receivers.h"
+#include "transfer/transfer_run.h"
 
 namespace {
 
@@ -41,6 +45,51 @@ void share_cores() {
 
 int run(int argc, char** argv);
 
+// The receivers of every load case by way of the ground's transfer functions in `path`: those
+// there when they are of this site, mesh and receivers and their window is long enough, else
+// computed first (every process steps them) and written there.
+std::vector<soil::Receivers> receivers_by_transfer(const soil::PreparedRun& prepared,
+                                                   const std::string& path, bool quiet,
+                                                   soil::SimulationSummary& summary,
+                                                   nlohmann::json& record) {
+  const bool root = soil::world().root();
+  const std::string key =
+      soil::transfer_key(prepared, soil::make_nodal_mesh(prepared.mesh, prepared.run.order));
+  std::optional<soil::TransferFunctions> t;
+  if (soil::transfer_file_key(path) == key) {
+    soil::TransferFunctions stored = soil::read_transfer_file(path);
+    if (stored.duration >= prepared.run.duration * (1 - 1e-12)) t = std::move(stored);
+  }
+  const bool reused = t.has_value();
+  soil::TransferRunSummary built;
+  if (reused) {
+    if (root) fmt::print("transfer functions: {} (key {}), reused\n", path, key);
+  } else {
+    soil::SimulationOptions options;
+    options.progress = !quiet;
+    t = soil::compute_transfer_functions(prepared, options, prepared.run.duration, &built);
+    if (!root) return {};
+    soil::write_transfer_file(*t, path);
+    fmt::print("transfer functions: {} (key {}), computed in {:.1f} s\n", path, key,
+               built.seconds_setup + built.seconds_stepping);
+  }
+  if (!root) return {};
+  std::vector<soil::Receivers> receivers = soil::receivers_from_transfer(prepared, *t);
+  for (soil::Receivers& r : receivers) r.limit_band(prepared.run.max_frequency);
+  summary.time_step = t->time_step;
+  summary.steps = std::lround(std::ceil(prepared.run.duration / t->time_step));
+  summary.processes = soil::world().size;
+  summary.seconds_setup = built.seconds_setup, summary.seconds_stepping = built.seconds_stepping;
+  record = {{"file", path},
+            {"key", key},
+            {"reused", reused},
+            {"window_s", t->duration},
+            {"recorded_s", t->recorded},
+            {"strip_nodes", t->nodes.size()},
+            {"bins", t->bins}};
+  return receivers;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -56,7 +105,7 @@ int main(int argc, char** argv) {
 namespace {
 
 int run(int argc, char** argv) {
-  std::string run_file, out_dir;
+  std::string run_file, out_dir, transfer;
   bool check = false, quiet = false, allow_large = false;
   CLI::App app{"soilfe: time-domain finite element model of the ground under moving tyre loads"};
   app.set_version_flag("--version", "soilfe (Bumpwave " BUMPWAVE_VERSION ")");
@@ -65,6 +114,11 @@ int run(int argc, char** argv) {
   app.add_flag("--check", check,
                "check the run and load files and report the resolution and mesh; compute nothing");
   app.add_flag("--quiet", quiet, "no progress line");
+  app.add_option("--transfer", transfer,
+                 "the receivers by reciprocity from the ground's transfer functions in FILE "
+                 "(docs/transfer-format.md): reused when of this site, mesh, receivers and a "
+                 "window at least as long, else computed and written there")
+      ->type_name("FILE");
   app.add_flag("--allow-large", allow_large,
                "run even what the estimate says exceeds this machine's memory or 2e7 steps");
   CLI11_PARSE(app, argc, argv);
@@ -85,12 +139,19 @@ int run(int argc, char** argv) {
     if (root) staging.emplace(out_dir);
     const std::string write_to = root ? staging->path().string() : out_dir;
     soil::SimulationSummary summary;
-    const auto receivers = soil::simulate(
-        prepared, {.progress = !quiet, .output_directory = write_to, .allow_large = allow_large},
-        &summary);
+    nlohmann::json transfer_record;
+    const auto receivers =
+        transfer.empty()
+            ? soil::simulate(
+                  prepared,
+                  {.progress = !quiet, .output_directory = write_to, .allow_large = allow_large},
+                  &summary)
+            : receivers_by_transfer(prepared, transfer, quiet, summary, transfer_record);
     if (!root) return 0;
     // The record beside the results, and in each load case's folder (a study moves those).
-    const std::string record = soil::run_record(prepared, summary).dump(2) + "\n";
+    nlohmann::json run_record = soil::run_record(prepared, summary);
+    if (!transfer.empty()) run_record["transfer"] = transfer_record;
+    const std::string record = run_record.dump(2) + "\n";
     bumpwave::write_atomically(std::filesystem::path(write_to) / "run_record.json", record);
     std::string written;
     for (std::size_t i = 0; i < receivers.size(); ++i) {

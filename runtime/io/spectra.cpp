@@ -67,12 +67,15 @@ std::vector<double> filtered(const std::vector<double>& x, double dt,
   return y;
 }
 
+double low_pass_gain(double f, double cutoff) {
+  if (f >= cutoff) return 0;
+  return f <= 0.8 * cutoff
+             ? 1.0
+             : 0.5 + 0.5 * std::cos(std::numbers::pi * (f - 0.8 * cutoff) / (0.2 * cutoff));
+}
+
 std::vector<double> low_pass(const std::vector<double>& x, double dt, double cutoff) {
-  const double pi = std::numbers::pi;
-  auto taper = [&](double f) {
-    return std::complex<double>(
-        f <= 0.8 * cutoff ? 1.0 : 0.5 + 0.5 * std::cos(pi * (f - 0.8 * cutoff) / (0.2 * cutoff)));
-  };
+  auto taper = [&](double f) { return std::complex<double>(low_pass_gain(f, cutoff)); };
   return filtered(x, dt, taper, cutoff);
 }
 

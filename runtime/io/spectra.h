@@ -21,6 +21,8 @@ std::vector<double> amplitude_spectrum(const std::vector<double>& signal, double
 // sum kept below 0.8 f_c, cut above f_c, a cosine taper between. PPV is read from this (the
 // band the mesh resolves; content above it is the mesh's, not the ground's).
 std::vector<double> low_pass(const std::vector<double>& signal, double dt, double cutoff_hz);
+// That filter's gain at f: 1 to 0.8 f_c, a cosine taper to 0 at f_c.
+double low_pass_gain(double f, double cutoff_hz);
 
 // The signal through a linear filter of frequency response H(f), applied in the frequency
 // domain: padded with zeros to twice its length (no wrap-around), its Fourier sum at each

@@ -39,6 +39,13 @@ void Receivers::record(double t, const CaseMatrix& u, const CaseMatrix& v, Eigen
   }
 }
 
+void Receivers::append(double t, const std::vector<Eigen::Matrix<double, 6, 1>>& motion) {
+  if (motion.size() != points_.size())
+    throw std::invalid_argument("receivers: one motion per receiver expected");
+  times_.push_back(t);
+  for (std::size_t r = 0; r < points_.size(); ++r) motion_[r].push_back(motion[r]);
+}
+
 void Receivers::add_displacement(const CaseMatrix& u, Eigen::Index column) {
   for (std::size_t r = 0; r < points_.size(); ++r) {
     Eigen::Vector3d steady = Eigen::Vector3d::Zero();

@@ -30,6 +30,13 @@ class Receivers {
   const std::vector<double>& times() const { return times_; }
   // The nodes receiver r reads (of the face under it).
   const std::vector<int>& nodes(std::size_t receiver) const { return points_[receiver].nodes; }
+  // Their shape functions' values at the receiver (its motion is their weighted sum).
+  const std::vector<double>& weights(std::size_t receiver) const {
+    return points_[receiver].weights;
+  }
+  // Appends one sample of every receiver's motion (u, v): a history computed elsewhere
+  // (transfer/transfer_receivers.h).
+  void append(double t, const std::vector<Eigen::Matrix<double, 6, 1>>& motion);
   // Its history as one array (6 values per recorded time), and back: for gathering the
   // receivers of several processes on one.
   std::vector<double> history(std::size_t receiver) const;

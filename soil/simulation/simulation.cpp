@@ -15,6 +15,7 @@
 #include "parallel/parallel.h"
 #include "setup/run_estimate.h"
 #include "simulation/case_outputs.h"
+#include "simulation/run_model.h"
 #include "stepping/explicit_stepper.h"
 #include "stepping/ground_model.h"
 #include "stepping/local_time_stepper.h"
@@ -50,10 +51,6 @@ void print_damping(const ViscoelasticDamping& d, double max_frequency) {
   fmt::print("viscoelastic damping ({} mechanisms, {}):{}\n  phase speed over the given one:{}\n",
              d.weights.size(), model, ratios.substr(0, ratios.size() - 1),
              speeds.substr(0, speeds.size() - 1));
-}
-
-std::optional<double> symmetry_plane(const PreparedRun& p) {
-  return p.layout.mesh.half ? std::optional<double>(p.mesh.centre.y()) : std::nullopt;
 }
 
 // The initial loads' static state, when they are large enough to matter: a load of less than
@@ -108,48 +105,6 @@ void gather_receivers(std::vector<Receivers>& receivers, const std::vector<int>&
     }
 }
 
-// The border's perfectly matched layer for the run (none: inactive).
-PerfectlyMatchedLayer absorbing_layer(const PreparedRun& p) {
-  const double thickness = p.layout.absorbing_layer;
-  if (thickness <= 0) return {};
-  if (p.mesh.shape == DomainShape::box)
-    return PerfectlyMatchedLayer::design_box(p.mesh.centre, p.mesh.extent, thickness,
-                                             p.run.site.fastest_pressure_speed(),
-                                             p.run.layer_reflection);
-  return PerfectlyMatchedLayer::design(p.mesh.centre, p.mesh.radius, thickness,
-                                       p.run.site.fastest_pressure_speed(), p.run.layer_reflection);
-}
-
-constexpr double coarse_step_margin = 0.6;
-
-// Local time stepping where the run asks for it or, on a site without features, where it
-// evaluates at most half as many elements per simulated second (time.local_steps); decided on
-// the whole model, so the same on every process. One level (inactive) otherwise.
-TimeLevels time_levels(const GroundModel& whole, const RunDescription& run, double limit) {
-  if ((run.time_step && run.local_steps != true) || run.local_steps == false) return {};
-  // Where features are, only when asked: under the truck's loads a concrete slab's run diverged
-  // at 0.25 s even with the coarse step's margin (a pulse's had not); layers alone have held.
-  if (!run.local_steps && !run.site.features().empty()) return {};
-  TimeLevels levels = choose_time_levels(whole.mesh(), run.site, limit);
-  if (!levels.active() || (!run.local_steps && levels.estimated_speedup < 2)) return {};
-  // The coarse step as the coarse part of the operator and the cells' estimate allow it, with
-  // a margin: at that step a slab's run (0.4 m of concrete at the surface) grew without bound
-  // after 0.2 s, at 0.6 of it stayed bounded and decayed (measured; Diaz & Grote note that the
-  // scheme's own limit lies below the coarse part's). A time.step given caps it as it is.
-  const double coarse =
-      std::min(coarse_step_margin * std::min(levels.step, coarse_stable_step(whole, levels)),
-               run.time_step.value_or(INFINITY));
-  const int elements = whole.mesh().elements();
-  levels.ratio = static_cast<int>(std::ceil(coarse / limit * (1 - 1e-12)));
-  levels.step = coarse;
-  if (levels.ratio < 2) return {};
-  levels.estimated_speedup =
-      (elements / limit) /
-      ((elements - levels.fine_elements + double(levels.ratio) * levels.inner_elements) / coarse);
-  if (!run.local_steps && levels.estimated_speedup < 2) return {};
-  return levels;
-}
-
 std::vector<Receivers> simulate_cases(const PreparedRun& p, const SimulationOptions& options,
                                       SimulationSummary* summary) {
   const auto start = std::chrono::steady_clock::now();
@@ -165,7 +120,7 @@ std::vector<Receivers> simulate_cases(const PreparedRun& p, const SimulationOpti
   CaseOutputs outputs(p, surface, p.mesh, options);
   const double limit = stable_time_step(*whole);
   const TimeLevels levels = time_levels(*whole, run, limit);
-  const double dt = levels.active() ? levels.step : std::min(run.time_step.value_or(limit), limit);
+  const double dt = run_time_step(run, levels, limit);
   const long steps = std::lround(std::ceil(run.duration / dt));
   // The estimate's bound, on the step the mesh allows (a finer mesh than estimated, or a
   // smaller step given, must not step for days).

@@ -1,0 +1,35 @@
+#pragma once
+// The sampling both sides of the transfer functions share: a window's samples at the
+// receivers' rate, and the transform's length that holds a window's loads, their taper to
+// zero after it and the recorded response without wrapping round.
+#include <cmath>
+
+namespace soil {
+
+// The loads' change is tapered to zero over this long after the window: a sudden removal
+// would ring through the band limit's filter into the window's end.
+constexpr double load_taper_seconds = 0.1;
+
+// Samples a window of `duration` takes at every `stride` of steps of dt (as the receivers
+// record: steps 0, stride, ... below ceil(duration / dt)).
+inline long window_samples(double duration, double dt, int stride) {
+  const long steps = std::lround(std::ceil(duration / dt));
+  return (steps + stride - 1) / stride;
+}
+
+inline long taper_samples(double sample_step) {
+  return std::lround(std::ceil(load_taper_seconds / sample_step));
+}
+
+// The smallest 2^a 3^b 5^c at least window + taper + recorded (fast transforms).
+inline int transform_length(long window, long recorded, double sample_step) {
+  const long least = window + taper_samples(sample_step) + recorded;
+  for (long n = least;; ++n) {
+    long m = n;
+    for (long f : {2L, 3L, 5L})
+      while (m % f == 0) m /= f;
+    if (m == 1) return static_cast<int>(n);
+  }
+}
+
+}  // namespace soil
