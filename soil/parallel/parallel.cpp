@@ -46,6 +46,13 @@ std::vector<int> lowest_ranks_where(const std::vector<char>& mine) {
   return lowest;
 }
 
+double max_over_processes(double value) {
+  if (world().size == 1) return value;
+  double largest = value;
+  MPI_Allreduce(&value, &largest, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+  return largest;
+}
+
 void sum_to_root(std::vector<double>& values) {
   const Processes p = world();
   if (p.size == 1) return;

@@ -26,6 +26,9 @@ int lowest_rank_where(bool mine);
 // Each entry's lowest rank for which `mine` holds there (one collective for all).
 std::vector<int> lowest_ranks_where(const std::vector<char>& mine);
 
+// The largest of `value` over the processes, on every process.
+double max_over_processes(double value);
+
 // The sum over the processes of `values`, on the root (the others' left as they were).
 void sum_to_root(std::vector<double>& values);
 

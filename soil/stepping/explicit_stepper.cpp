@@ -10,7 +10,7 @@ namespace soil {
 
 void step_central_differences(const GroundModel& model, double dt, double duration,
                               const CaseForces& forces, const StateSampler& sample,
-                              const CaseMatrix& initial) {
+                              const CaseMatrix& initial, const StopCondition& stop) {
   if (!(dt > 0) || !(duration > 0))
     throw std::invalid_argument("explicit scheme: dt and duration must be positive");
   const long n = model.dofs(), k = initial.cols();
@@ -214,6 +214,7 @@ void step_central_differences(const GroundModel& model, double dt, double durati
       throw std::runtime_error(
           fmt::format("explicit scheme: the solution diverged at t = {:.4g} s", s.t));
     sample(s);
+    if (stop && stop()) return;
     s.u.swap(next);
     s.t += dt;
   }

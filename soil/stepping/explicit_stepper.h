@@ -9,6 +9,6 @@ namespace soil {
 // dashpots node by node implicitly (they do not limit the step).
 void step_central_differences(const GroundModel& model, double dt, double duration,
                               const CaseForces& forces, const StateSampler& sample,
-                              const CaseMatrix& initial);
+                              const CaseMatrix& initial, const StopCondition& stop = {});
 
 }  // namespace soil

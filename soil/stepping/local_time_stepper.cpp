@@ -250,7 +250,7 @@ double coarse_stable_step(const GroundModel& whole, const TimeLevels& levels) {
 
 void step_local_time_steps(const GroundModel& model, const TimeLevels& levels, double duration,
                            const CaseForces& forces, const StateSampler& sample,
-                           const CaseMatrix& initial) {
+                           const CaseMatrix& initial, const StopCondition& stop) {
   const long n = model.dofs(), k = initial.cols();
   const double dt = levels.step, substep = dt / levels.ratio;
   if (!(dt > 0) || !(duration > 0) || initial.rows() != n)
@@ -352,6 +352,7 @@ void step_local_time_steps(const GroundModel& model, const TimeLevels& levels, d
                       "time.local_steps false)",
                       s.t));
     sample(s);
+    if (stop && stop()) return;
     s.u.swap(next);
     s.t += dt;
   }

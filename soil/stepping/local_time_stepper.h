@@ -18,7 +18,7 @@ namespace soil {
 
 void step_local_time_steps(const GroundModel& model, const TimeLevels& levels, double duration,
                            const CaseForces& forces, const StateSampler& sample,
-                           const CaseMatrix& initial);
+                           const CaseMatrix& initial, const StopCondition& stop = {});
 
 // The largest stable coarse step: that of the coarse part of the operator (the field with
 // the fine unknowns masked) on the whole model.

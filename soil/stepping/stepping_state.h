@@ -17,5 +17,7 @@ struct SteppingState {
 // Sets f (n x k, zeroed on entry) to the nodal forces of every case at time t.
 using CaseForces = std::function<void(double t, CaseMatrix& f)>;
 using StateSampler = std::function<void(const SteppingState&)>;
+// Asked after each sample: true ends the stepping there (before the duration).
+using StopCondition = std::function<bool()>;
 
 }  // namespace soil

@@ -68,7 +68,7 @@ void read_header(const json& h, TransferFunctions& t, const std::string& path) {
     throw std::runtime_error(fmt::format("{}: header: {}", path, e.what()));
   }
   if (t.stride < 1 || t.output_stride % t.stride != 0 || !(t.time_step > 0) || t.bins < 1 ||
-      t.transform_length < 2 * t.bins || t.receivers.empty())
+      t.bins > t.transform_length / 2 + 1 || t.receivers.empty())
     throw std::runtime_error(fmt::format("{}: header: inconsistent sizes", path));
 }
 

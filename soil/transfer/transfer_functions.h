@@ -4,7 +4,7 @@
 // each direction equals, the operator being symmetric, the receiver's displacement in that
 // direction under a unit impulse at the strip's node. Any load case on the strip is then a sum
 // over its nodes of the loads against these (transfer_receivers.h). Kept as spectra, below
-// f_max (the receivers are low-passed there): the file is docs/transfer-format.md.
+// 2 f_max (the receivers are low-passed at f_max): the file is docs/transfer-format.md.
 #include <Eigen/Dense>
 #include <array>
 #include <complex>

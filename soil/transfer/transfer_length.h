@@ -21,9 +21,10 @@ inline long taper_samples(double sample_step) {
   return std::lround(std::ceil(load_taper_seconds / sample_step));
 }
 
-// The smallest 2^a 3^b 5^c at least window + taper + recorded (fast transforms).
+// The smallest 2^a 3^b 5^c at least window + taper + recorded and a taper's length more, for
+// the band limit's spread in time (fast transforms).
 inline int transform_length(long window, long recorded, double sample_step) {
-  const long least = window + taper_samples(sample_step) + recorded;
+  const long least = window + 2 * taper_samples(sample_step) + recorded;
   for (long n = least;; ++n) {
     long m = n;
     for (long f : {2L, 3L, 5L})

@@ -59,6 +59,15 @@ Eigen::MatrixXd strip_loads(const MovingLoads& loads, long strip_dofs, long wind
   return change;
 }
 
+// The functions' band closed smoothly, 1 up to 1.25 f_max, a cosine to 0 at 2 f_max: a
+// sharp edge would ring (a sinc in time, decaying as 1/t) from the loads' ends into the window;
+// the receivers' band limit then takes what is above f_max, as a direct run's does.
+double band_edge(double f, double max_frequency) {
+  const double from = 1.25 * max_frequency, to = 2 * max_frequency;
+  if (f <= from) return 1;
+  return f >= to ? 0.0 : 0.5 + 0.5 * std::cos(std::numbers::pi * (f - from) / (to - from));
+}
+
 // One series' spectrum below the functions' bins: the window, then its last value tapered to
 // zero, zero-padded to the transform's length.
 void load_spectrum(const Eigen::MatrixXd& change, long i, long taper, Eigen::FFT<double>& fft,
@@ -121,7 +130,8 @@ std::vector<Receivers> receivers_from_transfer(const PreparedRun& p, const Trans
       Spectrum U(static_cast<std::size_t>(N / 2 + 1), 0.0), V = U;
       for (int k = 0; k < K; ++k) {
         const double f = k / (N * step);
-        U[k] = step * displacement[static_cast<std::size_t>(c)][k];
+        U[k] =
+            step * band_edge(f, run.max_frequency) * displacement[static_cast<std::size_t>(c)][k];
         V[k] = std::complex<double>(0, 2 * std::numbers::pi * f) * U[k];
       }
       fft.inv(u[c], U, N);

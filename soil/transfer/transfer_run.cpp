@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <numbers>
 #include <stdexcept>
 #include <unsupported/Eigen/FFT>
 
@@ -89,14 +90,165 @@ int sampling_stride(int output_stride, long steps, long series) {
   return output_stride;
 }
 
-void show_progress(double t, double duration, std::chrono::steady_clock::time_point start,
-                   double& last) {
+// The impulses' response has died away when its largest displacement over the last
+// `decay_window` seconds (of every series, on any process) is below `decay_level` of its peak;
+// the record is then cut, tapered over its last `cut_taper` seconds. On the reference site
+// (0.5-0.75 s) the receivers' PPV came within 0.02 % and their traces within 0.31 % RMS of the
+// direct run's (stepped to 1.5 s: the same; 3e-3, 0.4-0.65 s: 0.024 %, 0.32 %; cut at 0.3 s
+// without a taper: 0.08 %, 0.92 %).
+constexpr double decay_level = 1e-3, decay_window = 0.05, shortest_record = 0.2, cut_taper = 0.1;
+
+constexpr double kept_band = 2;  // the spectra's band over f_max
+
+class DecayWatch {
+ public:
+  explicit DecayWatch(long samples_per_window) : every_(samples_per_window) {}
+  // After sample n of the given values: true once the response has died away.
+  bool done(long n, double largest_now) {
+    window_max_ = std::max(window_max_, largest_now);
+    if ((n + 1) % every_ != 0) return false;
+    const double window = max_over_processes(window_max_);
+    peak_ = std::max(peak_, window);
+    window_max_ = 0;
+    return peak_ > 0 && window < decay_level * peak_;
+  }
+
+ private:
+  long every_;
+  double window_max_ = 0, peak_ = 0;
+};
+
+void show_progress(const std::string& what, double t, double duration,
+                   std::chrono::steady_clock::time_point start, double& last) {
   const double wall = seconds_since(start);
   if (!world().root() || wall < last + 1.0) return;
   last = wall;
-  const double done = t / duration;
-  std::fprintf(stderr, "\r  transfer run: t = %.3f s of %.3f s (%3.0f%%), %.0f s left   ", t,
-               duration, 100 * done, done > 0 ? wall * (1 - done) / done : 0.0);
+  std::fprintf(stderr, "\r  transfer run, %s: t = %.3f s of at most %.3f s, %.0f s so far   ",
+               what.c_str(), t, duration, wall);
+}
+
+// The strip's displacement (series c J + i: case c of the group, strip DOF i) under unit
+// impulses `unit` (one column each) from rest, `samples` at most, until it has died away.
+struct GroupRecord {
+  std::vector<double> history;  // series by series, `samples` each
+  long stepped = 0;             // the samples recorded (the rest zero)
+  bool died_away = false;
+};
+
+GroupRecord record_impulses(const GroundModel& model, const TimeLevels& levels,
+                            const TransferFunctions& t, const CaseMatrix& unit, long samples,
+                            const std::string& what, bool progress) {
+  const double dt = t.time_step;
+  const long J = t.strip_dofs(), cases = unit.cols();
+  GroupRecord g;
+  g.history.assign(static_cast<std::size_t>(cases * J * samples), 0.0);
+  // Impulses of 1 N s: a force of 1/dt over the first step.
+  const CaseForces forces = [&](double time, CaseMatrix& f) {
+    if (time == 0) f += unit / dt;
+  };
+  const auto start = std::chrono::steady_clock::now();
+  double last_progress = 0, last_time = 0, largest = 0;
+  const double cap = static_cast<double>(samples * t.stride) * dt;
+  const StateSampler sample = [&](const SteppingState& s) {
+    if (const int signal = bumpwave::interrupted())
+      throw std::runtime_error(fmt::format("interrupted (signal {}) at t = {:.3f} s", signal, s.t));
+    // Each step's displacement shared between the samples before and after it, linearly
+    // (the triangle of a sample's neighbours): the sum over steps that a load linear between
+    // samples meets. Point samples every few steps would alias the impulse's response near
+    // the step's limit (up to 1/(2 dt)) into the band; these weights vanish at the sampling
+    // rate and its multiples.
+    const long step = std::lround(s.t / dt), n = step / t.stride;
+    const double after = static_cast<double>(step % t.stride) / t.stride;
+    last_time = s.t;
+    if (n >= samples) return;  // a last step the rounding of the cap adds
+    for (long i = 0; i < J; ++i) {
+      const long row = 3L * t.nodes[i / 3] + i % 3;
+      for (long c = 0; c < cases; ++c) {
+        const auto at = static_cast<std::size_t>((c * J + i) * samples + n);
+        const double u = s.u(row, c) / t.stride;
+        largest = std::max(largest, std::abs(u));
+        g.history[at] += (1 - after) * u;
+        if (after > 0 && n + 1 < samples) g.history[at + 1] += after * u;
+      }
+    }
+    if (progress) show_progress(what, s.t, cap, start, last_progress);
+  };
+  DecayWatch decay(std::max(1L, std::lround(decay_window / t.sample_step())));
+  long last_sample = 0;
+  const StopCondition stop = [&] {
+    const long step = std::lround(last_time / dt);
+    if ((step + 1) % t.stride != 0) return false;
+    last_sample = step / t.stride;
+    g.died_away = decay.done(last_sample, largest) && last_time >= shortest_record;
+    largest = 0;
+    return g.died_away;
+  };
+  const CaseMatrix initial = CaseMatrix::Zero(model.dofs(), cases);
+  if (levels.active())
+    step_local_time_steps(model, levels, cap, forces, sample, initial, stop);
+  else
+    step_central_differences(model, dt, cap, forces, sample, initial, stop);
+  if (progress && world().root() && last_progress > 0) std::fprintf(stderr, "\n");
+  g.stepped = g.died_away ? last_sample + 1 : samples;
+  // Cut where it has died away or at the cap (the window and a taper's length): the last
+  // `cut_taper` seconds tapered to zero (a jump there would come back as an echo of every
+  // load, delayed by the record's length), the next sample's early share dropped.
+  const long taper = std::min(g.stepped, std::lround(cut_taper / t.sample_step()));
+  for (long s = 0; s < cases * J; ++s) {
+    double* series = g.history.data() + s * samples;
+    for (long n = 0; n < taper; ++n)
+      series[g.stepped - taper + n] *= 0.5 * (1 + std::cos(std::numbers::pi * (n + 1) / taper));
+    std::fill(series + g.stepped, series + samples, 0.0);
+  }
+  return g;
+}
+
+// Receiver r's unit forces (its 3 directions) of all receivers' (3 columns each).
+CaseMatrix receiver_columns(const CaseMatrix& unit, long r) {
+  return unit.middleCols(3 * r, 3);
+}
+
+// The static share: each receiver's 3 unit forces solved apart (to 1e-6 of the force, as a
+// run's static state is), the receivers shared round robin among the processes (each solve the
+// same on any), their strip rows gathered on the root (3J x cases).
+Eigen::MatrixXd strip_statics(const GroundModel& whole, const CaseMatrix& unit,
+                              const std::vector<int>& nodes, int* iterations) {
+  const long J = 3L * static_cast<long>(nodes.size()), receivers = unit.cols() / 3;
+  Eigen::MatrixXd statics = Eigen::MatrixXd::Zero(J, unit.cols());
+  const Processes processes = world();
+  *iterations = 0;
+  for (long r = 0; r < receivers; ++r) {
+    const int owner = static_cast<int>(r % processes.size);
+    std::vector<double> rows(static_cast<std::size_t>(3 * J), 0.0);
+    if (owner == processes.rank) {
+      int it = 0;
+      const CaseMatrix u = solve_static(whole, receiver_columns(unit, r), 1e-6, &it);
+      *iterations += it;
+      for (long i = 0; i < J; ++i)
+        for (int d = 0; d < 3; ++d)
+          rows[static_cast<std::size_t>(d * J + i)] = u(3L * nodes[i / 3] + i % 3, d);
+    }
+    send_to_root(rows, owner);
+    for (long i = 0; i < J; ++i)
+      for (int d = 0; d < 3; ++d) statics(i, 3 * r + d) = rows[static_cast<std::size_t>(d * J + i)];
+  }
+  return statics;
+}
+
+// Each series' spectrum below f_max, zero-padded to the transform's length, into the cases
+// from `first` on.
+void add_spectra(const GroupRecord& g, long samples, long first, TransferFunctions& t) {
+  Eigen::FFT<double> fft;
+  fft.SetFlag(Eigen::FFT<double>::HalfSpectrum);
+  std::vector<double> series(static_cast<std::size_t>(t.transform_length), 0.0);
+  std::vector<std::complex<double>> spectrum;
+  const long J = t.strip_dofs(), series_count = static_cast<long>(g.history.size()) / samples;
+  for (long s = 0; s < series_count; ++s) {
+    std::copy_n(g.history.begin() + s * samples, samples, series.begin());
+    fft.fwd(spectrum, series);
+    std::complex<float>* out = t.spectra.data() + (first * J + s) * t.bins;
+    for (int k = 0; k < t.bins; ++k) out[k] = std::complex<float>(spectrum[k]);
+  }
 }
 
 }  // namespace
@@ -127,29 +279,29 @@ TransferFunctions compute_transfer_functions(const PreparedRun& p, const Simulat
   t.time_step = run_time_step(run, levels, limit);
   t.output_stride =
       static_cast<int>(std::max(1L, std::lround(options.output_interval / t.time_step)));
-  recorded = std::min(recorded, run.duration);
+  recorded = std::min(recorded, run.duration) + cut_taper;  // the taper beyond the window
   const long steps = std::lround(std::ceil(recorded / t.time_step));
-  t.stride = sampling_stride(t.output_stride, steps, t.cases() * t.strip_dofs());
+  t.stride = sampling_stride(t.output_stride, steps, 3 * t.strip_dofs());
   const long window = window_samples(run.duration, t.time_step, t.stride);
   const long samples = (steps + t.stride - 1) / t.stride;
-  t.recorded = static_cast<double>(samples * t.stride) * t.time_step;
   t.transform_length = transform_length(window, samples, t.sample_step());
-  t.bins = static_cast<int>(std::ceil(run.max_frequency * t.transform_length * t.sample_step()));
-  // The static share: unit forces at the receivers, to 1e-8 (the run's own state is to 1e-6).
+  // Kept to twice f_max: cut at f_max, the functions' own band edge would ring (a sinc in time,
+  // reaching back from the loads' end into the window) at frequencies the receivers keep;
+  // cut beyond, it rings where their band limit takes it out.
+  t.bins = static_cast<int>(std::min<double>(
+      t.transform_length / 2 + 1,
+      std::ceil(kept_band * run.max_frequency * t.transform_length * t.sample_step())));
   const CaseMatrix unit = receiver_forces(receivers, whole->mesh());
   int iterations = 0;
-  const CaseMatrix statics = solve_static(*whole, unit, 1e-8, &iterations);
-  t.statics.resize(t.strip_dofs(), t.cases());
-  for (std::size_t i = 0; i < t.nodes.size(); ++i)
-    for (int c = 0; c < 3; ++c) t.statics.row(3 * long(i) + c) = statics.row(3L * t.nodes[i] + c);
+  t.statics = strip_statics(*whole, unit, t.nodes, &iterations);
   const Processes processes = world();
   if (processes.root()) {
     fmt::print(
-        "transfer run: {} impulses (3 per receiver) on {} DOFs, time step {:.3g} s, {} steps "
-        "({:.3g} s of the {:.3g} s window); the road's strip: {} nodes; static share {} CG "
-        "iterations\n",
-        t.cases(), whole->dofs(), t.time_step, steps, t.recorded, run.duration, t.nodes.size(),
-        iterations);
+        "transfer run: 3 impulses at each of {} receivers on {} DOFs, time step {:.3g} s, each "
+        "receiver's until their response dies away (at most {:.3g} s, the window); the road's "
+        "strip: {} nodes; static share {} CG iterations\n",
+        receivers.size(), whole->dofs(), t.time_step,
+        static_cast<double>(samples * t.stride) * t.time_step, t.nodes.size(), iterations);
     std::fflush(stdout);
   }
   std::unique_ptr<GroundModel> part;
@@ -162,61 +314,33 @@ TransferFunctions compute_transfer_functions(const PreparedRun& p, const Simulat
   const std::size_t node_count = model.mesh().nodes.size();
   if (part) whole.reset();
   const double setup = seconds_since(start);
-  // Impulses of 1 N s: a force of 1/dt over the first step.
-  const double dt = t.time_step;
-  const CaseForces forces = [&](double time, CaseMatrix& f) {
-    if (time == 0) f += unit / dt;
-  };
-  const long J = t.strip_dofs();
-  std::vector<double> history(static_cast<std::size_t>(t.cases() * J * samples), 0.0f);
   const auto stepping = std::chrono::steady_clock::now();
-  double last_progress = 0;
-  const StateSampler sample = [&](const SteppingState& s) {
-    if (const int signal = bumpwave::interrupted())
-      throw std::runtime_error(fmt::format("interrupted (signal {}) at t = {:.3f} s", signal, s.t));
-    // Each step's displacement shared between the samples before and after it, linearly
-    // (the triangle of a sample's neighbours): the sum over steps that a load linear between
-    // samples meets. Point samples every few steps would alias the impulse's response near
-    // the step's limit (up to 1/(2 dt)) into the band; these weights vanish at the sampling
-    // rate and its multiples.
-    const long step = std::lround(s.t / dt), n = step / t.stride;
-    const double after = static_cast<double>(step % t.stride) / t.stride;
-    for (long i = 0; i < J; ++i) {
-      const long row = 3L * t.nodes[i / 3] + i % 3;
-      for (int c = 0; c < t.cases(); ++c) {
-        const long at = (c * J + i) * samples + n;
-        const double u = s.u(row, c) / t.stride;
-        history[static_cast<std::size_t>(at)] += (1 - after) * u;
-        if (after > 0 && n + 1 < samples) history[static_cast<std::size_t>(at + 1)] += after * u;
-      }
+  // Receiver by receiver: each group stops when its own response has died away, and three
+  // cases step at a run's cost per case where twelve together had cost a quarter more each.
+  t.spectra.resize(static_cast<std::size_t>(t.cases() * t.strip_dofs() * t.bins));
+  long stepped = 0;
+  for (long r = 0; r < static_cast<long>(receivers.size()); ++r) {
+    const std::string what = fmt::format("receiver {} of {}", r + 1, receivers.size());
+    GroupRecord g = record_impulses(model, levels, t, receiver_columns(unit, r), samples, what,
+                                    options.progress);
+    gather_strip(g.history, t.nodes, local_nodes, node_count, 3 * samples);
+    stepped += g.stepped * t.stride;
+    t.recorded = std::max(t.recorded, static_cast<double>(g.stepped * t.stride) * t.time_step);
+    if (processes.root()) {
+      fmt::print(
+          "transfer run, {}: the response {} after {:.3g} s\n", what,
+          g.died_away ? "died away" : fmt::format("still not below {} of its peak", decay_level),
+          static_cast<double>(g.stepped * t.stride) * t.time_step);
+      std::fflush(stdout);
+      add_spectra(g, samples, 3 * r, t);
     }
-    if (options.progress) show_progress(s.t, t.recorded, stepping, last_progress);
-  };
-  const CaseMatrix initial = CaseMatrix::Zero(model.dofs(), t.cases());
-  if (levels.active())
-    step_local_time_steps(model, levels, t.recorded, forces, sample, initial);
-  else
-    step_central_differences(model, dt, t.recorded, forces, sample, initial);
-  if (options.progress && processes.root() && last_progress > 0) std::fprintf(stderr, "\n");
-  gather_strip(history, t.nodes, local_nodes, node_count, 3 * samples);
+  }
   if (summary) {
-    summary->steps = steps, summary->time_step = dt, summary->seconds_setup = setup;
+    summary->steps = stepped, summary->time_step = t.time_step, summary->seconds_setup = setup;
     summary->seconds_stepping = seconds_since(stepping);
     summary->static_iterations = iterations, summary->processes = processes.size;
   }
   if (!processes.root()) return {};
-  // Each series' spectrum below f_max, zero-padded to the transform's length.
-  Eigen::FFT<double> fft;
-  fft.SetFlag(Eigen::FFT<double>::HalfSpectrum);
-  std::vector<double> series(static_cast<std::size_t>(t.transform_length), 0.0);
-  std::vector<std::complex<double>> spectrum;
-  t.spectra.resize(static_cast<std::size_t>(t.cases() * J * t.bins));
-  for (long s = 0; s < t.cases() * J; ++s) {
-    std::copy_n(history.begin() + s * samples, samples, series.begin());
-    fft.fwd(spectrum, series);
-    for (int k = 0; k < t.bins; ++k)
-      t.spectra[static_cast<std::size_t>(s * t.bins + k)] = std::complex<float>(spectrum[k]);
-  }
   return t;
 }
 

@@ -18,9 +18,10 @@ struct TransferRunSummary {
 };
 
 // The strip and the mesh are those of the run's load cases; the window served is the run's
-// duration, the impulses stepped for `recorded` seconds (at most the duration: the response
-// beyond is taken as zero). On several processes each steps its part; the root returns the
-// whole, the others an empty set.
+// duration. Each receiver's impulses step until their response has died away, at most
+// `recorded` seconds (capped at the duration) and the cut's taper beyond (0.1 s): the
+// response later is taken as zero. On several processes each steps its part and the
+// receivers' static solves are shared; the root returns the whole, the others an empty set.
 TransferFunctions compute_transfer_functions(const PreparedRun& p, const SimulationOptions& options,
                                              double recorded,
                                              TransferRunSummary* summary = nullptr);

@@ -4,7 +4,7 @@
 # the same on a coarsened mesh (hanging nodes), a pulse over two coarser levels, a test pulse on
 # the whole hemisphere (receivers on both sides of the road, surface
 # snapshots), and the truck's loads on a layered box, with a trench and a block on another, and
-# on a paved one (local time stepping).
+# on a paved one (local time stepping); the transfer run on the first and the box.
 # Every receiver's history must be the same to the last digit written (the bar is
 # 1e-10 relative; the sums run in the same order on any number of processes, so they are bit
 # for bit equal); snapshots to 1e-10 of each field's largest value (components that vanish by
@@ -124,4 +124,25 @@ for run in truck coarse levels pulse box features paved; do
       fail "$run: $f differs by more than 1e-10 between 1 and 2 processes"
   fi
   echo "$run: 1 and 2 processes agree ($(wc -l <"$work/$run-1/receivers.csv") rows)"
+done
+
+# The transfer run (transfer/): the truck's loads by reciprocity on the hemisphere and on the
+# layered box, the impulses stepped on 1 and on 2 processes: the same file to the byte, and
+# the same receivers from it.
+for run in truck box; do
+  "$build/soil/soilfe" "$work/$run.json" --out "$work/$run-t1" --quiet \
+    --transfer "$work/$run-1.transfer" >"$work/$run-t1.log"
+  "${mpi[@]}" "$build/soil/soilfe" "$work/$run.json" --out "$work/$run-t2" --quiet \
+    --transfer "$work/$run-2.transfer" >"$work/$run-t2.log"
+  grep -q "computed in" "$work/$run-t2.log" || fail "$run: no transfer run on 2 processes"
+  cmp -s "$work/$run-1.transfer" "$work/$run-2.transfer" ||
+    fail "$run: the transfer functions differ between 1 and 2 processes"
+  cmp -s "$work/$run-t1/receivers.csv" "$work/$run-t2/receivers.csv" ||
+    fail "$run: the receivers by transfer differ between 1 and 2 processes"
+  "$build/soil/soilfe" "$work/$run.json" --out "$work/$run-t3" --quiet \
+    --transfer "$work/$run-1.transfer" >"$work/$run-t3.log"
+  grep -q "reused" "$work/$run-t3.log" || fail "$run: a matching file was not reused"
+  cmp -s "$work/$run-t1/receivers.csv" "$work/$run-t3/receivers.csv" ||
+    fail "$run: the receivers from a reused file differ"
+  echo "$run: transfer functions alike on 1 and 2 processes, reused"
 done
