@@ -45,21 +45,34 @@ void share_cores() {
 
 int run(int argc, char** argv);
 
-// The receivers of every load case by way of the ground's transfer functions in `path`: those
-// there when they are of this site, mesh and receivers and their window is long enough, else
-// computed first (every process steps them) and written there.
+// The transfer functions in `path` when they serve this run (its site, mesh and receivers, a
+// window at least as long); none when there is no such file or one of another run (to be
+// replaced). Throws for another kind of file there (never overwritten) or a damaged one.
+std::optional<soil::TransferFunctions> matching_transfer(const soil::PreparedRun& prepared,
+                                                         const std::string& path,
+                                                         std::string& key) {
+  key = soil::transfer_key(prepared, soil::make_nodal_mesh(prepared.mesh, prepared.run.order));
+  if (!std::filesystem::exists(path)) return std::nullopt;
+  const std::string stored_key = soil::transfer_file_key(path);
+  if (stored_key.empty())  // a load file given by mistake, say
+    throw std::invalid_argument(fmt::format(
+        "--transfer: {} exists and is not a transfer functions file (docs/transfer-format.md); "
+        "not overwritten",
+        path));
+  if (stored_key != key) return std::nullopt;
+  soil::TransferFunctions stored = soil::read_transfer_file(path);
+  if (stored.duration < prepared.run.duration * (1 - 1e-12)) return std::nullopt;
+  return stored;
+}
+
+// The receivers of every load case by way of the ground's transfer functions: `stored` when
+// given, else computed (every process steps them) and written to `path`.
 std::vector<soil::Receivers> receivers_by_transfer(const soil::PreparedRun& prepared,
-                                                   const std::string& path, bool quiet,
-                                                   soil::SimulationSummary& summary,
+                                                   const std::string& path, const std::string& key,
+                                                   std::optional<soil::TransferFunctions> t,
+                                                   bool quiet, soil::SimulationSummary& summary,
                                                    nlohmann::json& record) {
   const bool root = soil::world().root();
-  const std::string key =
-      soil::transfer_key(prepared, soil::make_nodal_mesh(prepared.mesh, prepared.run.order));
-  std::optional<soil::TransferFunctions> t;
-  if (soil::transfer_file_key(path) == key) {
-    soil::TransferFunctions stored = soil::read_transfer_file(path);
-    if (stored.duration >= prepared.run.duration * (1 - 1e-12)) t = std::move(stored);
-  }
   const bool reused = t.has_value();
   soil::TransferRunSummary built;
   if (reused) {
@@ -133,6 +146,9 @@ int run(int argc, char** argv) {
                    "GLL intervals than asked\n";
     // A check tells scripts whether the run would go: 3 when soilfe would refuse it.
     if (check) return prepared.estimate.excess.empty() || allow_large ? 0 : 3;
+    std::string transfer_key;
+    std::optional<soil::TransferFunctions> stored;
+    if (!transfer.empty()) stored = matching_transfer(prepared, transfer, transfer_key);
     if (root) bumpwave::check_output_folder("--out", out_dir);
     // The root writes everything into a staging folder and commits it as a whole at the end.
     std::optional<bumpwave::OutputStaging> staging;
@@ -146,7 +162,8 @@ int run(int argc, char** argv) {
                   prepared,
                   {.progress = !quiet, .output_directory = write_to, .allow_large = allow_large},
                   &summary)
-            : receivers_by_transfer(prepared, transfer, quiet, summary, transfer_record);
+            : receivers_by_transfer(prepared, transfer, transfer_key, std::move(stored), quiet,
+                                    summary, transfer_record);
     if (!root) return 0;
     // The record beside the results, and in each load case's folder (a study moves those).
     nlohmann::json run_record = soil::run_record(prepared, summary);

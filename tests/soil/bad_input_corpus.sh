@@ -75,4 +75,27 @@ for entry in "${cases[@]}"; do
   grep -qF -- "$expected" "$dir/stderr" || fail "$name: expected '$expected', got: $(cat "$dir/stderr")"
   [ ! -e "$dir/out" ] || fail "$name: --out was written"
 done
-echo "soilfe: ${#cases[@]} cases of bad input refused as expected (and the good one ran)"
+# --transfer FILE: another file in its place is refused, not overwritten; a transfer functions
+# file cut short is refused with the reason; neither writes --out.
+dir="$work/transfer"
+mkdir -p "$dir"
+echo "$good_run" >"$dir/run.json"
+echo "$good_loads" >"$dir/loads.csv"
+cp "$dir/loads.csv" "$dir/kept.csv"
+expect_refused() {  # what, expected message, soilfe's arguments...
+  local what=$1 expected=$2 status=0
+  shift 2
+  "$build/soil/soilfe" "$dir/run.json" --out "$dir/out" --quiet "$@" >"$dir/stdout" \
+    2>"$dir/stderr" || status=$?
+  [ "$status" = 1 ] || fail "$what: exit $status, expected 1"
+  grep -qF -- "$expected" "$dir/stderr" || fail "$what: expected '$expected', got: $(cat "$dir/stderr")"
+  [ ! -e "$dir/out" ] || fail "$what: --out was written"
+}
+expect_refused "transfer over a load file" "is not a transfer functions file" \
+  --transfer "$dir/loads.csv"
+cmp -s "$dir/loads.csv" "$dir/kept.csv" || fail "transfer over a load file: the file was changed"
+"$build/soil/soilfe" "$dir/run.json" --out "$dir/made" --quiet --transfer "$dir/run.transfer" \
+  >/dev/null || fail "transfer: the good run failed"
+truncate -s -100 "$dir/run.transfer"
+expect_refused "transfer file cut short" "cut short" --transfer "$dir/run.transfer"
+echo "soilfe: ${#cases[@]} cases of bad input refused as expected (and the good one ran), and 2 of --transfer"
