@@ -46,6 +46,12 @@ void Receivers::append(double t, const std::vector<Eigen::Matrix<double, 6, 1>>&
   for (std::size_t r = 0; r < points_.size(); ++r) motion_[r].push_back(motion[r]);
 }
 
+void Receivers::keep_first(std::size_t samples) {
+  if (samples >= times_.size()) return;
+  times_.resize(samples);
+  for (auto& m : motion_) m.resize(samples);
+}
+
 void Receivers::add_displacement(const CaseMatrix& u, Eigen::Index column) {
   for (std::size_t r = 0; r < points_.size(); ++r) {
     Eigen::Vector3d steady = Eigen::Vector3d::Zero();

@@ -37,6 +37,8 @@ class Receivers {
   // Appends one sample of every receiver's motion (u, v): a history computed elsewhere
   // (transfer/transfer_receivers.h).
   void append(double t, const std::vector<Eigen::Matrix<double, 6, 1>>& motion);
+  // Drops every sample from `samples` on (a load case's window shorter than its run's).
+  void keep_first(std::size_t samples);
   // Its history as one array (6 values per recorded time), and back: for gathering the
   // receivers of several processes on one.
   std::vector<double> history(std::size_t receiver) const;

@@ -13,8 +13,8 @@ Eigen::Vector2d default_centre(const RunDescription& run, const std::vector<Load
   if (run.domain_centre) return {(*run.domain_centre)[0], (*run.domain_centre)[1]};
   if (run.pulse) return {run.pulse->x, run.pulse->y};
   double lo = 1e300, hi = -1e300;
-  for (const LoadHistory& h : loads) {
-    const auto [x0, x1] = h.x_range(run.duration);
+  for (std::size_t i = 0; i < loads.size(); ++i) {
+    const auto [x0, x1] = loads[i].x_range(run.case_duration(i));
     lo = std::min(lo, x0), hi = std::max(hi, x1);
   }
   return {0.5 * (lo + hi), 0.0};
@@ -31,7 +31,7 @@ void check_inside(const RunDescription& run, const Eigen::Vector2d& c, double cl
                       run.domain_radius, c.x(), c.y(), layer)
                 : fmt::format("domain of radius {} m around ({}, {})", R, c.x(), c.y());
   for (std::size_t i = 0; i < loads.size(); ++i) {
-    const double reach = loads[i].reach_from(c.x(), c.y(), run.duration);
+    const double reach = loads[i].reach_from(c.x(), c.y(), run.case_duration(i));
     if (reach > R - clearance)
       throw std::invalid_argument(fmt::format(
           "{}: load: the tyres of {} reach {:.2f} m from the centre, outside the {} (set "
@@ -62,8 +62,8 @@ void check_inside_box(const RunDescription& run, const Eigen::Vector2d& c, doubl
     return std::abs(x - c.x()) > ax - margin || std::abs(y - c.y()) > ay - margin;
   };
   for (std::size_t i = 0; i < loads.size(); ++i) {
-    const auto [x0, x1] = loads[i].x_range(run.duration);
-    for (const auto& [y0, y1] : loads[i].lateral_bands(run.duration))
+    const auto [x0, x1] = loads[i].x_range(run.case_duration(i));
+    for (const auto& [y0, y1] : loads[i].lateral_bands(run.case_duration(i)))
       if (outside(x0, y0, clearance) || outside(x1, y1, clearance))
         throw std::invalid_argument(fmt::format(
             "{}: load: the tyres of {} reach outside the {} (set domain.half_length and "
@@ -84,9 +84,9 @@ std::vector<RefinedRegion> near_load_regions(const RunDescription& run, double m
                                              const std::vector<LoadHistory>& loads) {
   std::vector<RefinedRegion> regions;
   if (margin <= 0) return regions;
-  for (const LoadHistory& h : loads) {
-    const auto [x0, x1] = h.x_range(run.duration);
-    for (const auto& [y0, y1] : h.lateral_bands(run.duration))
+  for (std::size_t i = 0; i < loads.size(); ++i) {
+    const auto [x0, x1] = loads[i].x_range(run.case_duration(i));
+    for (const auto& [y0, y1] : loads[i].lateral_bands(run.case_duration(i)))
       regions.push_back({x0 - margin, x1 + margin, y0 - margin, y1 + margin, margin});
   }
   if (run.pulse) {
@@ -154,8 +154,8 @@ void check_features(const RunDescription& run, const Eigen::Vector2d& c, double 
             "{}: receivers: receiver ({}, {}) lies over the open trench {} (no ground there)",
             run.file, x, y, f.name));
     for (std::size_t i = 0; i < loads.size(); ++i) {
-      const auto [x0, x1] = loads[i].x_range(run.duration);
-      for (const auto& [y0, y1] : loads[i].lateral_bands(run.duration))
+      const auto [x0, x1] = loads[i].x_range(run.case_duration(i));
+      for (const auto& [y0, y1] : loads[i].lateral_bands(run.case_duration(i)))
         if (x0 < f.x[1] && f.x[0] < x1 && y0 < f.y[1] && f.y[0] < y1)
           throw std::invalid_argument(
               fmt::format("{}: load: the tyres of {} cross the open trench {}", run.file,
@@ -233,8 +233,9 @@ DomainLayout plan_domain(const RunDescription& run, const Resolution& resolution
   layout.mesh.core_fraction = run.core_fraction.value_or(0.4);
   layout.mesh.path_split = run.path_split;
   layout.mesh.coarsening_depths = resolution.coarsening_depths;
-  for (const LoadHistory& h : loads)
-    for (const auto& band : h.lateral_bands(run.duration)) layout.mesh.path_bands.push_back(band);
+  for (std::size_t i = 0; i < loads.size(); ++i)
+    for (const auto& band : loads[i].lateral_bands(run.case_duration(i)))
+      layout.mesh.path_bands.push_back(band);
   if (run.use_symmetry) {
     layout.symmetry_note = symmetry_obstacle(run, c, loads);
     layout.mesh.half = layout.symmetry_note.empty();

@@ -18,9 +18,9 @@ std::string case_directory(const RunDescription& run, const std::string& out, st
 
 PreparedRun prepare(const RunDescription& run, const PrepareOptions& options) {
   PreparedRun p{run, {}, resolve(run), {}, {}, {}, {}};
-  for (const LoadCase& c : run.load_cases) {
-    p.loads.push_back(read_load_history(c.file));
-    p.loads.back().check_covers(run.duration, c.file);
+  for (std::size_t i = 0; i < run.load_cases.size(); ++i) {
+    p.loads.push_back(read_load_history(run.load_cases[i].file));
+    p.loads.back().check_covers(run.case_duration(i), run.load_cases[i].file);
   }
   p.layout = plan_domain(run, p.resolution, p.loads);
   p.estimate = estimate_run(run, p.resolution, p.layout);

@@ -313,18 +313,24 @@ RunDescription parse_run_description(const std::string& text, const std::string&
     return (std::filesystem::path(file).parent_path() / name).lexically_normal().string();
   };
   if (l.has("file")) {
-    r.load_cases.push_back({"", resolved(l.text("file"))});
+    r.load_cases.push_back({"", resolved(l.text("file")), std::nullopt});
   } else if (l.has("cases")) {
     if (!l.at("cases").is_array() || l.at("cases").empty())
       l.fail("cases", "must be a non-empty array of {\"name\", \"file\"}");
     for (std::size_t i = 0; i < l.at("cases").size(); ++i) {
-      const Object c(l.at("cases")[i], fmt::format("load.cases[{}]", i), file, {"name", "file"});
+      const Object c(l.at("cases")[i], fmt::format("load.cases[{}]", i), file,
+                     {"name", "file", "duration"});
       const std::string name = c.text("name");
       if (name.empty() || name.find('/') != std::string::npos || name.starts_with("."))
         c.fail("name", "must be a plain directory name");
       for (const LoadCase& other : r.load_cases)
         if (other.name == name) c.fail("name", "appears twice");
-      r.load_cases.push_back({name, resolved(c.text("file"))});
+      std::optional<double> own;
+      if (c.has("duration")) {
+        own = c.positive("duration");
+        if (*own > r.duration) c.fail("duration", "must not exceed time.duration");
+      }
+      r.load_cases.push_back({name, resolved(c.text("file")), own});
     }
   } else {
     const Object p =

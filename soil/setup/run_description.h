@@ -15,6 +15,9 @@ namespace soil {
 struct LoadCase {
   std::string name;  // the output subdirectory
   std::string file;
+  // Its own window, at most the run's (time.duration): its receivers stop there, as they would
+  // in a run of its own (a study's scenarios of several windows on one model).
+  std::optional<double> duration;
 };
 
 struct RunDescription {
@@ -73,6 +76,11 @@ struct RunDescription {
   bool reference_frequency_from_loads = false;
   // site.damping_band of the hysteretic model [Hz]; unset: the loads' band.
   std::optional<std::array<double, 2>> damping_band;
+
+  // Load case i's window: its own, else the run's.
+  double case_duration(std::size_t i) const {
+    return i < load_cases.size() && load_cases[i].duration ? *load_cases[i].duration : duration;
+  }
 };
 
 // Throws std::invalid_argument with "file: field: message".

@@ -2,6 +2,7 @@
 // What a prepared run is stepped on, decided alike for its load cases and for its transfer
 // functions (transfer/transfer_run.h): the absorbing layer, the half mesh's plane of symmetry,
 // local time stepping's levels and the step.
+#include <cmath>
 #include <optional>
 
 #include "boundary/perfectly_matched_layer.h"
@@ -26,6 +27,13 @@ TimeLevels time_levels(const GroundModel& whole, const RunDescription& run, doub
 // The step the run takes: the coarse one of local time stepping, else time.step or the limit.
 inline double run_time_step(const RunDescription& run, const TimeLevels& levels, double limit) {
   return levels.active() ? levels.step : std::min(run.time_step.value_or(limit), limit);
+}
+
+// Samples a window of `duration` takes at every `stride` of steps of dt (as the receivers
+// record: steps 0, stride, ... below ceil(duration / dt)).
+inline long window_samples(double duration, double dt, int stride) {
+  const long steps = std::lround(std::ceil(duration / dt));
+  return (steps + stride - 1) / stride;
 }
 
 }  // namespace soil

@@ -227,7 +227,15 @@ std::vector<Receivers> simulate_cases(const PreparedRun& p, const SimulationOpti
 
 std::vector<Receivers> simulate(const PreparedRun& p, const SimulationOptions& options,
                                 SimulationSummary* summary) {
-  std::vector<Receivers> receivers = simulate_cases(p, options, summary);
+  SimulationSummary stepped;
+  std::vector<Receivers> receivers = simulate_cases(p, options, &stepped);
+  if (summary) *summary = stepped;
+  // Each case's receivers to its own window, as a run of its own would have them.
+  const int stride =
+      static_cast<int>(std::max(1L, std::lround(options.output_interval / stepped.time_step)));
+  for (std::size_t j = 0; j < receivers.size(); ++j)
+    receivers[j].keep_first(static_cast<std::size_t>(
+        window_samples(p.run.case_duration(j), stepped.time_step, stride)));
   if (options.limit_band)
     for (Receivers& r : receivers) r.limit_band(p.run.max_frequency);
   return receivers;

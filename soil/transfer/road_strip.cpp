@@ -12,9 +12,12 @@ struct Rectangle {
 // A patch is at least 2 cm each way (moving_loads.cpp); its edge may also touch a face.
 constexpr double margin = 0.05;
 
-std::vector<Rectangle> footprint(const std::vector<LoadHistory>& loads, double t_end) {
+std::vector<Rectangle> footprint(const std::vector<LoadHistory>& loads,
+                                 const std::vector<double>& ends) {
   std::vector<Rectangle> rectangles;
-  for (const LoadHistory& h : loads) {
+  for (std::size_t i = 0; i < loads.size(); ++i) {
+    const LoadHistory& h = loads[i];
+    const double t_end = ends.at(i);
     double half_length = 0.02;
     for (const TyreHistory& t : h.tyres)
       for (const ContactSample& s : t.samples) half_length = std::max(half_length, s.a);
@@ -29,7 +32,7 @@ std::vector<Rectangle> footprint(const std::vector<LoadHistory>& loads, double t
 }  // namespace
 
 std::vector<int> road_strip_nodes(const NodalMesh& mesh, const std::vector<LoadHistory>& loads,
-                                  double t_end) {
+                                  const std::vector<double>& t_end) {
   const std::vector<Rectangle> rectangles = footprint(loads, t_end);
   std::vector<char> in_strip(mesh.nodes.size(), 0);
   for (std::size_t f = 0; f < mesh.hex.surface.size(); ++f) {

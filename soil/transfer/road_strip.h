@@ -10,8 +10,8 @@
 
 namespace soil {
 
-// The strip's nodes, ascending, of the loads' footprint up to t_end.
+// The strip's nodes, ascending, of the loads' footprint, load case i's up to t_end[i].
 std::vector<int> road_strip_nodes(const NodalMesh& mesh, const std::vector<LoadHistory>& loads,
-                                  double t_end);
+                                  const std::vector<double>& t_end);
 
 }  // namespace soil

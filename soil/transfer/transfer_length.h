@@ -4,18 +4,13 @@
 // zero after it and the recorded response without wrapping round.
 #include <cmath>
 
+#include "simulation/run_model.h"  // window_samples
+
 namespace soil {
 
 // The loads' change is tapered to zero over this long after the window: a sudden removal
 // would ring through the band limit's filter into the window's end.
 constexpr double load_taper_seconds = 0.1;
-
-// Samples a window of `duration` takes at every `stride` of steps of dt (as the receivers
-// record: steps 0, stride, ... below ceil(duration / dt)).
-inline long window_samples(double duration, double dt, int stride) {
-  const long steps = std::lround(std::ceil(duration / dt));
-  return (steps + stride - 1) / stride;
-}
 
 inline long taper_samples(double sample_step) {
   return std::lround(std::ceil(load_taper_seconds / sample_step));

@@ -98,7 +98,7 @@ std::vector<Receivers> receivers_from_transfer(const PreparedRun& p, const Trans
   SurfaceLoadIntegrator surface(p.mesh.surface, 8, symmetry_plane(p));
   surface.use_gll_faces(mesh.surface_nodes, mesh.basis);
   const double step = t.sample_step();
-  const long window = window_samples(run.duration, t.time_step, t.stride);
+
   const long taper = taper_samples(step), J = t.strip_dofs();
   const int N = t.transform_length, K = t.bins;
   Eigen::FFT<double> fft;
@@ -106,6 +106,7 @@ std::vector<Receivers> receivers_from_transfer(const PreparedRun& p, const Trans
   std::vector<double> series(static_cast<std::size_t>(N));
   std::vector<Receivers> result;
   for (std::size_t j = 0; j < p.loads.size(); ++j) {
+    const long window = window_samples(run.case_duration(j), t.time_step, t.stride);
     const MovingLoads loads(strip, std::nullopt, p.loads[j]);
     Eigen::VectorXd initial;
     const Eigen::MatrixXd change =

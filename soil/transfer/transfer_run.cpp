@@ -271,7 +271,9 @@ TransferFunctions compute_transfer_functions(const PreparedRun& p, const Simulat
   TransferFunctions t;
   t.key = transfer_key(p, whole->mesh());
   t.receivers = run.receivers;
-  t.nodes = road_strip_nodes(whole->mesh(), p.loads, run.duration);
+  std::vector<double> windows;
+  for (std::size_t i = 0; i < p.loads.size(); ++i) windows.push_back(run.case_duration(i));
+  t.nodes = road_strip_nodes(whole->mesh(), p.loads, windows);
   t.max_frequency = run.max_frequency;
   t.duration = run.duration;
   const double limit = stable_time_step(*whole);

@@ -112,6 +112,10 @@ int main(int argc, char** argv) {
       ->type_name("N");
   study->add_flag("--resume", study_options.resume,
                   "keep the scenarios an earlier run of the same study completed");
+  study->add_flag_callback(
+      "--no-transfer", [&] { study_options.transfer = false; },
+      "step the soil models (up to 8 scenarios each) instead of summing every "
+      "scenario from the ground's transfer functions (OUT/transfer.tf, reused)");
   add_options(study, given,
               {"vehicle", "fmax", "radius", "domain", "duration", "distances", "centre",
                "coarsening-depth", "site", "build-dir"});

@@ -65,11 +65,31 @@ void in_parallel(const std::vector<const StudyCase*>& cases,
   if (failed) throw CommandFailed(fmt::format("the {} stage failed", stage));
 }
 
-// Cases that share a soil model, and the window it steps.
+// Cases that share a soil model, the window it steps and, by transfer functions, each case's
+// own (empty: the group's).
 struct SoilGroup {
   std::vector<const StudyCase*> cases;
   std::string duration;
+  std::vector<std::string> windows;
+  bool transfer = false;
 };
+
+// By the ground's transfer functions (soilfe --transfer): every scenario in one soil model,
+// each with its own window (or --duration's), the model's the longest; the impulses are
+// stepped once.
+SoilGroup transfer_group(const std::vector<const StudyCase*>& pending, const fs::path& out) {
+  const std::string& given = pending.front()->prediction.given.duration;
+  if (!given.empty()) return {pending, given, {}, true};  // one window for all
+  SoilGroup group{pending, "", {}, true};
+  double longest = 0;
+  for (const StudyCase* c : pending) {
+    const SoilWindow w = soil_window((out / c->name / "loads.csv").string());
+    group.windows.push_back(window_text(w));
+    longest = std::max(longest, std::stod(group.windows.back()));
+  }
+  group.duration = window_text(longest);
+  return group;
+}
 
 // Each scenario steps at least its own window (until its tyres' loads have settled, as a
 // prediction of it alone does: a common 1.5 s had cut off a slow vehicle's rear axle, 25-36 %
@@ -83,7 +103,7 @@ std::vector<SoilGroup> soil_groups(const std::vector<const StudyCase*>& pending,
     for (std::size_t g = 0; g < pending.size(); g += cases_per_soil_model) {
       const auto first = pending.begin() + static_cast<std::ptrdiff_t>(g);
       const std::size_t n = std::min(cases_per_soil_model, pending.size() - g);
-      groups.push_back({{first, first + static_cast<std::ptrdiff_t>(n)}, given});
+      groups.push_back({{first, first + static_cast<std::ptrdiff_t>(n)}, given, {}, false});
     }
     return groups;
   }
@@ -101,24 +121,31 @@ std::vector<SoilGroup> soil_groups(const std::vector<const StudyCase*>& pending,
     }
     covered = std::min(covered, window.file_end);
     groups.back().cases.push_back(c);
-    groups.back().duration = window_text(window.settled);
+    groups.back().duration = window_text(window);
   }
   return groups;
 }
 
 // One soil model for a group of cases: each a load case, its outputs moved into the case's
 // folder with the run file and soilfe's log.
-void soil_group(const std::vector<const StudyCase*>& group, const std::string& duration,
-                const fs::path& soil, const fs::path& out, const Programs& programs) {
+void soil_group(const SoilGroup& g, const fs::path& soil, const fs::path& out,
+                const Programs& programs) {
+  const std::vector<const StudyCase*>& group = g.cases;
   fs::create_directories(soil);
   nlohmann::ordered_json cases = nlohmann::ordered_json::array();
-  for (const StudyCase* c : group)
-    cases.push_back({{"name", c->name}, {"file", "../" + c->name + "/loads.csv"}});
+  for (std::size_t i = 0; i < group.size(); ++i) {
+    cases.push_back({{"name", group[i]->name}, {"file", "../" + group[i]->name + "/loads.csv"}});
+    if (!g.windows.empty()) cases.back()["duration"] = number_json(g.windows[i]);
+  }
   const Prediction& p = group.front()->prediction;
   AtomicOutputFile run_file((soil / "run.json").string());
-  run_file.stream() << run_file_text(soil_run(p, {{"cases", cases}}, duration));
+  run_file.stream() << run_file_text(soil_run(p, {{"cases", cases}}, g.duration));
   run_file.commit();
-  fmt::print("  soil model for {} scenarios ({}/soilfe.log)\n", group.size(), soil.string());
+  fmt::print("  soil model for {} scenarios{} ({}/soilfe.log)\n", group.size(),
+             g.transfer ? fmt::format(", by the ground's transfer functions in {}/transfer.tf",
+                                      out.string())
+                        : "",
+             soil.string());
   std::cout.flush();
   Command soilfe(programs.soilfe());
   // Its report and its errors in one log (a new one for each run of the group).
@@ -127,6 +154,10 @@ void soil_group(const std::vector<const StudyCase*>& group, const std::string& d
   soilfe.append = true;
   for (const std::string& a : {(soil / "run.json").string(), std::string("--out"), soil.string()})
     soilfe.argv.push_back(a);
+  if (g.transfer) {  // reused when a study of the same site, road and receivers made it
+    soilfe.argv.push_back("--transfer");
+    soilfe.argv.push_back((out / "transfer.tf").string());
+  }
   if (run(soilfe) != 0)
     throw CommandFailed(fmt::format("soilfe FAILED (see {}/soilfe.log)", soil.string()));
   for (const StudyCase* c : group) {
@@ -170,10 +201,11 @@ void study(const StudyOptions& o, const Programs& programs) {
       reports.push_back(report_stage(c->prediction, programs, out / c->name, log));
     }
     in_parallel(pending, vehicles, jobs, out, "vehicle");
-    const std::vector<SoilGroup> groups = soil_groups(pending, out);
+    const std::vector<SoilGroup> groups = o.transfer
+                                              ? std::vector<SoilGroup>{transfer_group(pending, out)}
+                                              : soil_groups(pending, out);
     for (std::size_t g = 0; g < groups.size(); ++g)
-      soil_group(groups[g].cases, groups[g].duration, out / fmt::format("soil-{}", g + 1), out,
-                 programs);
+      soil_group(groups[g], out / fmt::format("soil-{}", g + 1), out, programs);
     in_parallel(pending, reports, jobs, out, "report");
   }
   const auto seconds = [&] {

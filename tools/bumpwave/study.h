@@ -15,7 +15,10 @@ struct StudyOptions {
   std::string out = "results/study", shapes = "trapezoid halfsine", speeds = "30 60",
               heights = "0.054", jobs;  // jobs: default the cores
   bool resume = false;                  // keep the scenarios an earlier run completed
-  PredictOptions base;                  // the scenario file's and the options every case takes
+  // The soil by the ground's transfer functions (one model, impulses stepped once, every
+  // scenario a convolution: soilfe --transfer); false: stepped, up to 8 scenarios a model.
+  bool transfer = true;
+  PredictOptions base;  // the scenario file's and the options every case takes
 };
 
 // Throws std::invalid_argument on bad options (before anything is written), CommandFailed

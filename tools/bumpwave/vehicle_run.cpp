@@ -34,8 +34,15 @@ std::string window_text(double seconds) {
   return text;
 }
 
+std::string window_text(const SoilWindow& w) {
+  const std::string text = window_text(w.settled);
+  // Where the loads have not settled by the file's end, the window is the file: rounded up it
+  // would outlast the loads (soilfe refuses that), so rounded down.
+  return std::stod(text) <= w.file_end ? text : window_text(std::floor(w.file_end * 100) / 100);
+}
+
 std::string settled_window(const std::string& loads_csv) {
-  return window_text(soil_window(loads_csv).settled);
+  return window_text(soil_window(loads_csv));
 }
 
 std::optional<double> placed_middle(const std::string& record_json) {

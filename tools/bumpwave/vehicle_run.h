@@ -17,6 +17,8 @@ struct SoilWindow {
 SoilWindow soil_window(const std::string& loads_csv);
 // A window as the run file gives it: two decimals, as awk's printf wrote it.
 std::string window_text(double seconds);
+// A soil window's: rounded down instead where rounding would outlast the load file.
+std::string window_text(const SoilWindow& w);
 
 // The middle of the road's profile as the vehicle solver placed it (its --record file's
 // road.placed_from_m and placed_to_m), or nothing for a road without a profile.
