@@ -99,6 +99,7 @@ std::vector<soil::Receivers> receivers_by_transfer(const soil::PreparedRun& prep
             {"window_s", t->duration},
             {"recorded_s", t->recorded},
             {"strip_nodes", t->nodes.size()},
+            {"impulses", t->cases()},
             {"bins", t->bins}};
   return receivers;
 }

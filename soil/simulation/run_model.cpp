@@ -2,10 +2,27 @@
 
 #include <cmath>
 
+#include "operator/element_kernel.h"
+#include "parallel/element_partition.h"
+#include "parallel/parallel.h"
 #include "stepping/local_time_stepper.h"
 #include "stepping/stable_time_step.h"
 
 namespace soil {
+
+std::unique_ptr<GroundModel> whole_model(const PreparedRun& p, const PerfectlyMatchedLayer& layer) {
+  return std::make_unique<GroundModel>(make_nodal_mesh(p.mesh, p.run.order), p.run.site,
+                                       p.run.max_frequency, std::vector<int>{}, 0, layer);
+}
+
+std::unique_ptr<GroundModel> process_part(const PreparedRun& p,
+                                          const PerfectlyMatchedLayer& layer) {
+  const Processes processes = world();
+  if (processes.size == 1) return nullptr;
+  return std::make_unique<GroundModel>(
+      make_nodal_mesh(p.mesh, p.run.order), p.run.site, p.run.max_frequency,
+      partition_elements(p.mesh, processes.size, kernel_lanes), processes.rank, layer);
+}
 
 std::optional<double> symmetry_plane(const PreparedRun& p) {
   return p.layout.mesh.half ? std::optional<double>(p.mesh.centre.y()) : std::nullopt;

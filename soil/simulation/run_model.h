@@ -3,6 +3,7 @@
 // functions (transfer/transfer_run.h): the absorbing layer, the half mesh's plane of symmetry,
 // local time stepping's levels and the step.
 #include <cmath>
+#include <memory>
 #include <optional>
 
 #include "boundary/perfectly_matched_layer.h"
@@ -14,6 +15,13 @@ namespace soil {
 
 // The border's perfectly matched layer for the run (none: inactive).
 PerfectlyMatchedLayer absorbing_layer(const PreparedRun& p);
+
+// The whole model, on every process (the static state and the step come from it, so that
+// every process agrees bit for bit).
+std::unique_ptr<GroundModel> whole_model(const PreparedRun& p, const PerfectlyMatchedLayer& layer);
+
+// This process's part of it for stepping, with several processes (none on one).
+std::unique_ptr<GroundModel> process_part(const PreparedRun& p, const PerfectlyMatchedLayer& layer);
 
 // y of the plane a half mesh is cut at (none for a whole one).
 std::optional<double> symmetry_plane(const PreparedRun& p);

@@ -10,8 +10,6 @@
 #include <memory>
 #include <optional>
 
-#include "operator/element_kernel.h"
-#include "parallel/element_partition.h"
 #include "parallel/parallel.h"
 #include "setup/run_estimate.h"
 #include "simulation/case_outputs.h"
@@ -113,8 +111,7 @@ std::vector<Receivers> simulate_cases(const PreparedRun& p, const SimulationOpti
   // The whole model on every process for the static state and the step (the same on all, so
   // they agree bit for bit); with several processes, each then steps its own part.
   const PerfectlyMatchedLayer layer = absorbing_layer(p);
-  auto whole = std::make_unique<GroundModel>(make_nodal_mesh(p.mesh, run.order), run.site,
-                                             run.max_frequency, std::vector<int>{}, 0, layer);
+  std::unique_ptr<GroundModel> whole = whole_model(p, layer);
   SurfaceLoadIntegrator surface(p.mesh.surface, 8, symmetry_plane(p));
   surface.use_gll_faces(whole->mesh().surface_nodes, whole->mesh().basis);
   CaseOutputs outputs(p, surface, p.mesh, options);
@@ -177,11 +174,7 @@ std::vector<Receivers> simulate_cases(const PreparedRun& p, const SimulationOpti
   } else {
     offset = held_border_forces(*whole, u0);
   }
-  std::unique_ptr<GroundModel> part;
-  if (processes.size > 1)
-    part = std::make_unique<GroundModel>(
-        make_nodal_mesh(p.mesh, run.order), run.site, run.max_frequency,
-        partition_elements(p.mesh, processes.size, kernel_lanes), processes.rank, layer);
+  const std::unique_ptr<GroundModel> part = process_part(p, layer);
   const GroundModel& model = part ? *part : *whole;
   if (part) whole.reset();
   outputs.use_processes(model.stiffness().nodes(), model.mesh().nodes.size());

@@ -11,9 +11,7 @@
 #include <unsupported/Eigen/FFT>
 
 #include "io/interruption.h"
-#include "operator/element_kernel.h"
 #include "output/receivers.h"
-#include "parallel/element_partition.h"
 #include "parallel/parallel.h"
 #include "simulation/run_model.h"
 #include "stepping/explicit_stepper.h"
@@ -263,8 +261,7 @@ TransferFunctions compute_transfer_functions(const PreparedRun& p, const Simulat
                     "or load.cases), not a test pulse",
                     run.file));
   const PerfectlyMatchedLayer layer = absorbing_layer(p);
-  auto whole = std::make_unique<GroundModel>(make_nodal_mesh(p.mesh, run.order), run.site,
-                                             run.max_frequency, std::vector<int>{}, 0, layer);
+  std::unique_ptr<GroundModel> whole = whole_model(p, layer);
   SurfaceLoadIntegrator surface(p.mesh.surface, 8, symmetry_plane(p));
   surface.use_gll_faces(whole->mesh().surface_nodes, whole->mesh().basis);
   const Receivers receivers(surface, run.receivers);
@@ -306,11 +303,7 @@ TransferFunctions compute_transfer_functions(const PreparedRun& p, const Simulat
         static_cast<double>(samples * t.stride) * t.time_step, t.nodes.size(), iterations);
     std::fflush(stdout);
   }
-  std::unique_ptr<GroundModel> part;
-  if (processes.size > 1)
-    part = std::make_unique<GroundModel>(
-        make_nodal_mesh(p.mesh, run.order), run.site, run.max_frequency,
-        partition_elements(p.mesh, processes.size, kernel_lanes), processes.rank, layer);
+  const std::unique_ptr<GroundModel> part = process_part(p, layer);
   const GroundModel& model = part ? *part : *whole;
   const std::vector<int> local_nodes = model.stiffness().nodes();
   const std::size_t node_count = model.mesh().nodes.size();

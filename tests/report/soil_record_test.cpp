@@ -120,6 +120,18 @@ TEST_CASE("report: each level's step under local time stepping, nothing without 
                                             "5.76e-06 s (10 substeps; 309 evaluated at each)"));
 }
 
+TEST_CASE("report: receivers by reciprocity named with their file's origin, nothing stepped") {
+  json r = record(true, true, true);
+  CHECK_THAT(soil_model(r), !Catch::Contains("reciprocity"));
+  r["transfer"] = {{"file", "t.tf"},     {"key", "0"},         {"reused", true}, {"window_s", 1.5},
+                   {"recorded_s", 0.75}, {"strip_nodes", 125}, {"impulses", 12}, {"bins", 300}};
+  CHECK_THAT(soil_model(r), Catch::Contains("Receivers by reciprocity: the ground's transfer "
+                                            "functions (12 receiver impulses, 0.75 s at most, on "
+                                            "125 surface nodes of the road; read from an earlier"));
+  r["transfer"]["reused"] = false;
+  CHECK_THAT(soil_model(r), Catch::Contains("computed by this run"));
+}
+
 TEST_CASE("report: the insertion loss in decibels, positive where the feature reduces motion") {
   CHECK(report::insertion_loss_db(1.0, 10.0) == Approx(20.0));
   CHECK(report::insertion_loss_db(2.0, 1.0) == Approx(-6.0206));

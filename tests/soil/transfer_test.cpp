@@ -121,23 +121,16 @@ TEST_CASE("transfer functions: the file keeps them, and what does not match is r
   const Receivers a = receivers_from_transfer(p, t).at(0),
                   b = receivers_from_transfer(p, back).at(0);
   CHECK(a.motion(0) == b.motion(0));
-  SECTION("a damaged file is refused") {
-    std::filesystem::resize_file(path, std::filesystem::file_size(path) - 9);
-    CHECK_THROWS_WITH(read_transfer_file(path), Catch::Contains("cut short"));
-  }
-  SECTION("other receivers are another key") {
-    const PreparedRun other =
-        prepared_run(site, R"({"radius": 10})", load, R"({"line": {"x": 0.5, "distances": [4]}})");
-    CHECK_THROWS_WITH(receivers_from_transfer(other, t), Catch::Contains("another site"));
-  }
-  SECTION("a window longer than theirs is refused") {
-    PreparedRun longer = p;
-    longer.run.duration = 0.65;
-    CHECK_THROWS_WITH(receivers_from_transfer(longer, t), Catch::Contains("longer than"));
-  }
-  SECTION("a load off the strip is refused") {
-    PreparedRun moved = p;
-    moved.loads.at(0) = read_load_history(write_moving_load("transfer-moved.csv", 2.5));
-    CHECK_THROWS_WITH(receivers_from_transfer(moved, t), Catch::Contains("road strip"));
-  }
+  // (One computation for all the refusals: each section would run it again.)
+  const PreparedRun other =
+      prepared_run(site, R"({"radius": 10})", load, R"({"line": {"x": 0.5, "distances": [4]}})");
+  CHECK_THROWS_WITH(receivers_from_transfer(other, t), Catch::Contains("another site"));
+  PreparedRun longer = p;
+  longer.run.duration = 0.65;
+  CHECK_THROWS_WITH(receivers_from_transfer(longer, t), Catch::Contains("longer than"));
+  PreparedRun moved = p;
+  moved.loads.at(0) = read_load_history(write_moving_load("transfer-moved.csv", 2.5));
+  CHECK_THROWS_WITH(receivers_from_transfer(moved, t), Catch::Contains("road strip"));
+  std::filesystem::resize_file(path, std::filesystem::file_size(path) - 9);
+  CHECK_THROWS_WITH(read_transfer_file(path), Catch::Contains("cut short"));
 }

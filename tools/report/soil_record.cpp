@@ -111,6 +111,18 @@ std::string levels_text(const nlohmann::json& time) {
       fine.at("substeps").get<int>(), fine.at("evaluated_each_substep").get<int>());
 }
 
+// The receivers by reciprocity (soilfe --transfer): from which file, made or reused.
+std::string transfer_text(const nlohmann::json& record) {
+  if (!record.contains("transfer")) return "";
+  const auto& t = record.at("transfer");
+  return fmt::format(
+      "Receivers by reciprocity: the ground's transfer functions ({} receiver impulses, {} "
+      "s at most, on {} surface nodes of the road; {}) summed against the loads, within "
+      "0.02 % of stepping them on the reference site (docs/validation.md).\n\n",
+      t.at("impulses").get<int>(), t.at("recorded_s").get<double>(), t.at("strip_nodes").get<int>(),
+      t.at("reused").get<bool>() ? "read from an earlier run's file" : "computed by this run");
+}
+
 }  // namespace
 
 void write_soil_model(std::ostream& out, const nlohmann::json& record, const std::string& site) {
@@ -130,7 +142,7 @@ void write_soil_model(std::ostream& out, const nlohmann::json& record, const std
              steps, t.at("time_step_s").get<double>(), timing.at("setup_s").get<double>(),
              timing.at("stepping_s").get<double>(), timing.at("stepping_s").get<double>() / steps,
              timing.at("peak_memory_mb").get<double>())
-      << levels_text(t)
+      << levels_text(t) << transfer_text(record)
       << "soilfe's record: `soil/run_record.json`; its full report: `soil/soilfe.log`.\n\n";
 }
 
