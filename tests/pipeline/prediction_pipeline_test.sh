@@ -2,7 +2,7 @@
 # The whole prediction on a tiny configuration (coarse soil, short run): every output is
 # there with finite numbers, PPV falls with distance, and a higher bump gives a higher PPV.
 # The same two scenarios as a study give the same PPV as the two predictions apart: to the
-# last digit stepped together, within 0.5 % by the ground's transfer functions.
+# last digit stepped together, within 1 % by the ground's transfer functions.
 # Usage: prediction_pipeline_test.sh BUILD_DIR
 set -euo pipefail
 build=${1:?usage: prediction_pipeline_test.sh BUILD_DIR}
@@ -49,13 +49,13 @@ for i in 0 1; do
   awk -v a="${low[$i]}" -v b="${low[$((i + 1))]}" 'BEGIN {exit !(b < a)}' ||
     fail "PPV does not fall with distance: ${low[*]}"
 done
-# By default by the ground's transfer functions (reciprocity; the same mesh here): within
+# By the ground's transfer functions (--transfer; reciprocity; the same mesh here): within
 # 1 % (the study's bar; on this tiny model the absorbing layer, not quite symmetric in its
-# discrete form, gives 0.7 % at 4 m); stepped (--no-transfer), to the last digit.
+# discrete form, gives 0.7 % at 4 m); stepped (the default for 2 scenarios), to the last digit.
 "$here/tools/study" --out "$work/study" --shapes trapezoid --speeds 30 --heights "0.04 0.08" \
-  "${tiny[@]}" >/dev/null
+  --transfer "${tiny[@]}" >/dev/null
 "$here/tools/study" --out "$work/stepped" --shapes trapezoid --speeds 30 --heights "0.04 0.08" \
-  --no-transfer "${tiny[@]}" >/dev/null
+  "${tiny[@]}" >/dev/null  # (2 scenarios: stepped by default)
 [ -s "$work/study/transfer.tf" ] || fail "the study made no transfer functions"
 grep -q '"reused": false' "$work/study/trapezoid_h0.04_v30/soil/run_record.json" ||
   fail "the study's soil run does not record its transfer functions"
@@ -79,7 +79,7 @@ cmp -s "$work/slow/soil/ppv.csv" "$work/windows/cleat_h0.05_v20/soil/ppv.csv" ||
 # By transfer functions, one model for both: each case its own window (its receivers' record
 # as long as its prediction's).
 "$here/tools/study" --out "$work/windows-t" --shapes cleat --heights 0.05 --speeds "20 60" \
-  "${coarse[@]}" >/dev/null
+  --transfer "${coarse[@]}" >/dev/null
 for speed in 20 60; do
   [ "$(wc -l <"$work/windows/cleat_h0.05_v$speed/soil/receivers.csv")" = \
     "$(wc -l <"$work/windows-t/cleat_h0.05_v$speed/soil/receivers.csv")" ] ||

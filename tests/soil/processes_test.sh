@@ -4,7 +4,7 @@
 # the same on a coarsened mesh (hanging nodes), a pulse over two coarser levels, a test pulse on
 # the whole hemisphere (receivers on both sides of the road, surface
 # snapshots), and the truck's loads on a layered box, with a trench and a block on another, and
-# on a paved one (local time stepping); the transfer run on the first and the box.
+# on a paved one (local time stepping); the transfer run on the first.
 # Every receiver's history must be the same to the last digit written (the bar is
 # 1e-10 relative; the sums run in the same order on any number of processes, so they are bit
 # for bit equal); snapshots to 1e-10 of each field's largest value (components that vanish by
@@ -126,10 +126,10 @@ for run in truck coarse levels pulse box features paved; do
   echo "$run: 1 and 2 processes agree ($(wc -l <"$work/$run-1/receivers.csv") rows)"
 done
 
-# The transfer run (transfer/): the truck's loads by reciprocity on the hemisphere and on the
-# layered box, the impulses stepped on 1 and on 2 processes: the same file to the byte, and
-# the same receivers from it.
-for run in truck box; do
+# The transfer run (transfer/): the truck's loads by reciprocity on the hemisphere (the box's
+# reciprocity: transfer_test.cpp), the impulses stepped on 1 and on 2 processes: the same file
+# to the byte, and the same receivers from it.
+for run in truck; do
   "$build/soil/soilfe" "$work/$run.json" --out "$work/$run-t1" --quiet \
     --transfer "$work/$run-1.transfer" >"$work/$run-t1.log"
   "${mpi[@]}" "$build/soil/soilfe" "$work/$run.json" --out "$work/$run-t2" --quiet \

@@ -201,7 +201,9 @@ void study(const StudyOptions& o, const Programs& programs) {
       reports.push_back(report_stage(c->prediction, programs, out / c->name, log));
     }
     in_parallel(pending, vehicles, jobs, out, "vehicle");
-    const std::vector<SoilGroup> groups = o.transfer
+    const bool by_transfer = o.transfer.value_or(pending.size() >= transfer_pays_from ||
+                                                 fs::exists(out / "transfer.tf"));
+    const std::vector<SoilGroup> groups = by_transfer
                                               ? std::vector<SoilGroup>{transfer_group(pending, out)}
                                               : soil_groups(pending, out);
     for (std::size_t g = 0; g < groups.size(); ++g)
