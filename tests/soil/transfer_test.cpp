@@ -39,7 +39,7 @@ PreparedRun prepared_run(const std::string& site, const std::string& domain,
                          const std::string& load, const std::string& receivers) {
   return prepare(
       parse_run_description(fmt::format(R"({{"site": {}, "domain": {}, "resolution": {{"fmax": 20}},
-                      "time": {{"duration": 0.6}}, "load": {{"file": "{}"}},
+                      "time": {{"duration": 0.45}}, "load": {{"file": "{}"}},
                       "receivers": {}}})",
                                         site, domain, load, receivers),
                             "transfer-test.json"));
@@ -126,7 +126,7 @@ TEST_CASE("transfer functions: the file keeps them, and what does not match is r
       prepared_run(site, R"({"radius": 10})", load, R"({"line": {"x": 0.5, "distances": [4]}})");
   CHECK_THROWS_WITH(receivers_from_transfer(other, t), Catch::Contains("another site"));
   PreparedRun longer = p;
-  longer.run.duration = 0.65;
+  longer.run.duration = 0.5;
   CHECK_THROWS_WITH(receivers_from_transfer(longer, t), Catch::Contains("longer than"));
   PreparedRun moved = p;
   moved.loads.at(0) = read_load_history(write_moving_load("transfer-moved.csv", 2.5));
