@@ -68,6 +68,17 @@ for case in low:0.04 high:0.08; do
     fail "the stepped study's PPV for the ${case#*:} m bump differs from the prediction's alone"
 done
 [ -s "$work/study/summary.md" ] && [ -s "$work/study/ppv_distance.png" ] || fail "study outputs missing"
+# A prediction's --transfer FILE: made by the first (of the 40 mm bump), reused by the next (the
+# same site, mesh and receivers: 80 mm), whose PPV is the direct prediction's within 1 %.
+"$here/tools/predict" --out "$work/low-t" --height 0.04 --transfer "$work/site.tf" "${tiny[@]}" >/dev/null
+"$here/tools/predict" --out "$work/high-t" --height 0.08 --transfer "$work/site.tf" "${tiny[@]}" >/dev/null
+grep -q "computed in" "$work/low-t/soil/soilfe.log" || fail "--transfer: the first prediction made no file"
+grep -q "reused" "$work/high-t/soil/soilfe.log" || fail "--transfer: the second prediction did not reuse it"
+grep -q "Receivers by reciprocity" "$work/high-t/report.md" || fail "--transfer: the report does not say so"
+paste -d, "$work/high/soil/ppv.csv" "$work/high-t/soil/ppv.csv" |
+  awk -F, 'NR > 1 {d = $8 - $16; if (d < 0) d = -d; if (d > 1e-2 * $8) exit 1}' ||
+  fail "--transfer: the 80 mm prediction's PPV is not within 1 % of the direct one's"
+
 # Each scenario of a study steps its own window (until its loads have settled), as its
 # prediction alone does: a slow vehicle's rear axle is not cut off by a faster one's window.
 coarse=(--fmax 6 --radius 40 --distances "2, 4" --build-dir "$build")

@@ -62,6 +62,10 @@ void soil_stage(const Prediction& p, const Programs& programs, const fs::path& o
   soilfe.name = "soilfe";
   for (const std::string& a : {run.string(), std::string("--out"), (out / "soil").string()})
     soilfe.argv.push_back(a);
+  if (!p.given.transfer.empty()) {
+    soilfe.argv.push_back("--transfer");
+    soilfe.argv.push_back(fs::absolute(p.given.transfer).string());
+  }
   soilfe.out = (out / "soil/soilfe.log").string(), soilfe.tee = true;
   run_or_fail(soilfe);
   if (p.given.without_features) soil_without_features(p, programs, out, duration, middle);

@@ -5,7 +5,7 @@
 
 namespace bumpwave::driver {
 
-const OptionHelp predict_option_help[18] = {
+const OptionHelp predict_option_help[19] = {
     {"out", "DIR", "output folder (default results); written whole or not at all"},
     {"vehicle", "NAME", "any vehicle models/CMakeLists.txt builds (default fl6)"},
     {"speed", "KMH", "forward speed in (0, 250] km/h (default 30)"},
@@ -32,6 +32,10 @@ const OptionHelp predict_option_help[18] = {
     {"distances", "LIST",
      "receivers' distances from the road, in (0, R] m (default \"2, 4, 8, 16\")"},
     {"centre", "X", "the soil domain's centre along the road (default: the load path's middle)"},
+    {"transfer", "FILE",
+     "the soil by reciprocity from the ground's transfer functions in FILE: reused when they "
+     "are of this site, mesh and receivers, else computed (about 5 direct runs) and kept there "
+     "for the next prediction (give --centre so that the meshes agree)"},
     {"build-dir", "DIR", "the build tree whose programs run (default: this program's)"},
     {"stage", "STAGE",
      "all|vehicle|soil|report|check|soil-run: one stage on OUT as it is, or (soil-run) print "
@@ -57,6 +61,7 @@ bool set_option(PredictOptions& o, const std::string& name, const std::string& v
       {"coarsening-depth", [](auto& o, auto& v) { o.coarsening = v; }},
       {"distances", [](auto& o, auto& v) { o.distances = v, o.receivers_json = nullptr; }},
       {"centre", [](auto& o, auto& v) { o.centre = v; }},
+      {"transfer", [](auto& o, auto& v) { o.transfer = v; }},
       {"build-dir", [](auto& o, auto& v) { o.build_dir = v; }},
       {"stage", [](auto& o, auto& v) { o.stage = v; }},
       {"load-json", [](auto& o, auto& v) { o.load_json = v; }},

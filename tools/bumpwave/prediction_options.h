@@ -13,6 +13,9 @@ struct PredictOptions {
               build_dir, stage = "all", load_json, centre, bump, receivers_x, coarsening,
               domain;    // empty: soilfe's default (a box on a layered site, else a hemisphere)
   std::string scenario;  // the scenario file read first, if any
+  // The soil by the ground's transfer functions in this file (soilfe --transfer): reused when
+  // they match the run, else computed and kept there (empty: stepped directly).
+  std::string transfer;
   // soil.without_features: a second soil run without site.features, for the insertion loss.
   bool without_features = false;
   // The scenario file's own site and receivers in soilfe's format (null: none), and the
@@ -32,6 +35,6 @@ struct OptionHelp {
   const char* value;
   const char* help;
 };
-extern const OptionHelp predict_option_help[18];
+extern const OptionHelp predict_option_help[19];
 
 }  // namespace bumpwave::driver

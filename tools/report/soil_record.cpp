@@ -116,7 +116,7 @@ std::string transfer_text(const nlohmann::json& record) {
   if (!record.contains("transfer")) return "";
   const auto& t = record.at("transfer");
   return fmt::format(
-      "Receivers by reciprocity: the ground's transfer functions ({} receiver impulses, {} "
+      "Receivers by reciprocity: the ground's transfer functions ({} receiver impulses, {:.3g} "
       "s at most, on {} surface nodes of the road; {}) summed against the loads, within "
       "0.02 % of stepping them on the reference site (docs/validation.md).\n\n",
       t.at("impulses").get<int>(), t.at("recorded_s").get<double>(), t.at("strip_nodes").get<int>(),
