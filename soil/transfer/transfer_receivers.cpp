@@ -97,6 +97,7 @@ std::vector<Receivers> receivers_from_transfer(const PreparedRun& p, const Trans
   const SurfaceLoadIntegrator strip = strip_integrator(mesh, t.nodes, symmetry_plane(p));
   SurfaceLoadIntegrator surface(p.mesh.surface, 8, symmetry_plane(p));
   surface.use_gll_faces(mesh.surface_nodes, mesh.basis);
+  const Receivers located(surface, run.receivers);  // (their faces, not only the strip's)
   const double step = t.sample_step();
 
   const long taper = taper_samples(step), J = t.strip_dofs();
@@ -125,7 +126,7 @@ std::vector<Receivers> receivers_from_transfer(const PreparedRun& p, const Trans
         for (int k = 0; k < K; ++k) w[k] += std::complex<double>(g[k]) * load[k];
       }
     }
-    Receivers receivers(surface, run.receivers);  // (their faces, not only the strip's)
+    Receivers receivers = located;
     std::vector<std::vector<double>> u(t.cases()), v(t.cases());
     for (int c = 0; c < t.cases(); ++c) {
       Spectrum U(static_cast<std::size_t>(N / 2 + 1), 0.0), V = U;

@@ -11,6 +11,7 @@
 #include <unsupported/Eigen/FFT>
 
 #include "io/interruption.h"
+#include "mesh/hanging_nodes.h"
 #include "output/receivers.h"
 #include "parallel/parallel.h"
 #include "simulation/run_model.h"
@@ -31,30 +32,20 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
 
 // Unit forces at each receiver in each direction (column 3 r + d), spread over the nodes of
 // the face under it by their shape functions (the receiver's own reading, transposed); a
-// hanging node's share goes to its masters.
+// hanging node's share goes to its masters (C^T, as the operator's is).
 CaseMatrix receiver_forces(const Receivers& receivers, const NodalMesh& mesh) {
-  std::vector<const HangingNode*> hanging(mesh.nodes.size(), nullptr);
-  for (const HangingNode& h : mesh.hanging) hanging[h.node] = &h;
-  CaseMatrix f = CaseMatrix::Zero(3L * static_cast<long>(mesh.nodes.size()),
-                                  3L * static_cast<long>(receivers.size()));
+  const int nodes = static_cast<int>(mesh.nodes.size());
+  CaseMatrix f = CaseMatrix::Zero(3L * nodes, 3L * static_cast<long>(receivers.size()));
   for (std::size_t r = 0; r < receivers.size(); ++r)
-    for (std::size_t k = 0; k < receivers.nodes(r).size(); ++k) {
-      const int node = receivers.nodes(r)[k];
-      const double w = receivers.weights(r)[k];
-      for (int d = 0; d < 3; ++d) {
-        const long column = 3L * static_cast<long>(r) + d;
-        if (!hanging[node]) {
-          f(3L * node + d, column) += w;
-          continue;
-        }
-        for (std::size_t m = 0; m < hanging[node]->masters.size(); ++m)
-          f(3L * hanging[node]->masters[m] + d, column) += w * hanging[node]->weights[m];
-      }
-    }
-  return f;
+    for (std::size_t k = 0; k < receivers.nodes(r).size(); ++k)
+      for (int d = 0; d < 3; ++d)
+        f(3L * receivers.nodes(r)[k] + d, 3L * static_cast<long>(r) + d) += receivers.weights(r)[k];
+  if (mesh.hanging.empty()) return f;
+  return CaseMatrix(constraint_matrix(mesh.hanging, nodes).transpose() * f);
 }
 
-// Each strip node's values from the lowest process that steps it, on the root.
+// Each strip node's values from the lowest process that steps it, on the root: the others'
+// entries zeroed, then one sum.
 void gather_strip(std::vector<double>& history, const std::vector<int>& strip,
                   const std::vector<int>& local_nodes, std::size_t node_count, long per_node) {
   if (world().size == 1) return;
@@ -63,19 +54,15 @@ void gather_strip(std::vector<double>& history, const std::vector<int>& strip,
   std::vector<char> mine;
   for (int node : strip) mine.push_back(local[node]);
   const std::vector<int> owner = lowest_ranks_where(mine);
-  const long cases = static_cast<long>(history.size()) / (per_node * long(strip.size()));
-  std::vector<double> values;
-  for (long c = 0; c < cases; ++c) {
-    const long first = c * per_node * static_cast<long>(strip.size());
-    values.assign(history.begin() + first,
-                  history.begin() + first + per_node * static_cast<long>(strip.size()));
-    for (std::size_t i = 0; i < strip.size(); ++i)
-      if (owner[i] != world().rank)
-        std::fill(values.begin() + long(i) * per_node, values.begin() + long(i + 1) * per_node,
-                  0.0);
-    sum_to_root(values);
-    std::copy(values.begin(), values.end(), history.begin() + first);
-  }
+  const long nodes = static_cast<long>(strip.size()),
+             cases = long(history.size()) / (per_node * nodes);
+  for (long c = 0; c < cases; ++c)
+    for (long i = 0; i < nodes; ++i)
+      if (owner[i] != world().rank) {
+        const auto first = history.begin() + (c * nodes + i) * per_node;
+        std::fill(first, first + per_node, 0.0);
+      }
+  sum_to_root(history);
 }
 
 // Steps per sample of the recorded response: every step (the convolution is then the
@@ -91,9 +78,9 @@ int sampling_stride(int output_stride, long steps, long series) {
 // The impulses' response has died away when its largest displacement over the last
 // `decay_window` seconds (of every series, on any process) is below `decay_level` of its peak;
 // the record is then cut, tapered over its last `cut_taper` seconds. On the reference site
-// (0.5-0.75 s) the receivers' PPV came within 0.02 % and their traces within 0.31 % RMS of the
-// direct run's (stepped to 1.5 s: the same; 3e-3, 0.4-0.65 s: 0.024 %, 0.32 %; cut at 0.3 s
-// without a taper: 0.08 %, 0.92 %).
+// (0.5-0.75 s) the receivers' PPV came within 0.017 % and their velocity traces within 0.10 %
+// RMS of the direct run's (3e-4 without the taper, 0.55 s for all receivers together: 0.02 %,
+// 0.32 %; cut at 0.3 s without a taper: 0.08 %, 0.92 %).
 constexpr double decay_level = 1e-3, decay_window = 0.05, shortest_record = 0.2, cut_taper = 0.1;
 
 constexpr double kept_band = 2;  // the spectra's band over f_max
