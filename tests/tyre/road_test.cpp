@@ -66,6 +66,11 @@ TEST_CASE("ISO 8608 roughness: the class's spectral level and a reproducible see
   for (double s = 2; s < 1998; s += 0.05) sum += b.height(s) * b.height(s), ++count;
   CHECK(sum / count == Approx(expected).epsilon(0.25));
   CHECK(Iso8608Roughness::spectral_density_n0('E') == Approx(4096e-6));
+  // The interpolated grid against the cosines' sum itself, far along the road too.
+  double worst = 0;
+  for (double s = 2.003; s < 1998; s += 0.7771)
+    worst = std::max(worst, std::abs(b.height(s) - b.exact_height(s)));
+  CHECK(worst < 1e-5 * std::sqrt(expected));
 }
 
 TEST_CASE("road specs: shapes, sums and their errors") {
