@@ -107,7 +107,8 @@ bumpwave_warnings(soil_tests)
 catch_discover_tests(soil_tests TEST_PREFIX "soil: ")
 
 # report: vibration guide values.
-add_executable(report_tests report/vibration_criteria_test.cpp report/soil_record_test.cpp)
+add_executable(report_tests report/vibration_criteria_test.cpp report/soil_record_test.cpp
+  report/population_statistics_test.cpp)
 target_link_libraries(report_tests PRIVATE bumpwave_test_main vibration_criteria report_soil_record)
 bumpwave_warnings(report_tests)
 catch_discover_tests(report_tests TEST_PREFIX "report: ")

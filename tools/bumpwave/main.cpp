@@ -1,7 +1,8 @@
 // bumpwave: the prediction driver. One prediction from a scenario file or options (predict),
-// its checks alone (check), a sweep of shapes, heights and speeds (study), the report stage on
-// a prediction's folder (report). Bad input exits 2 before any program runs, naming the option
-// or the scenario file's field; a failed program 1; SIGINT/SIGTERM 130/143, the children told.
+// its checks alone (check), a sweep of shapes, heights and speeds (study), a population of
+// passages (traffic), the report stage on a prediction's folder (report). Bad input exits 2 before
+// any program runs, naming the option or the scenario file's field; a failed program 1;
+// SIGINT/SIGTERM 130/143, the children told.
 #include <fmt/format.h>
 
 #include <CLI/CLI.hpp>
@@ -13,6 +14,7 @@
 #include "prediction.h"
 #include "scenario.h"
 #include "study.h"
+#include "traffic.h"
 
 namespace {
 
@@ -122,6 +124,33 @@ int main(int argc, char** argv) {
   add_options(study, given,
               {"vehicle", "fmax", "radius", "domain", "duration", "distances", "centre",
                "coarsening-depth", "site", "build-dir"});
+  TrafficOptions traffic_options;
+  CLI::App* traffic = app.add_subcommand(
+      "traffic",
+      "a population of passages from SCENARIO.json's \"traffic\" section (docs/traffic-format.md): "
+      "the vehicle runs in parallel, one soil model by the ground's transfer functions; "
+      "OUT/report.md with PPV percentiles and the dose per day and night");
+  traffic->add_option("--out", traffic_options.out, "output folder (default results/traffic)")
+      ->type_name("DIR");
+  traffic
+      ->add_option("--passages", traffic_options.passages,
+                   "passages drawn (instead of traffic.passages)")
+      ->type_name("N")
+      ->check(CLI::Range(std::size_t{1}, std::size_t{100000}));
+  traffic->add_option("--seed", traffic_options.seed, "the draw's seed (instead of traffic.seed)")
+      ->type_name("N");
+  traffic->add_option("--jobs", traffic_options.jobs, "vehicle runs at a time (default: the cores)")
+      ->type_name("N");
+  traffic
+      ->add_option("--transfer", traffic_options.transfer,
+                   "the ground's transfer functions' file, reused when it matches (default "
+                   "OUT/transfer.tf)")
+      ->type_name("FILE");
+  traffic->add_flag("--draw-only", traffic_options.draw_only,
+                    "draw the passages into OUT/passages.csv and stop");
+  add_options(
+      traffic, given,
+      {"fmax", "radius", "domain", "distances", "centre", "coarsening-depth", "site", "build-dir"});
   const char* name = "bumpwave";
   try {
     try {
@@ -156,6 +185,11 @@ int main(int argc, char** argv) {
       if (speeds) study_options.speeds = *speeds;
       study_options.base = predict_options(study, given);
       bumpwave::driver::study(study_options, programs);
+      return 0;
+    }
+    if (chosen == traffic) {
+      traffic_options.base = predict_options(traffic, given);
+      bumpwave::driver::traffic(traffic_options, programs);
       return 0;
     }
     if (chosen == report) {

@@ -13,6 +13,7 @@
 #include <cstring>
 #include <filesystem>
 #include <map>
+#include <regex>
 #include <sstream>
 
 #include "io/interruption.h"
@@ -166,6 +167,13 @@ int cores() {
   cpu_set_t set;
   if (::sched_getaffinity(0, sizeof set, &set) == 0) return CPU_COUNT(&set);
   return static_cast<int>(::sysconf(_SC_NPROCESSORS_ONLN));
+}
+
+int jobs_of(const std::string& text) {
+  if (text.empty()) return cores();
+  if (!std::regex_match(text, std::regex("[1-9][0-9]{0,5}")))
+    throw std::invalid_argument("--jobs must be a whole number from 1, got '" + text + "'");
+  return std::stoi(text);
 }
 
 std::string on_path(const std::string& name) {

@@ -46,6 +46,8 @@ std::vector<int> run_jobs(const std::vector<std::vector<Command>>& jobs, int par
 
 // The cores this process may run on (as nproc counts them).
 int cores();
+// --jobs: `text` a whole number from 1, or empty for the cores; throws std::invalid_argument.
+int jobs_of(const std::string& text);
 // The program NAME on PATH, or empty.
 std::string on_path(const std::string& name);
 

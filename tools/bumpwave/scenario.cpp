@@ -53,7 +53,8 @@ void read_scenario(PredictOptions& o, const std::string& file) {
   o.scenario = file;
   const JsonObject root(
       j, "", file,
-      {"vehicle", "speed_kmh", "road", "site", "receivers", "soil", "description", "study"});
+      {"vehicle", "speed_kmh", "road", "site", "receivers", "soil", "description", "study",
+       "traffic"});
   set_if_given(o.vehicle, text(root, "vehicle"));
   set_if_given(o.speed, number(root, "speed_kmh"));
   if (root.has("road")) {

@@ -172,10 +172,7 @@ void soil_group(const SoilGroup& g, const fs::path& soil, const fs::path& out,
 }  // namespace
 
 void study(const StudyOptions& o, const Programs& programs) {
-  const std::string jobs_text = o.jobs.empty() ? std::to_string(cores()) : o.jobs;
-  if (!std::regex_match(jobs_text, std::regex("[1-9][0-9]*")))
-    throw std::invalid_argument("--jobs must be a whole number from 1, got '" + jobs_text + "'");
-  const int jobs = std::stoi(jobs_text);
+  const int jobs = jobs_of(o.jobs);
   const std::vector<StudyCase> cases = cases_of(o, programs);
   programs.soilfe();  // BUMPWAVE_SOIL_PROCESSES checked before anything is written
   const fs::path out = o.out;

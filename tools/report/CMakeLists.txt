@@ -1,5 +1,5 @@
 # The prediction's report: guide values for ground vibration and the Markdown report.
-add_library(vibration_criteria STATIC vibration_criteria.cpp vibration_dose.cpp)
+add_library(vibration_criteria STATIC vibration_criteria.cpp vibration_dose.cpp population_statistics.cpp)
 target_include_directories(vibration_criteria PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vibration_criteria PRIVATE bumpwave_io)
 bumpwave_warnings(vibration_criteria)
