@@ -67,6 +67,11 @@ std::optional<soil::TransferFunctions> matching_transfer(const soil::PreparedRun
 
 // The receivers of every load case by way of the ground's transfer functions: `stored` when
 // given, else computed (every process steps them) and written to `path`.
+// Whether this process sums load case j of a run by transfer functions.
+bool mine(std::size_t j) {
+  return static_cast<int>(j % static_cast<std::size_t>(soil::world().size)) == soil::world().rank;
+}
+
 std::vector<soil::Receivers> receivers_by_transfer(const soil::PreparedRun& prepared,
                                                    const std::string& path, const std::string& key,
                                                    std::optional<soil::TransferFunctions> t,
@@ -81,14 +86,20 @@ std::vector<soil::Receivers> receivers_by_transfer(const soil::PreparedRun& prep
     soil::SimulationOptions options;
     options.progress = !quiet;
     t = soil::compute_transfer_functions(prepared, options, prepared.run.duration, &built);
-    if (!root) return {};
-    soil::write_transfer_file(*t, path);
-    fmt::print("transfer functions: {} (key {}), computed in {:.1f} s\n", path, key,
-               built.seconds_setup + built.seconds_stepping);
+    if (root) {
+      soil::write_transfer_file(*t, path);
+      fmt::print("transfer functions: {} (key {}), computed in {:.1f} s\n", path, key,
+                 built.seconds_setup + built.seconds_stepping);
+    }
+    soil::wait_for_all();
+    if (!root) t = soil::read_transfer_file(path);  // (the root alone gathered them)
   }
-  if (!root) return {};
-  std::vector<soil::Receivers> receivers = soil::receivers_from_transfer(prepared, *t);
-  for (soil::Receivers& r : receivers) r.limit_band(prepared.run.max_frequency);
+  // The load cases shared round-robin among the processes: each case's receivers are the same
+  // bits on whichever process sums them.
+  std::vector<soil::Receivers> receivers =
+      soil::receivers_from_transfer(prepared, *t, [](std::size_t j) { return mine(j); });
+  for (std::size_t j = 0; j < receivers.size(); ++j)
+    if (mine(j)) receivers[j].limit_band(prepared.run.max_frequency);
   summary.time_step = t->time_step;
   summary.steps = std::lround(std::ceil(prepared.run.duration / t->time_step));
   summary.processes = soil::world().size;
@@ -165,6 +176,14 @@ int run(int argc, char** argv) {
                   &summary)
             : receivers_by_transfer(prepared, transfer, transfer_key, std::move(stored), quiet,
                                     summary, transfer_record);
+    if (!transfer.empty()) {  // each process writes the load cases it summed
+      const std::string staged = soil::text_from_root(write_to);
+      for (std::size_t i = 0; i < receivers.size(); ++i)
+        if (mine(i))
+          soil::write_receiver_files(receivers[i], soil::case_directory(prepared.run, staged, i),
+                                     prepared.run.max_frequency);
+      soil::wait_for_all();
+    }
     if (!root) return 0;
     // The record beside the results, and in each load case's folder (a study moves those).
     nlohmann::json run_record = soil::run_record(prepared, summary);
@@ -174,7 +193,8 @@ int run(int argc, char** argv) {
     std::string written;
     for (std::size_t i = 0; i < receivers.size(); ++i) {
       const std::string case_dir = soil::case_directory(prepared.run, write_to, i);
-      soil::write_receiver_files(receivers[i], case_dir, prepared.run.max_frequency);
+      if (transfer.empty())
+        soil::write_receiver_files(receivers[i], case_dir, prepared.run.max_frequency);
       if (case_dir != write_to)
         bumpwave::write_atomically(std::filesystem::path(case_dir) / "run_record.json", record);
       const std::string dir = soil::case_directory(prepared.run, out_dir, i);

@@ -116,6 +116,8 @@ catch_discover_tests(report_tests TEST_PREFIX "report: ")
 # pipeline: tools/predict from the vehicle to the report, on a tiny configuration.
 add_test(NAME "pipeline: a tiny prediction writes every output; PPV falls with distance, grows with bump height"
   COMMAND ${PROJECT_SOURCE_DIR}/tests/pipeline/prediction_pipeline_test.sh ${CMAKE_BINARY_DIR})
+add_test(NAME "pipeline: a traffic population follows its shares, reproducibly; its percentiles are its passages'"
+  COMMAND ${PROJECT_SOURCE_DIR}/tests/pipeline/traffic_population_test.sh ${CMAKE_BINARY_DIR})
 
 # soil on two MPI processes: the same receivers as on one.
 add_test(NAME "install: a vehicle of one's own builds against the installed toolkit and stands"

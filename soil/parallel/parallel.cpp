@@ -53,6 +53,19 @@ double max_over_processes(double value) {
   return largest;
 }
 
+std::string text_from_root(const std::string& text) {
+  if (world().size == 1) return text;
+  unsigned long length = text.size();
+  MPI_Bcast(&length, 1, MPI_UNSIGNED_LONG, 0, MPI_COMM_WORLD);
+  std::string copy = world().root() ? text : std::string(length, '\0');
+  MPI_Bcast(copy.data(), static_cast<int>(length), MPI_CHAR, 0, MPI_COMM_WORLD);
+  return copy;
+}
+
+void wait_for_all() {
+  if (world().size > 1) MPI_Barrier(MPI_COMM_WORLD);
+}
+
 void sum_to_root(std::vector<double>& values) {
   const Processes p = world();
   if (p.size == 1) return;

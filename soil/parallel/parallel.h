@@ -2,6 +2,7 @@
 // The processes a soilfe run is shared among (MPI), and the one exchange the stepping needs:
 // each process sends its elements' shares of the forces on nodes that other processes also
 // touch. Without MPI_Init (the tests, a plain `soilfe`), one process, and nothing is sent.
+#include <string>
 #include <vector>
 
 namespace soil {
@@ -31,6 +32,13 @@ double max_over_processes(double value);
 
 // The sum over the processes of `values`, on the root (the others' left as they were).
 void sum_to_root(std::vector<double>& values);
+
+// The root's `text` on every process; a no-op on one process. Also a barrier: each process
+// returns once the root has reached it.
+std::string text_from_root(const std::string& text);
+
+// Returns once every process has reached it.
+void wait_for_all();
 
 // Sends `values` from process `from` to the root (in place there); a no-op on one process.
 void send_to_root(std::vector<double>& values, int from);

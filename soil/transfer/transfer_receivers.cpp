@@ -83,7 +83,8 @@ void load_spectrum(const Eigen::MatrixXd& change, long i, long taper, Eigen::FFT
 
 }  // namespace
 
-std::vector<Receivers> receivers_from_transfer(const PreparedRun& p, const TransferFunctions& t) {
+std::vector<Receivers> receivers_from_transfer(const PreparedRun& p, const TransferFunctions& t,
+                                               const std::function<bool(std::size_t)>& computes) {
   const RunDescription& run = p.run;
   const NodalMesh mesh = make_nodal_mesh(p.mesh, run.order);
   if (transfer_key(p, mesh) != t.key)
@@ -107,6 +108,10 @@ std::vector<Receivers> receivers_from_transfer(const PreparedRun& p, const Trans
   std::vector<double> series(static_cast<std::size_t>(N));
   std::vector<Receivers> result;
   for (std::size_t j = 0; j < p.loads.size(); ++j) {
+    if (!computes(j)) {
+      result.push_back(located);
+      continue;
+    }
     const long window = window_samples(run.case_duration(j), t.time_step, t.stride);
     const MovingLoads loads(strip, std::nullopt, p.loads[j]);
     Eigen::VectorXd initial;

@@ -5,6 +5,7 @@
 // share added to the displacements. The patches are integrated as a direct run integrates them;
 // band-limit the receivers as its are (Receivers::limit_band) and they are its receivers but
 // for the content above f_max that its band limit had taken out.
+#include <functional>
 #include <vector>
 
 #include "output/receivers.h"
@@ -15,6 +16,9 @@ namespace soil {
 
 // Throws std::invalid_argument when the functions are of another site, mesh or receivers (the
 // key), when the run's window is longer than theirs, or when a case's tyres leave the strip.
-std::vector<Receivers> receivers_from_transfer(const PreparedRun& p, const TransferFunctions& t);
+// `computes(j)` false: load case j is left to another process (its receivers without samples).
+std::vector<Receivers> receivers_from_transfer(
+    const PreparedRun& p, const TransferFunctions& t,
+    const std::function<bool(std::size_t)>& computes = [](std::size_t) { return true; });
 
 }  // namespace soil

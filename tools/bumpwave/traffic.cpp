@@ -40,12 +40,16 @@ std::vector<const Passage*> distinct_runs(const std::vector<Passage>& passages) 
   return runs;
 }
 
-// The last line a failed program wrote to its log (its error).
+// What a failed program said: its log's first line naming an error, else its last line (MPI's
+// own lines after it are noise).
 std::string last_line(const fs::path& log) {
   std::ifstream in(log);
   std::string line, last;
-  while (std::getline(in, line))
+  while (std::getline(in, line)) {
+    if (line.find("error: ") != std::string::npos && line.find("----") == std::string::npos)
+      return line;
     if (!line.empty()) last = line;
+  }
   return last;
 }
 
