@@ -151,7 +151,8 @@ int run(int argc, char** argv) {
     if (!check && out_dir.empty()) throw std::invalid_argument("--out DIR is required for a run");
     const bool root = soil::world().root();
     const soil::PreparedRun prepared = soil::prepare(
-        soil::read_run_description(run_file), {.check_only = check, .allow_large = allow_large});
+        soil::read_run_description(run_file),
+        {.check_only = check, .allow_large = allow_large, .by_transfer = !transfer.empty()});
     if (root) soil::print_report(prepared);
     if (root && prepared.resolution.under_resolved)
       std::cerr << "soilfe: warning: the element size resolves the shortest wavelength with fewer "

@@ -18,5 +18,9 @@ add_library(bumpwave_io STATIC
 target_include_directories(bumpwave_io PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/runtime> $<INSTALL_INTERFACE:include/bumpwave>)
 target_link_libraries(bumpwave_io PUBLIC nlohmann_json::nlohmann_json PRIVATE fmt::fmt)
+# Eigen's FFT (header only) for the filters: its headers alone, no link dependency to export.
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+target_include_directories(bumpwave_io PRIVATE
+  $<TARGET_PROPERTY:Eigen3::Eigen,INTERFACE_INCLUDE_DIRECTORIES>)
 set_target_properties(bumpwave_io PROPERTIES EXPORT_NAME io)
 bumpwave_warnings(bumpwave_io)

@@ -1,9 +1,11 @@
 #include "io/spectra.h"
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <numbers>
 #include <stdexcept>
+#include <unsupported/Eigen/FFT>
 
 namespace bumpwave {
 
@@ -47,23 +49,27 @@ std::vector<Band> third_octave_bands(const std::vector<double>& signal, double d
   return bands;
 }
 
+// The same sums as the direct Fourier series of the padded signal, by Eigen's FFT (kissfft, any
+// length): O(n log n) for lengths of small factors, where the direct sums were O(n^2) (a
+// population's doses, 12 a run, had taken 0.4 s a run).
 std::vector<double> filtered(const std::vector<double>& x, double dt,
                              const std::function<std::complex<double>(double)>& response,
                              double f_stop) {
+  if (x.empty()) return {};
   const std::size_t n = 2 * x.size();
-  const double pi = std::numbers::pi;
-  std::vector<double> y(x.size(), 0.0);
-  std::vector<std::complex<double>> turn(n);  // exp(2 pi i k / n)
-  for (std::size_t k = 0; k < n; ++k) turn[k] = std::polar(1.0, 2 * pi * k / n);
-  for (std::size_t m = 0; m <= n / 2; ++m) {
-    const double f = m / (n * dt);
-    if (f >= f_stop) break;
-    std::complex<double> X = 0;
-    for (std::size_t i = 0; i < x.size(); ++i) X += x[i] * std::conj(turn[(m * i) % n]);
-    X *= response(f);
-    const double weight = (m == 0 || 2 * m == n ? 1.0 : 2.0) / n;
-    for (std::size_t i = 0; i < x.size(); ++i) y[i] += weight * std::real(X * turn[(m * i) % n]);
+  std::vector<double> padded(n, 0.0);
+  std::copy(x.begin(), x.end(), padded.begin());
+  Eigen::FFT<double> fft;
+  fft.SetFlag(Eigen::FFT<double>::HalfSpectrum);
+  std::vector<std::complex<double>> spectrum;
+  fft.fwd(spectrum, padded);
+  for (std::size_t m = 0; m < spectrum.size(); ++m) {
+    const double f = static_cast<double>(m) / (static_cast<double>(n) * dt);
+    spectrum[m] = f >= f_stop ? std::complex<double>(0) : spectrum[m] * response(f);
   }
+  std::vector<double> y;
+  fft.inv(y, spectrum, static_cast<Eigen::Index>(n));
+  y.resize(x.size());
   return y;
 }
 

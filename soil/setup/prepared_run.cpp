@@ -23,7 +23,7 @@ PreparedRun prepare(const RunDescription& run, const PrepareOptions& options) {
     p.loads.back().check_covers(run.case_duration(i), run.load_cases[i].file);
   }
   p.layout = plan_domain(run, p.resolution, p.loads);
-  p.estimate = estimate_run(run, p.resolution, p.layout);
+  p.estimate = estimate_run(run, p.resolution, p.layout, options.by_transfer);
   if (!p.estimate.excess.empty() && !options.allow_large) {
     if (options.check_only) return p;
     throw std::invalid_argument(fmt::format(

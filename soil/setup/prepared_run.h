@@ -28,6 +28,7 @@ struct PreparedRun {
 struct PrepareOptions {
   bool check_only = false;   // a run too large is estimated and reported, not built
   bool allow_large = false;  // build and run it all the same
+  bool by_transfer = false;  // the receivers by transfer functions: estimated as such
 };
 
 // Throws std::invalid_argument for bad input, and for a run whose estimate exceeds the

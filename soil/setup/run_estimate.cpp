@@ -38,14 +38,15 @@ double cells_by_volume(const BoxSpec& box) {
 // numbers (geometry, memory variables' weights) and, in the layer (about half the points), 24
 // single-precision memory variables per case; per DOF and case 15 (state, forces, memory).
 RunEstimate estimate_run(const RunDescription& run, const Resolution& resolution,
-                         const DomainLayout& layout) {
+                         const DomainLayout& layout, bool by_transfer) {
   RunEstimate e;
   const bool box = layout.shape == DomainShape::box;
   const double rough = box ? cells_by_volume(layout.box) : cells_by_volume(layout.mesh);
   e.hexahedra = rough > max_counted_cells ? static_cast<long>(std::min(rough, 9e18))
                 : box                     ? box_element_count(layout.box)
                                           : hemisphere_element_count(layout.mesh);
-  const double p = run.order, cases = run.load_cases.size() + (run.pulse ? 1 : 0);
+  const double p = run.order,
+               cases = by_transfer ? 1.0 : run.load_cases.size() + (run.pulse ? 1 : 0);
   const double nodes = 1.05 * e.hexahedra * p * p * p;
   e.dofs = static_cast<long>(3 * nodes);
   const double points = e.hexahedra * (p + 1) * (p + 1) * (p + 1);
@@ -62,6 +63,9 @@ RunEstimate estimate_run(const RunDescription& run, const Resolution& resolution
   e.memory_mb = 2.5 * ((14 + (layer ? 6 * cases : 0)) * points + 15 * e.dofs * cases) * 8 / 1e6 +
                 30;  // + solvers, mesh
   e.stepping_seconds = e.steps * e.dofs * cases * (layer ? 22e-9 : 15e-9);
+  if (by_transfer)
+    e.stepping_seconds *=
+        3.0 * static_cast<double>(run.receivers.size()) * std::min(1.0, 1.0 / run.duration);
   const double available = 0.8 * physical_memory_mb();
   if (e.memory_mb > available)
     e.excess = fmt::format("about {:.0f} MB of memory, more than 80 % of this machine's {:.0f} MB",

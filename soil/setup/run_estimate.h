@@ -22,7 +22,10 @@ struct RunEstimate {
   std::string excess;           // empty when the run fits; else what exceeds which bound
 };
 
+// `by_transfer`: the run's receivers by the ground's transfer functions (soilfe --transfer):
+// one field stepped at a time (3 impulses per receiver, each assumed to die away within 1 s;
+// the reference site's take 0.5-0.75 s), whatever the number of load cases.
 RunEstimate estimate_run(const RunDescription& run, const Resolution& resolution,
-                         const DomainLayout& layout);
+                         const DomainLayout& layout, bool by_transfer = false);
 
 }  // namespace soil

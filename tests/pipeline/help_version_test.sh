@@ -10,10 +10,10 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 # A copy of the tools with a setup that would fail: --help must not reach it.
 mkdir -p "$work/tree/tools"
-cp "$source"/tools/{run,study,test,predict} "$work/tree/tools/"
+cp "$source"/tools/{run,study,test,predict,traffic} "$work/tree/tools/"
 printf '#!/bin/sh\necho "setup ran" >&2; exit 9\n' >"$work/tree/tools/setup"
 chmod +x "$work/tree/tools/setup"
-for tool in run study test predict; do
+for tool in run study test predict traffic; do
   for flag in --help -h; do
     (cd "$work" && "$work/tree/tools/$tool" "$flag" >"$work/out" 2>"$work/err") ||
       fail "tools/$tool $flag: exit $? ($(cat "$work/err"))"
