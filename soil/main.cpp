@@ -6,6 +6,7 @@
 #include <omp.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
@@ -18,12 +19,14 @@
 #include "io/interruption.h"
 #include "io/output_paths.h"
 #include "io/output_staging.h"
+#include "mesh/nodal_mesh.h"
 #include "output/receiver_files.h"
 #include "parallel/parallel.h"
 #include "setup/prepared_run.h"
 #include "setup/run_report.h"
 #include "simulation/run_record.h"
 #include "simulation/simulation.h"
+#include "transfer/road_strip.h"
 #include "transfer/transfer_file.h"
 #include "transfer/transfer_key.h"
 #include "transfer/transfer_receivers.h"
@@ -51,7 +54,8 @@ int run(int argc, char** argv);
 std::optional<soil::TransferFunctions> matching_transfer(const soil::PreparedRun& prepared,
                                                          const std::string& path,
                                                          std::string& key) {
-  key = soil::transfer_key(prepared, soil::make_nodal_mesh(prepared.mesh, prepared.run.order));
+  const soil::NodalMesh mesh = soil::make_nodal_mesh(prepared.mesh, prepared.run.order);
+  key = soil::transfer_key(prepared, mesh);
   if (!std::filesystem::exists(path)) return std::nullopt;
   const std::string stored_key = soil::transfer_file_key(path);
   if (stored_key.empty())  // a load file given by mistake, say
@@ -62,6 +66,18 @@ std::optional<soil::TransferFunctions> matching_transfer(const soil::PreparedRun
   if (stored_key != key) return std::nullopt;
   soil::TransferFunctions stored = soil::read_transfer_file(path);
   if (stored.duration < prepared.run.duration * (1 - 1e-12)) return std::nullopt;
+  // The same mesh, but loads that reach beyond the strip it recorded (another draw of a
+  // population, say): computed anew for these loads.
+  std::vector<double> windows;
+  for (std::size_t i = 0; i < prepared.loads.size(); ++i)
+    windows.push_back(prepared.run.case_duration(i));
+  const std::vector<int> needed = soil::road_strip_nodes(mesh, prepared.loads, windows);
+  if (!std::includes(stored.nodes.begin(), stored.nodes.end(), needed.begin(), needed.end())) {
+    if (soil::world().root())
+      fmt::print("transfer functions: {} records a road strip these loads leave: computed anew\n",
+                 path);
+    return std::nullopt;
+  }
   return stored;
 }
 

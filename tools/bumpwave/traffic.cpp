@@ -140,17 +140,28 @@ void traffic(const TrafficOptions& o, const Programs& programs) {
              passages.size(), population.seed, runs.size(), out.string());
   std::cout.flush();
   if (o.draw_only) return;
+  auto lap = [last = start]() mutable {
+    const auto now = std::chrono::steady_clock::now();
+    const double seconds = std::chrono::duration<double>(now - last).count();
+    last = now;
+    return seconds;
+  };
   vehicle_runs(runs, programs, out, jobs);
+  fmt::print("  vehicles in {:.1f} s\n", lap());
   soil_run(runs, base, programs, out,
            o.transfer.empty() ? (out / "transfer.tf").string() : o.transfer);
-  const long seconds =
-      std::chrono::duration_cast<std::chrono::seconds>(std::chrono::steady_clock::now() - start)
-          .count();
-  write_traffic_summary(passages, population, out, seconds);
+  fmt::print("  soil in {:.1f} s\n", lap());
+  const auto seconds = [&] {
+    return std::chrono::duration_cast<std::chrono::seconds>(std::chrono::steady_clock::now() -
+                                                            start)
+        .count();
+  };
+  write_traffic_summary(passages, population, out, seconds());
+  fmt::print("  summary in {:.1f} s\n", lap());
   fmt::print(
       "traffic: wrote {0}/report.md, {0}/percentiles.csv, {0}/passage_ppv.csv, "
       "{0}/ppv_exceedance.png in {1} s\n",
-      out.string(), seconds);
+      out.string(), seconds());
 }
 
 }  // namespace bumpwave::driver
