@@ -119,7 +119,6 @@ add_test(NAME "pipeline: a tiny prediction writes every output; PPV falls with d
 add_test(NAME "pipeline: a traffic population follows its shares, reproducibly; its percentiles are its passages'"
   COMMAND ${PROJECT_SOURCE_DIR}/tests/pipeline/traffic_population_test.sh ${CMAKE_BINARY_DIR})
 
-# soil on two MPI processes: the same receivers as on one.
 add_test(NAME "install: a vehicle of one's own builds against the installed toolkit and stands"
   COMMAND ${PROJECT_SOURCE_DIR}/tests/pipeline/install_test.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
 add_test(NAME "tools: --help without side effects, --version on every program"
@@ -136,5 +135,20 @@ add_test(NAME "soil: every run bounded: --check answers, SIGTERM in the set-up, 
   COMMAND ${PROJECT_SOURCE_DIR}/tests/soil/bounded_runs_test.sh ${CMAKE_BINARY_DIR})
 add_test(NAME "soil: outputs committed whole through SIGTERM, SIGINT and SIGKILL"
   COMMAND ${PROJECT_SOURCE_DIR}/tests/soil/output_commit_test.sh ${CMAKE_BINARY_DIR})
+# soil on two MPI processes: the same receivers as on one.
 add_test(NAME "soil: two MPI processes give the receivers of one, bit for bit"
   COMMAND ${PROJECT_SOURCE_DIR}/tests/soil/processes_test.sh ${CMAKE_BINARY_DIR})
+
+# The longest tests first: the scripts' wall seconds here, the discovered tests' in
+# test_costs.cmake (after catch_discover_tests' own include files, which define them).
+set_tests_properties(
+  "pipeline: a tiny prediction writes every output; PPV falls with distance, grows with bump height"
+  PROPERTIES COST 202)
+set_tests_properties("soil: two MPI processes give the receivers of one, bit for bit" PROPERTIES COST 145)
+set_tests_properties(
+  "soil: a corpus of bad run and load files, each refused with its field and nothing written"
+  PROPERTIES COST 42)
+set_tests_properties(
+  "pipeline: a traffic population follows its shares, reproducibly; its percentiles are its passages'"
+  PROPERTIES COST 18)
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_SOURCE_DIR}/test_costs.cmake)
