@@ -7,15 +7,15 @@ foreach(entry
     "soil:border: the perfectly matched layer stays at rest once the waves have left=98"
     "soil:local time stepping: a stiff layer substepped follows the small step everywhere=80"
     "soil:coarsened mesh: a layered site's PPV as on the conforming mesh, and converged=78"
-    "soil:transfer functions: an off-centre moving load on a damped half-space, by reciprocity=74"
+    "soil:transfer functions: an off-centre moving load on a damped half-space, by reciprocity=15"
     "soil:damping layer by layer: a lossier top layer damps the surface wave in between=74"
     "soil:box: the damped two-layer site, the hysteretic fit against the hysteretic reference=65"
     "soil:box: the damped two-layer site against the causal constant-Q reference=57"
     "soil:box: reciprocity across an open trench and a block, source and receiver swapped=56"
-    "soil:transfer functions: an off-centre moving load on a layered site, by reciprocity=53"
+    "soil:transfer functions: an off-centre moving load on a layered site, by reciprocity=15"
     "soil:spectral elements, Lamb nu = 0.45 at the default resolution: RMS error at 5, 10, 20 m=43"
     "soil:box: the two-layer site against the layered reference, undamped, 2 to 16 m=35"
-    "soil:transfer functions: the file keeps them, and what does not match is refused=30"
+    "soil:transfer functions: the file keeps them, and what does not match is refused=6"
     "soil:border: the wave reflected back to the receivers, against a domain twice as large=20")
   string(FIND "${entry}" "=" split REVERSE)
   string(SUBSTRING "${entry}" 0 ${split} name)

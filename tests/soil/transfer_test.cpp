@@ -35,13 +35,15 @@ std::string write_moving_load(const std::string& name, double y = 0.9) {
   return path.string();
 }
 
+// f_max 15 on the half-space, 20 on the box: at 15 the box's absorbing layer, whose discrete
+// form is not quite symmetric, puts a small component 1.1 % off at 5 m.
 PreparedRun prepared_run(const std::string& site, const std::string& domain,
-                         const std::string& load, const std::string& receivers) {
+                         const std::string& load, const std::string& receivers, int fmax) {
   return prepare(
-      parse_run_description(fmt::format(R"({{"site": {}, "domain": {}, "resolution": {{"fmax": 20}},
+      parse_run_description(fmt::format(R"({{"site": {}, "domain": {}, "resolution": {{"fmax": {}}},
                       "time": {{"duration": 0.45}}, "load": {{"file": "{}"}},
                       "receivers": {}}})",
-                                        site, domain, load, receivers),
+                                        site, domain, fmax, load, receivers),
                             "transfer-test.json"));
 }
 
@@ -91,7 +93,7 @@ TEST_CASE("transfer functions: an off-centre moving load on a damped half-space,
   const std::string load = write_moving_load("transfer-homogeneous.csv");
   check_reciprocity(prepared_run(
       R"({"halfspace": {"cs": 200, "nu": 0.3333333333333333, "rho": 1800, "damping": 0.02}})",
-      R"({"radius": 14})", load, R"({"line": {"x": 0.5, "distances": [2, 5]}})"));
+      R"({"radius": 14})", load, R"({"line": {"x": 0.5, "distances": [2, 5]}})", 15));
 }
 
 TEST_CASE("transfer functions: an off-centre moving load on a layered site, by reciprocity") {
@@ -99,15 +101,16 @@ TEST_CASE("transfer functions: an off-centre moving load on a layered site, by r
   check_reciprocity(prepared_run(
       R"({"layers": [{"thickness": 3, "cs": 150, "nu": 0.3333333333333333, "rho": 1800, "damping": 0.03}],
           "halfspace": {"cs": 250, "nu": 0.3333333333333333, "rho": 1900, "damping": 0.02}})",
-      R"({"shape": "box", "radius": 14})", load, R"({"line": {"x": 0.5, "distances": [2, 5]}})"));
+      R"({"shape": "box", "radius": 14})", load, R"({"line": {"x": 0.5, "distances": [2, 5]}})",
+      20));
 }
 
 TEST_CASE("transfer functions: the file keeps them, and what does not match is refused") {
   const std::string load = write_moving_load("transfer-file.csv");
   const std::string site =
       R"({"halfspace": {"cs": 200, "nu": 0.3333333333333333, "rho": 1800, "damping": 0.02}})";
-  const PreparedRun p =
-      prepared_run(site, R"({"radius": 10})", load, R"({"line": {"x": 0.5, "distances": [3]}})");
+  const PreparedRun p = prepared_run(site, R"({"radius": 10})", load,
+                                     R"({"line": {"x": 0.5, "distances": [3]}})", 15);
   SimulationOptions options = quiet();
   const TransferFunctions t = compute_transfer_functions(p, options, 0.3);
   CHECK(t.recorded <= 0.3 + 0.1 + t.time_step);  // and the cut's taper
@@ -122,8 +125,8 @@ TEST_CASE("transfer functions: the file keeps them, and what does not match is r
                   b = receivers_from_transfer(p, back).at(0);
   CHECK(a.motion(0) == b.motion(0));
   // (One computation for all the refusals: each section would run it again.)
-  const PreparedRun other =
-      prepared_run(site, R"({"radius": 10})", load, R"({"line": {"x": 0.5, "distances": [4]}})");
+  const PreparedRun other = prepared_run(site, R"({"radius": 10})", load,
+                                         R"({"line": {"x": 0.5, "distances": [4]}})", 15);
   CHECK_THROWS_WITH(receivers_from_transfer(other, t), Catch::Contains("another site"));
   PreparedRun longer = p;
   longer.run.duration = 0.5;
