@@ -5,6 +5,7 @@
 add_executable(bumpwave
   main.cpp
   check.cpp
+  gnuplot_png.cpp
   prediction.cpp
   prediction_options.cpp
   processes.cpp

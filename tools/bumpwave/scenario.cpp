@@ -51,10 +51,9 @@ void read_scenario(PredictOptions& o, const std::string& file) {
   const ordered_json ordered = parse(file);
   const nlohmann::json j = parse_json_refusing_duplicates(ordered.dump(), file);
   o.scenario = file;
-  const JsonObject root(
-      j, "", file,
-      {"vehicle", "speed_kmh", "road", "site", "receivers", "soil", "description", "study",
-       "traffic"});
+  const JsonObject root(j, "", file,
+                        {"vehicle", "speed_kmh", "road", "site", "receivers", "soil", "description",
+                         "study", "traffic"});
   set_if_given(o.vehicle, text(root, "vehicle"));
   set_if_given(o.speed, number(root, "speed_kmh"));
   if (root.has("road")) {

@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <fstream>
 
+#include "gnuplot_png.h"
 #include "io/atomic_output_file.h"
 #include "io/csv_file.h"
 #include "processes.h"
@@ -81,7 +82,6 @@ void write_tables(const std::vector<StudyCase>& cases, const std::vector<Row>& r
   commit_together({&table, &summary});
 }
 
-// gnuplot's PNG, written to a temporary and renamed when complete.
 void plot(const std::vector<StudyCase>& cases, const std::vector<Row>& rows, const fs::path& out) {
   std::string plots;
   std::vector<fs::path> data;
@@ -94,21 +94,13 @@ void plot(const std::vector<StudyCase>& cases, const std::vector<Row>& rows, con
         fmt::format("{}'{}' using 1:2 with linespoints lw 1.5 pt 7 title '{}, {} m, {} km/h'",
                     plots.empty() ? "" : ",", data.back().string(), c.shape, c.height, c.speed);
   }
-  const fs::path script = out / ".ppv_distance.gp", png = out / "ppv_distance.png";
-  std::ofstream(script) << fmt::format(
-      "set terminal pngcairo size 900,560 font ',10'\n"
-      "set output '{}.tmp'\n"
-      "set grid; set logscale xy; set key noenhanced\n"
-      "set title 'Peak particle velocity against distance from the road'\n"
-      "set xlabel 'distance [m]'; set ylabel 'PPV [mm/s]'\n"
-      "set xrange [1:*]\n"
-      "plot {}\n",
-      png.string(), plots);
-  const int status = run(Command({"gnuplot", script.string()}));
-  for (const fs::path& d : data) fs::remove(d);
-  fs::remove(script);
-  if (status != 0) throw CommandFailed("gnuplot failed to plot " + png.string());
-  fs::rename(png.string() + ".tmp", png);
+  plot_png(out / "ppv_distance.png",
+           fmt::format("set grid; set logscale xy; set key noenhanced\n"
+                       "set title 'Peak particle velocity against distance from the road'\n"
+                       "set xlabel 'distance [m]'; set ylabel 'PPV [mm/s]'\n"
+                       "set xrange [1:*]\nplot {}\n",
+                       plots),
+           data);
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <map>
 
+#include "gnuplot_png.h"
 #include "io/atomic_output_file.h"
 #include "io/csv_file.h"
 #include "population_statistics.h"
@@ -226,21 +227,14 @@ void plot(const std::vector<Passage>& passages, const Gathered& g, const fs::pat
     plots += fmt::format("{}'{}' using 1:2 with steps lw 1.5 title '{:g} m'",
                          plots.empty() ? "" : ",", data.back().string(), g.distances[k]);
   }
-  const fs::path script = out / ".ppv_exceedance.gp", png = out / "ppv_exceedance.png";
-  std::ofstream(script) << fmt::format(
-      "set terminal pngcairo size 900,560 font ',10'\n"
-      "set output '{}.tmp'\n"
-      "set grid; set logscale xy; set key noenhanced\n"
-      "set title 'Passages above a peak particle velocity, by distance from the road'\n"
-      "set xlabel 'PPV [mm/s]'; set ylabel 'passages above it [%]'\n"
-      "set yrange [{:g}:100]\n"
-      "plot {}\n",
-      png.string(), 50.0 / static_cast<double>(passages.size()), plots);
-  const int status = run(Command({"gnuplot", script.string()}));
-  for (const fs::path& d : data) fs::remove(d);
-  fs::remove(script);
-  if (status != 0) throw CommandFailed("gnuplot failed to plot " + png.string());
-  fs::rename(png.string() + ".tmp", png);
+  plot_png(out / "ppv_exceedance.png",
+           fmt::format("set grid; set logscale xy; set key noenhanced\n"
+                       "set title 'Passages above a peak particle velocity, by distance from the "
+                       "road'\n"
+                       "set xlabel 'PPV [mm/s]'; set ylabel 'passages above it [%]'\n"
+                       "set yrange [{:g}:100]\nplot {}\n",
+                       50.0 / static_cast<double>(passages.size()), plots),
+           data);
 }
 
 }  // namespace
@@ -261,6 +255,17 @@ void write_traffic_summary(const std::vector<Passage>& passages, const Populatio
   write_percentiles(md, passages, g);
   write_dose(md, passages, g, population);
   write_governing(md, passages, g);
+  md << "## Assumptions and limits\n\n"
+        "- Each passage is one vehicle alone on the road; passages do not overlap.\n"
+        "- The rough stretch starts under a vehicle at rest in static equilibrium (the roughness "
+        "faded in over its first metre): the suspension's response to the road before it is not "
+        "modelled.\n"
+        "- Speeds are rounded to 1 km/h so that passages share vehicle runs (a passage's PPV "
+        "within about 3 % of its unrounded speed's on the shipped population).\n"
+        "- Each run's ground response is summed from the ground's transfer functions by "
+        "reciprocity (within 0.02 % of stepping it on the same mesh, docs/validation.md).\n"
+        "- Free field at the ground's surface: a building's foundation and floors change what "
+        "its occupants feel.\n\n";
   plot(passages, g, out);
   commit_together({&per_passage, &percentiles, &report});
 }
