@@ -81,12 +81,14 @@ std::optional<soil::TransferFunctions> matching_transfer(const soil::PreparedRun
   return stored;
 }
 
-// The receivers of every load case by way of the ground's transfer functions: `stored` when
-// given, else computed (every process steps them) and written to `path`.
 // Whether this process sums load case j of a run by transfer functions.
 bool mine(std::size_t j) {
   return static_cast<int>(j % static_cast<std::size_t>(soil::world().size)) == soil::world().rank;
 }
+
+// The receivers of every load case by way of the ground's transfer functions: `stored` when
+// given, else computed (every process steps them) and written to `path`; each process sums
+// the cases that are `mine` (the others' receivers are left without samples).
 
 std::vector<soil::Receivers> receivers_by_transfer(const soil::PreparedRun& prepared,
                                                    const std::string& path, const std::string& key,

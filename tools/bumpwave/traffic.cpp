@@ -83,8 +83,8 @@ void vehicle_runs(const std::vector<const Passage*>& runs, const Programs& progr
 
 // Every run a load case of one soil model, each stepped over its own window, by the ground's
 // transfer functions.
-void soil_run(const std::vector<const Passage*>& runs, const Prediction& base,
-              const Programs& programs, const fs::path& out, const std::string& transfer) {
+void soil_by_transfer(const std::vector<const Passage*>& runs, const Prediction& base,
+                      const Programs& programs, const fs::path& out, const std::string& transfer) {
   const fs::path soil = out / "soil";
   fs::create_directories(soil);
   nlohmann::ordered_json cases = nlohmann::ordered_json::array();
@@ -148,8 +148,8 @@ void traffic(const TrafficOptions& o, const Programs& programs) {
   };
   vehicle_runs(runs, programs, out, jobs);
   fmt::print("  vehicles in {:.1f} s\n", lap());
-  soil_run(runs, base, programs, out,
-           o.transfer.empty() ? (out / "transfer.tf").string() : o.transfer);
+  soil_by_transfer(runs, base, programs, out,
+                   o.transfer.empty() ? (out / "transfer.tf").string() : o.transfer);
   fmt::print("  soil in {:.1f} s\n", lap());
   const auto seconds = [&] {
     return std::chrono::duration_cast<std::chrono::seconds>(std::chrono::steady_clock::now() -
