@@ -4,7 +4,8 @@
 # the same on a coarsened mesh (hanging nodes), a pulse over two coarser levels, a test pulse on
 # the whole hemisphere (receivers on both sides of the road, surface
 # snapshots), and the truck's loads on a layered box, with a trench and a block on another, and
-# on a paved one (local time stepping); the transfer run on the first.
+# on a paved one (local time stepping); the transfer run on the first. The one process steps
+# on 2 OpenMP threads, the two on 1 each (tools/test sets 1 for every test).
 # Every receiver's history must be the same to the last digit written (the bar is
 # 1e-10 relative; the sums run in the same order on any number of processes, so they are bit
 # for bit equal); snapshots to 1e-10 of each field's largest value (components that vanish by
@@ -103,8 +104,8 @@ cat >"$work/paved.json" <<'JSON'
  "receivers": {"line": {"x": 3, "distances": [2, 4, 8]}}}
 JSON
 for run in truck coarse levels pulse box features paved; do
-  "$build/soil/soilfe" "$work/$run.json" --out "$work/$run-1" --quiet >"$work/$run-1.log"
-  "${mpi[@]}" "$build/soil/soilfe" "$work/$run.json" --out "$work/$run-2" --quiet >"$work/$run-2.log"
+  OMP_NUM_THREADS=2 "$build/soil/soilfe" "$work/$run.json" --out "$work/$run-1" --quiet >"$work/$run-1.log"
+  OMP_NUM_THREADS=1 "${mpi[@]}" "$build/soil/soilfe" "$work/$run.json" --out "$work/$run-2" --quiet >"$work/$run-2.log"
   grep -q "on 2 processes" "$work/$run-2.log" || fail "$run: soilfe did not run on 2 processes"
   [ "$run" != coarse ] || grep -q "coarser cells" "$work/$run-1.log" || fail "coarse: no coarser cells"
   [ "$run" != box ] || grep -q "half box.*near the loads" <(tr '\n' ' ' <"$work/$run-1.log") ||
