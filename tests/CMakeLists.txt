@@ -144,7 +144,7 @@ add_test(NAME "soil: two MPI processes give the receivers of one, bit for bit"
 set_tests_properties(
   "pipeline: a tiny prediction writes every output; PPV falls with distance, grows with bump height"
   PROPERTIES COST 202)
-set_tests_properties("soil: two MPI processes give the receivers of one, bit for bit" PROPERTIES COST 145)
+set_tests_properties("soil: two MPI processes give the receivers of one, bit for bit" PROPERTIES COST 400)
 set_tests_properties(
   "soil: a corpus of bad run and load files, each refused with its field and nothing written"
   PROPERTIES COST 42)
