@@ -25,7 +25,8 @@ constexpr std::array<double, 4> shares = {0.50, 0.90, 0.95, 0.99};
 // One receiver's result of one vehicle run.
 struct RunResult {
   double distance = 0, ppv = 0, ppv_z = 0;  // [m], [m/s]
-  double vdv = 0;                           // the governing axis's [m/s^1.75]
+  std::array<double, 3> vdv{};              // per axis x, y, z [m/s^1.75]
+  double governing_vdv() const { return std::max({vdv[0], vdv[1], vdv[2]}); }
 };
 
 // A run's receivers, in soilfe's order: PPV from ppv.csv, the dose from receivers.csv.
@@ -48,17 +49,17 @@ std::vector<RunResult> read_run(const fs::path& soil) {
   for (std::size_t row = 0; row < histories.rows.size(); ++row) {
     const auto k = static_cast<std::size_t>(histories.number(row, id));
     if (k >= results.size())
-      throw std::invalid_argument(histories.path + ": a receiver ppv.csv does not have");
+      throw std::invalid_argument(
+          fmt::format("{}: receiver {} is not in ppv.csv beside it", histories.path, k));
     for (int c = 0; c < 3; ++c) velocity[k][c].push_back(histories.number(row, v[c]));
     if (k == 0) times.push_back(histories.number(row, t));
   }
   const double dt = times.size() > 1 ? times[1] - times[0] : 1e-3;
   for (std::size_t k = 0; k < results.size(); ++k)
     for (int c = 0; c < 3; ++c)
-      results[k].vdv = std::max(results[k].vdv,
-                                report::vibration_dose(velocity[k][c], dt,
-                                                       c == 2 ? report::Weighting::wb_vertical
-                                                              : report::Weighting::wd_horizontal));
+      results[k].vdv[c] = report::vibration_dose(
+          velocity[k][c], dt,
+          c == 2 ? report::Weighting::wb_vertical : report::Weighting::wd_horizontal);
   return results;
 }
 
@@ -75,6 +76,21 @@ Gathered gather(const std::vector<Passage>& passages, const fs::path& out) {
   return g;
 }
 
+// Every passage's PPV [mm/s] at receiver k, in the order drawn.
+std::vector<double> ppv_at(const std::vector<Passage>& passages, const Gathered& g, std::size_t k) {
+  std::vector<double> ppv;
+  for (const Passage& p : passages) ppv.push_back(1e3 * g.runs.at(p.run)[k].ppv);
+  return ppv;
+}
+
+// The axis whose period dose is the largest at receiver k (the sums of the passages' VDV^4).
+int governing_axis(const std::vector<Passage>& passages, const Gathered& g, std::size_t k) {
+  std::array<double, 3> sum{};
+  for (const Passage& p : passages)
+    for (int c = 0; c < 3; ++c) sum[c] += std::pow(g.runs.at(p.run)[k].vdv[c], 4);
+  return static_cast<int>(std::max_element(sum.begin(), sum.end()) - sum.begin());
+}
+
 // BS 6472-1 Table 1, residential buildings: the range a period's VDV falls in.
 std::string bs6472_range(double vdv, bool night) {
   const double low = night ? report::vdv_night_low : report::vdv_day_low;
@@ -84,28 +100,27 @@ std::string bs6472_range(double vdv, bool night) {
   return "adverse comment probable";
 }
 
-void write_tables(const std::vector<Passage>& passages, const Gathered& g, const fs::path& out,
+void write_tables(const std::vector<Passage>& passages, const Gathered& g,
                   AtomicOutputFile& per_passage, AtomicOutputFile& percentiles) {
   per_passage.stream()
       << "passage,vehicle,speed_kmh,bump,run,receiver,distance_m,ppv_mm_s,ppv_z_mm_s,vdv_m_s175\n";
   for (const Passage& p : passages) {
     const std::vector<RunResult>& r = g.runs.at(p.run);
     for (std::size_t k = 0; k < r.size(); ++k)
-      per_passage.stream() << fmt::format(
-          "{},{},{},{},{},{},{},{:.4f},{:.4f},{:.4e}\n", p.number, p.vehicle, p.speed_kmh,
-          p.bump_name, p.run, k, r[k].distance, 1e3 * r[k].ppv, 1e3 * r[k].ppv_z, r[k].vdv);
+      per_passage.stream() << fmt::format("{},{},{},{},{},{},{},{:.4f},{:.4f},{:.4e}\n", p.number,
+                                          p.vehicle, p.speed_kmh, p.bump_name, p.run, k,
+                                          r[k].distance, 1e3 * r[k].ppv, 1e3 * r[k].ppv_z,
+                                          r[k].governing_vdv());
   }
   percentiles.stream() << "receiver,distance_m,ppv50_mm_s,ppv90_mm_s,ppv95_mm_s,ppv99_mm_s,"
                           "ppv_max_mm_s\n";
   for (std::size_t k = 0; k < g.distances.size(); ++k) {
-    std::vector<double> ppv;
-    for (const Passage& p : passages) ppv.push_back(1e3 * g.runs.at(p.run)[k].ppv);
+    const std::vector<double> ppv = ppv_at(passages, g, k);
     percentiles.stream() << fmt::format("{},{}", k, g.distances[k]);
     for (const double s : shares)
       percentiles.stream() << fmt::format(",{:.4f}", report::percentile(ppv, s));
     percentiles.stream() << fmt::format(",{:.4f}\n", report::percentile(ppv, 1));
   }
-  (void)out;
 }
 
 void write_population(std::ostream& md, const std::vector<Passage>& passages,
@@ -140,8 +155,7 @@ void write_percentiles(std::ostream& md, const std::vector<Passage>& passages, c
         "| from the centre line [m] | 50 % | 90 % | 95 % | 99 % | largest "
         "|\n|---|---|---|---|---|---|\n";
   for (std::size_t k = 0; k < g.distances.size(); ++k) {
-    std::vector<double> ppv;
-    for (const Passage& p : passages) ppv.push_back(1e3 * g.runs.at(p.run)[k].ppv);
+    const std::vector<double> ppv = ppv_at(passages, g, k);
     md << fmt::format("| {:g} |", g.distances[k]);
     for (const double s : shares) md << fmt::format(" {:.3f} |", report::percentile(ppv, s));
     md << fmt::format(" {:.3f} |\n", report::percentile(ppv, 1));
@@ -157,14 +171,15 @@ void write_dose(std::ostream& md, const std::vector<Passage>& passages, const Ga
     return;
   }
   md << fmt::format(
-      "The day's {:g} passages (16 h) and the night's {:g} (8 h) drawn like these {}: VDV = "
-      "(n / N sum of each passage's VDV^4)^(1/4), the passage's VDV that of its governing axis "
-      "(W_b vertical, W_d horizontal); free field, a building's floors may amplify it.\n\n"
+      "The day's {:g} passages (16 h) and the night's {:g} (8 h) drawn like these {}: on each "
+      "axis VDV = (n / N sum of each passage's VDV^4)^(1/4) (W_b vertical, W_d horizontal), the "
+      "largest axis given; free field, a building's floors may amplify it.\n\n"
       "| from the centre line [m] | VDV day [m/s^1.75] | | VDV night | |\n|---|---|---|---|---|\n",
       population.day_passages, population.night_passages, passages.size());
   for (std::size_t k = 0; k < g.distances.size(); ++k) {
+    const int axis = governing_axis(passages, g, k);
     std::vector<double> vdv;
-    for (const Passage& p : passages) vdv.push_back(g.runs.at(p.run)[k].vdv);
+    for (const Passage& p : passages) vdv.push_back(g.runs.at(p.run)[k].vdv[axis]);
     const double day = report::period_dose(vdv, population.day_passages),
                  night = report::period_dose(vdv, population.night_passages);
     md << fmt::format("| {:g} | {:.3g} | {} | {:.3g} | {} |\n", g.distances[k], day,
@@ -177,16 +192,17 @@ void write_dose(std::ostream& md, const std::vector<Passage>& passages, const Ga
 void write_governing(std::ostream& md, const std::vector<Passage>& passages, const Gathered& g) {
   const std::size_t k = static_cast<std::size_t>(
       std::min_element(g.distances.begin(), g.distances.end()) - g.distances.begin());
+  const int axis = governing_axis(passages, g, k);
   double total = 0;
   std::map<std::string, std::pair<double, int>> by_vehicle;  // dose^4, passages
   for (const Passage& p : passages) {
-    const double d4 = std::pow(g.runs.at(p.run)[k].vdv, 4);
+    const double d4 = std::pow(g.runs.at(p.run)[k].vdv[axis], 4);
     total += d4, by_vehicle[p.vehicle].first += d4, ++by_vehicle[p.vehicle].second;
   }
   md << fmt::format(
       "## What governs, at {:g} m\n\n| vehicle | share of the passages | share of "
-      "the dose (VDV^4) |\n|---|---|---|\n",
-      g.distances[k]);
+      "the dose (VDV^4 on the {} axis) |\n|---|---|---|\n",
+      g.distances[k], "xyz"[axis]);
   for (const auto& [vehicle, v] : by_vehicle)
     md << fmt::format("| {} | {:.1f} % | {:.1f} % |\n", vehicle,
                       100.0 * v.second / static_cast<double>(passages.size()),
@@ -205,7 +221,7 @@ void write_governing(std::ostream& md, const std::vector<Passage>& passages, con
     md << fmt::format("| {} | {} | {} | {} | {} | {:.3f} | {:.3g} |\n", p.number, p.vehicle,
                       p.speed_kmh, p.bump_name,
                       p.iso_class ? fmt::format("{} (seed {})", p.iso_class, p.seed) : "smooth",
-                      1e3 * r.ppv, r.vdv);
+                      1e3 * r.ppv, r.governing_vdv());
   }
   md << "\n";
 }
@@ -215,8 +231,7 @@ void plot(const std::vector<Passage>& passages, const Gathered& g, const fs::pat
   std::string plots;
   std::vector<fs::path> data;
   for (std::size_t k = 0; k < g.distances.size(); ++k) {
-    std::vector<double> ppv;
-    for (const Passage& p : passages) ppv.push_back(1e3 * g.runs.at(p.run)[k].ppv);
+    std::vector<double> ppv = ppv_at(passages, g, k);
     std::sort(ppv.begin(), ppv.end());
     data.push_back(out / fmt::format(".exceedance{}.dat", k));
     std::ofstream points(data.back());
@@ -244,7 +259,7 @@ void write_traffic_summary(const std::vector<Passage>& passages, const Populatio
   const Gathered g = gather(passages, out);
   AtomicOutputFile per_passage((out / "passage_ppv.csv").string()),
       percentiles((out / "percentiles.csv").string()), report((out / "report.md").string());
-  write_tables(passages, g, out, per_passage, percentiles);
+  write_tables(passages, g, per_passage, percentiles);
   std::ostream& md = report.stream();
   md << fmt::format(
       "# Traffic population\n\n{} passages drawn (seed {}), {} distinct vehicle runs (passages of "
