@@ -57,6 +57,17 @@ SurfaceLoadIntegrator::SurfaceLoadIntegrator(std::vector<SurfaceFace> faces, int
   for (int i = 0; i < static_cast<int>(faces_.size()); ++i) {
     Eigen::Vector2d a = faces_[i].corner[0], b = a;
     for (const auto& c : faces_[i].corner) a = a.cwiseMin(c), b = b.cwiseMax(c);
+    const double pad = 1e-9 * cell_;
+    bounds_.emplace_back(a.x() - pad, a.y() - pad, b.x() + pad, b.y() + pad);
+    const auto& x = faces_[i].corner;
+    AffineInverse map;
+    map.affine = (x[0] + x[2] - x[1] - x[3]).norm() <= 1e-12 * cell_;
+    map.centre = 0.25 * (x[0] + x[1] + x[2] + x[3]);
+    Eigen::Matrix2d A;
+    A.col(0) = 0.25 * (-x[0] + x[1] + x[2] - x[3]);
+    A.col(1) = 0.25 * (-x[0] - x[1] + x[2] + x[3]);
+    map.inverse = A.inverse();
+    affine_.push_back(map);
     const int c0 = static_cast<int>((a.x() - lo.x()) / cell_),
               c1 = static_cast<int>((b.x() - lo.x()) / cell_);
     const int r0 = static_cast<int>((a.y() - lo.y()) / cell_),
@@ -67,30 +78,43 @@ SurfaceLoadIntegrator::SurfaceLoadIntegrator(std::vector<SurfaceFace> faces, int
   }
 }
 
-int SurfaceLoadIntegrator::locate(const Eigen::Vector2d& p, double& xi, double& eta) const {
+bool SurfaceLoadIntegrator::natural_coordinates(int f, const Eigen::Vector2d& p, double& xi,
+                                                double& eta) const {
+  // A face's bilinear map keeps its points inside its corners' box: most candidates are
+  // refused by it before Newton (the patches' quadrature had spent 20 % of a case here).
+  const Eigen::Vector4d& box = bounds_[f];
+  if (p.x() < box[0] || p.y() < box[1] || p.x() > box[2] || p.y() > box[3]) return false;
+  const auto& x = faces_[f].corner;
+  // Newton on the bilinear map x(xi, eta) = p; one exact step on a parallelogram.
+  double s = 0, t = 0;
+  if (affine_[f].affine) {
+    const Eigen::Vector2d st = affine_[f].inverse * (p - affine_[f].centre);
+    s = st.x(), t = st.y();
+  }
+  for (int k = 0; k < 20 && !affine_[f].affine; ++k) {
+    const Eigen::Vector4d N = bilinear(s, t);
+    Eigen::Vector2d g = -p;
+    for (int i = 0; i < 4; ++i) g += N[i] * x[i];
+    Eigen::Matrix2d J;
+    J.col(0) = 0.25 * (-(1 - t) * x[0] + (1 - t) * x[1] + (1 + t) * x[2] - (1 + t) * x[3]);
+    J.col(1) = 0.25 * (-(1 - s) * x[0] - (1 + s) * x[1] + (1 + s) * x[2] + (1 - s) * x[3]);
+    const Eigen::Vector2d step = J.inverse() * g;
+    s -= step.x(), t -= step.y();
+    if (step.norm() < 1e-14) break;
+  }
+  if (std::abs(s) > 1 + 1e-10 || std::abs(t) > 1 + 1e-10) return false;
+  xi = std::clamp(s, -1.0, 1.0), eta = std::clamp(t, -1.0, 1.0);
+  return true;
+}
+
+int SurfaceLoadIntegrator::locate(const Eigen::Vector2d& p, double& xi, double& eta,
+                                  int hint) const {
+  if (hint >= 0 && natural_coordinates(hint, p, xi, eta)) return hint;
   const int c = static_cast<int>(std::floor((p.x() - origin_.x()) / cell_));
   const int r = static_cast<int>(std::floor((p.y() - origin_.y()) / cell_));
   if (c < 0 || r < 0 || c >= columns_ || r >= rows_) return -1;
-  for (int f : buckets_[static_cast<std::size_t>(r * columns_ + c)]) {
-    const auto& x = faces_[f].corner;
-    // Newton on the bilinear map x(xi, eta) = p.
-    double s = 0, t = 0;
-    for (int k = 0; k < 20; ++k) {
-      const Eigen::Vector4d N = bilinear(s, t);
-      Eigen::Vector2d g = -p;
-      for (int i = 0; i < 4; ++i) g += N[i] * x[i];
-      Eigen::Matrix2d J;
-      J.col(0) = 0.25 * (-(1 - t) * x[0] + (1 - t) * x[1] + (1 + t) * x[2] - (1 + t) * x[3]);
-      J.col(1) = 0.25 * (-(1 - s) * x[0] - (1 + s) * x[1] + (1 + s) * x[2] + (1 - s) * x[3]);
-      const Eigen::Vector2d step = J.inverse() * g;
-      s -= step.x(), t -= step.y();
-      if (step.norm() < 1e-14) break;
-    }
-    if (std::abs(s) <= 1 + 1e-10 && std::abs(t) <= 1 + 1e-10) {
-      xi = std::clamp(s, -1.0, 1.0), eta = std::clamp(t, -1.0, 1.0);
-      return f;
-    }
-  }
+  for (int f : buckets_[static_cast<std::size_t>(r * columns_ + c)])
+    if (natural_coordinates(f, p, xi, eta)) return f;
   return -1;
 }
 
@@ -103,6 +127,7 @@ void SurfaceLoadIntegrator::add(const PatchLoad& load, NodalForces forces) const
   const std::size_t n = gauss_points_.size();
   std::vector<int> nodes;
   std::vector<double> values;
+  int face = -1;  // the last point's: its neighbour on the patch is most often on it too
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t j = 0; j < n; ++j) {
       const double u = gauss_points_[i], v = gauss_points_[j];
@@ -110,11 +135,12 @@ void SurfaceLoadIntegrator::add(const PatchLoad& load, NodalForces forces) const
       const Eigen::Vector2d point(load.x + u * load.a, load.y + v * load.b);
       if (symmetry_plane_ && point.y() < *symmetry_plane_) continue;
       double xi = 0, eta = 0;
-      const int f = locate(point, xi, eta);
+      const int f = locate(point, xi, eta, face);
       if (f < 0)
         throw std::invalid_argument(
             fmt::format("surface load: the patch at ({:.3f}, {:.3f}) m leaves the surface mesh",
                         load.x, load.y));
+      face = f;
       shape(f, xi, eta, nodes, values);
       const Eigen::Vector3d traction(tx, ty, -p0 * (1 - u * u));  // on the ground, z up
       for (std::size_t k = 0; k < nodes.size(); ++k)
@@ -128,6 +154,11 @@ void SurfaceLoadIntegrator::use_gll_faces(std::vector<std::vector<int>> face_nod
     throw std::invalid_argument("surface load: one node list per face is needed");
   spectral_nodes_ = std::move(face_nodes);
   basis_ = std::move(basis);
+  const int n = basis_.order + 1;
+  lagrange_scale_.assign(static_cast<std::size_t>(n), 1.0);
+  for (int j = 0; j < n; ++j)
+    for (int m = 0; m < n; ++m)
+      if (m != j) lagrange_scale_[j] /= basis_.points[j] - basis_.points[m];
 }
 
 void SurfaceLoadIntegrator::shape(int f, double xi, double eta, std::vector<int>& nodes,
@@ -139,14 +170,18 @@ void SurfaceLoadIntegrator::shape(int f, double xi, double eta, std::vector<int>
     return;
   }
   const int n = basis_.order + 1;
-  double a[11], b[11];  // the 1D Lagrange polynomials at xi and eta (order <= 10)
+  // The 1D Lagrange polynomials at xi and eta (order <= 10): the products of (x - x_m) before
+  // and after j, scaled.
+  double a[11], b[11];
+  double before_a = 1, before_b = 1;
   for (int j = 0; j < n; ++j) {
-    a[j] = b[j] = 1;
-    for (int m = 0; m < n; ++m)
-      if (m != j) {
-        const double span = basis_.points[j] - basis_.points[m];
-        a[j] *= (xi - basis_.points[m]) / span, b[j] *= (eta - basis_.points[m]) / span;
-      }
+    a[j] = before_a, b[j] = before_b;
+    before_a *= xi - basis_.points[j], before_b *= eta - basis_.points[j];
+  }
+  double after_a = 1, after_b = 1;
+  for (int j = n - 1; j >= 0; --j) {
+    a[j] *= after_a * lagrange_scale_[j], b[j] *= after_b * lagrange_scale_[j];
+    after_a *= xi - basis_.points[j], after_b *= eta - basis_.points[j];
   }
   nodes.assign(spectral_nodes_[f].begin(), spectral_nodes_[f].end());
   values.resize(n * n);

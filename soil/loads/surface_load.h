@@ -35,8 +35,9 @@ class SurfaceLoadIntegrator {
   // std::invalid_argument if part of the patch lies outside the surface mesh.
   void add(const PatchLoad& load, NodalForces forces) const;
 
-  // The face under (x, y) and the natural coordinates there; -1 when outside.
-  int locate(const Eigen::Vector2d& point, double& xi, double& eta) const;
+  // The face under (x, y) and the natural coordinates there; -1 when outside. Face `hint` is
+  // tried first (a neighbouring point's).
+  int locate(const Eigen::Vector2d& point, double& xi, double& eta, int hint = -1) const;
 
   // Spectral elements: each face's (p+1)^2 GLL nodes (i + (p+1) j at the basis points
   // (x_i, x_j) of the face's coordinates); loads and receivers then use the tensor Lagrange
@@ -47,6 +48,9 @@ class SurfaceLoadIntegrator {
              std::vector<double>& values) const;
 
  private:
+  // True when face f holds p (its natural coordinates then in xi, eta).
+  bool natural_coordinates(int f, const Eigen::Vector2d& p, double& xi, double& eta) const;
+
   std::vector<SurfaceFace> faces_;
   std::optional<double> symmetry_plane_;
   std::vector<double> gauss_points_, gauss_weights_;  // on [-1, 1]
@@ -55,8 +59,17 @@ class SurfaceLoadIntegrator {
   double cell_ = 1;
   int columns_ = 1, rows_ = 1;
   std::vector<std::vector<int>> buckets_;
+  std::vector<Eigen::Vector4d> bounds_;  // each face's x_min, y_min, x_max, y_max (padded)
+  // A parallelogram's map is affine, x = centre + A (xi, eta): its inverse, no Newton.
+  struct AffineInverse {
+    bool affine = false;
+    Eigen::Vector2d centre;
+    Eigen::Matrix2d inverse;
+  };
+  std::vector<AffineInverse> affine_;
   std::vector<std::vector<int>> spectral_nodes_;  // empty: bilinear faces
   GllBasis basis_;
+  std::vector<double> lagrange_scale_;  // 1 / prod_{m != j} (x_j - x_m), per GLL point j
 };
 
 }  // namespace soil

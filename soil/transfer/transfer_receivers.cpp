@@ -10,6 +10,7 @@
 
 #include "loads/moving_loads.h"
 #include "simulation/run_model.h"
+#include "transfer/strip_load_series.h"
 #include "transfer/transfer_key.h"
 #include "transfer/transfer_length.h"
 
@@ -38,27 +39,6 @@ SurfaceLoadIntegrator strip_integrator(const NodalMesh& mesh, const std::vector<
   return surface;
 }
 
-// The loads' change on the strip's DOFs at every sample of the window (row i, column n), and
-// their values at t = 0; throws when a patch leaves the strip.
-Eigen::MatrixXd strip_loads(const MovingLoads& loads, long strip_dofs, long window,
-                            double sample_step, const std::string& what, Eigen::VectorXd& initial) {
-  Eigen::MatrixXd change = Eigen::MatrixXd::Zero(strip_dofs, window);
-  for (long n = 0; n < window; ++n) {
-    const double t = static_cast<double>(n) * sample_step;
-    try {
-      loads.add(t, change.col(n));
-    } catch (const std::invalid_argument&) {
-      throw std::invalid_argument(fmt::format(
-          "{}: at t = {:.3f} s a tyre's patch leaves the transfer functions' road strip (build "
-          "them from these loads, or run directly)",
-          what, t));
-    }
-  }
-  initial = change.col(0);
-  change.colwise() -= initial;
-  return change;
-}
-
 // The functions' band closed smoothly, 1 up to 1.25 f_max, a cosine to 0 at 2 f_max: a
 // sharp edge would ring (a sinc in time, decaying as 1/t) from the loads' ends into the window;
 // the receivers' band limit then takes what is above f_max, as a direct run's does.
@@ -68,17 +48,24 @@ double band_edge(double f, double max_frequency) {
   return f >= to ? 0.0 : 0.5 + 0.5 * std::cos(std::numbers::pi * (f - from) / (to - from));
 }
 
-// One series' spectrum below the functions' bins: the window, then its last value tapered to
-// zero, zero-padded to the transform's length.
-void load_spectrum(const Eigen::MatrixXd& change, long i, long taper, Eigen::FFT<double>& fft,
+// One series' spectrum, zero-padded to the coarse transform's length.
+void load_spectrum(const Eigen::MatrixXd& change, long i, Eigen::FFT<double>& fft,
                    std::vector<double>& series, Spectrum& out) {
   std::fill(series.begin(), series.end(), 0.0);
-  const long window = change.cols();
-  for (long n = 0; n < window; ++n) series[n] = change(i, n);
-  const double last = change(i, window - 1);
-  for (long n = 0; n < taper; ++n)
-    series[window + n] = last * 0.5 * (1 + std::cos(std::numbers::pi * (n + 1) / (taper + 1)));
+  for (long n = 0; n < change.cols(); ++n) series[n] = change(i, n);
   fft.fwd(out, series);
+}
+
+// Samples of the functions per sample of the loads' series (strip_load_series.h): the largest
+// divisor of the transform's length N whose rate stays at least 8 f_max. On the reference
+// prediction's run (2958 samples a second, f_max 50) PPV moved by at most 6e-5 at 10 f_max,
+// 8e-5 at 6, 2.3e-4 at 4 (point samples instead of the triangle: 2 % at 10 f_max).
+int load_decimation(int N, int K, double step, double max_frequency) {
+  constexpr double rate = 8;
+  int best = 1;
+  for (int m = 1; m <= N; ++m)
+    if (N % m == 0 && m * step * rate * max_frequency <= 1 && N / m / 2 + 1 >= K) best = m;
+  return best;
 }
 
 }  // namespace
@@ -101,11 +88,13 @@ std::vector<Receivers> receivers_from_transfer(const PreparedRun& p, const Trans
   const Receivers located(surface, run.receivers);  // (their faces, not only the strip's)
   const double step = t.sample_step();
 
-  const long taper = taper_samples(step), J = t.strip_dofs();
+  const long J = t.strip_dofs();
   const int N = t.transform_length, K = t.bins;
+  const int m = load_decimation(N, K, step, run.max_frequency);
+  const long taper = taper_samples(step);
   Eigen::FFT<double> fft;
   fft.SetFlag(Eigen::FFT<double>::HalfSpectrum);
-  std::vector<double> series(static_cast<std::size_t>(N));
+  std::vector<double> series(static_cast<std::size_t>(N / m));
   std::vector<Receivers> result;
   for (std::size_t j = 0; j < p.loads.size(); ++j) {
     if (!computes(j)) {
@@ -114,9 +103,14 @@ std::vector<Receivers> receivers_from_transfer(const PreparedRun& p, const Trans
     }
     const long window = window_samples(run.case_duration(j), t.time_step, t.stride);
     const MovingLoads loads(strip, std::nullopt, p.loads[j]);
-    Eigen::VectorXd initial;
-    const Eigen::MatrixXd change =
-        strip_loads(loads, J, window, step, run.load_cases[j].file, initial);
+    const StripLoadSeries series_of =
+        strip_load_series(loads, J, window, taper, step, m, run.load_cases[j].file);
+    const Eigen::MatrixXd& change = series_of.change;
+    const Eigen::VectorXd& initial = series_of.initial;
+    // The coarse transform's bins are the fine one's below its half: m Y / H(f) is the fine
+    // series' spectrum there.
+    std::vector<double> scale(static_cast<std::size_t>(K));
+    for (int k = 0; k < K; ++k) scale[k] = m / series_of.triangle_response(k / (N * step), step);
     // The displacement's spectrum at each receiver and direction: dt-weighted sums of the
     // impulse responses against the loads (a convolution).
     std::vector<Spectrum> displacement(static_cast<std::size_t>(t.cases()),
@@ -124,11 +118,11 @@ std::vector<Receivers> receivers_from_transfer(const PreparedRun& p, const Trans
     Spectrum load;
     for (long i = 0; i < J; ++i) {
       if (change.row(i).isZero()) continue;
-      load_spectrum(change, i, taper, fft, series, load);
+      load_spectrum(change, i, fft, series, load);
       for (int c = 0; c < t.cases(); ++c) {
         const std::complex<float>* g = t.spectrum(c, i);
         std::complex<double>* w = displacement[static_cast<std::size_t>(c)].data();
-        for (int k = 0; k < K; ++k) w[k] += std::complex<double>(g[k]) * load[k];
+        for (int k = 0; k < K; ++k) w[k] += std::complex<double>(g[k]) * (scale[k] * load[k]);
       }
     }
     Receivers receivers = located;
