@@ -13,6 +13,7 @@ add_library(bumpwave_io STATIC
   killed_runs.cpp
   output_paths.cpp
   output_staging.cpp
+  real_dft.cpp
   spectra.cpp
   staged_folder.cpp)
 target_include_directories(bumpwave_io PUBLIC

@@ -5,7 +5,8 @@
 #include <complex>
 #include <numbers>
 #include <stdexcept>
-#include <unsupported/Eigen/FFT>
+
+#include "io/real_dft.h"
 
 namespace bumpwave {
 
@@ -49,9 +50,9 @@ std::vector<Band> third_octave_bands(const std::vector<double>& signal, double d
   return bands;
 }
 
-// The same sums as the direct Fourier series of the padded signal, by Eigen's FFT (kissfft, any
-// length): O(n log n) for lengths of small factors, where the direct sums were O(n^2) (a
-// population's doses, 12 a run, had taken 0.4 s a run).
+// The same sums as the direct Fourier series of the padded signal, by fast transforms of any
+// length (real_dft.h), where the direct sums were O(n^2) (a population's doses, 12 a run, had
+// taken 0.4 s a run).
 std::vector<double> filtered(const std::vector<double>& x, double dt,
                              const std::function<std::complex<double>(double)>& response,
                              double f_stop) {
@@ -59,16 +60,12 @@ std::vector<double> filtered(const std::vector<double>& x, double dt,
   const std::size_t n = 2 * x.size();
   std::vector<double> padded(n, 0.0);
   std::copy(x.begin(), x.end(), padded.begin());
-  Eigen::FFT<double> fft;
-  fft.SetFlag(Eigen::FFT<double>::HalfSpectrum);
-  std::vector<std::complex<double>> spectrum;
-  fft.fwd(spectrum, padded);
+  std::vector<std::complex<double>> spectrum = real_dft(padded);
   for (std::size_t m = 0; m < spectrum.size(); ++m) {
     const double f = static_cast<double>(m) / (static_cast<double>(n) * dt);
     spectrum[m] = f >= f_stop ? std::complex<double>(0) : spectrum[m] * response(f);
   }
-  std::vector<double> y;
-  fft.inv(y, spectrum, static_cast<Eigen::Index>(n));
+  std::vector<double> y = inverse_real_dft(spectrum, n);
   y.resize(x.size());
   return y;
 }
