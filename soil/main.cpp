@@ -2,6 +2,7 @@
 // reports the resolution the physics asks for and the mesh, steps the hemisphere of finite
 // elements in time and writes the receivers' histories, PPV and spectra.
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <mpi.h>
 #include <omp.h>
 
@@ -133,6 +134,13 @@ std::vector<soil::Receivers> receivers_by_transfer(const soil::PreparedRun& prep
   return receivers;
 }
 
+// The folders written, all of them up to four, else the first two, the count and the last.
+std::string listed(const std::vector<std::string>& folders) {
+  if (folders.size() <= 4) return fmt::format("{}", fmt::join(folders, ", "));
+  return fmt::format("{}, {}, ... ({} folders), {}", folders[0], folders[1], folders.size(),
+                     folders.back());
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -209,15 +217,14 @@ int run(int argc, char** argv) {
     if (!transfer.empty()) run_record["transfer"] = transfer_record;
     const std::string record = run_record.dump(2) + "\n";
     bumpwave::write_atomically(std::filesystem::path(write_to) / "run_record.json", record);
-    std::string written;
+    std::vector<std::string> written;
     for (std::size_t i = 0; i < receivers.size(); ++i) {
       const std::string case_dir = soil::case_directory(prepared.run, write_to, i);
       if (transfer.empty())
         soil::write_receiver_files(receivers[i], case_dir, prepared.run.max_frequency);
       if (case_dir != write_to)
         bumpwave::write_atomically(std::filesystem::path(case_dir) / "run_record.json", record);
-      const std::string dir = soil::case_directory(prepared.run, out_dir, i);
-      written += (written.empty() ? "" : ", ") + dir;
+      written.push_back(soil::case_directory(prepared.run, out_dir, i));
     }
     staging->commit();
     fmt::print(
@@ -225,7 +232,7 @@ int run(int argc, char** argv) {
         "memory {:.0f} MB\nwrote receivers.csv, ppv.csv, spectra.csv, third_octaves.csv, "
         "run_record.json to {}\n",
         summary.steps, summary.time_step, summary.seconds_setup, summary.seconds_stepping,
-        summary.seconds_stepping / summary.steps, soil::peak_memory_mb(), written);
+        summary.seconds_stepping / summary.steps, soil::peak_memory_mb(), listed(written));
     return 0;
   } catch (const std::exception& e) {
     std::cerr << "soilfe: error: " << e.what() << "\n";
