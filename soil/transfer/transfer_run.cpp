@@ -78,10 +78,11 @@ int sampling_stride(int output_stride, long steps, long series) {
 // The impulses' response has died away when its largest displacement over the last
 // `decay_window` seconds (of every series, on any process) is below `decay_level` of its peak;
 // the record is then cut, tapered over its last `cut_taper` seconds. On the reference site
-// (0.5-0.75 s) the receivers' PPV came within 0.017 % and their velocity traces within 0.10 %
-// RMS of the direct run's (3e-4 without the taper, 0.55 s for all receivers together: 0.02 %,
-// 0.32 %; cut at 0.3 s without a taper: 0.08 %, 0.92 %).
-constexpr double decay_level = 1e-3, decay_window = 0.05, shortest_record = 0.2, cut_taper = 0.1;
+// the receivers' PPV came within 0.028 % and their velocity traces within 0.16 % RMS of the
+// direct run's at 3e-3 (0.4-0.65 s), within 0.017 % and 0.10 % at 1e-3 (0.5-0.75 s, a third
+// more stepping), 0.24 % and 0.38 % at 1e-2 (0.25-0.55 s); cut at 0.3 s without a taper:
+// 0.08 %, 0.92 %.
+constexpr double decay_level = 3e-3, decay_window = 0.05, shortest_record = 0.2, cut_taper = 0.1;
 
 constexpr double kept_band = 2;  // the spectra's band over f_max
 
