@@ -157,7 +157,8 @@ double FrommTyre::spoke_length_to_road(const Spoke& s, const Eigen::Vector3d& c)
     // Newton on the gap, kept inside the bracket (profiles may have kinks and steps).
     const double dg = -s.cos - road_->slope(c.x() + rho * s.sin) * s.sin;
     const double step = dg != 0 ? -g / dg : 0;
-    if (std::abs(step) < 1e-11) return rho + step;
+    // Newton's error after a step is of the step's square: 1e-9 m leaves ~1e-18 m.
+    if (std::abs(step) < 1e-9) return rho + step;
     double next = rho + step;
     if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
     if (hi - lo < 1e-11) return next;
@@ -218,7 +219,9 @@ FrommTyre::Solution FrommTyre::solve(const FrameKinematics& c) const {
     for (int k = 0; k < 8; ++k) {
       const double x = c.p.x() + rho * b.sin, slope = road_->slope(x);
       const double gap = c.p.z() - rho * b.cos - road_->height(x);
-      rho += gap / (b.cos + slope * b.sin);
+      const double step = gap / (b.cos + slope * b.sin);
+      rho += step;
+      if (std::abs(step) < 1e-9) break;  // converged (the error now of the step's square)
     }
     const double slope = road_->slope(c.p.x() + rho * b.sin);
     s.signed_delta.push_back(r0 - rho);
