@@ -227,12 +227,19 @@ int run(int argc, char** argv) {
       written.push_back(soil::case_directory(prepared.run, out_dir, i));
     }
     staging->commit();
+    if (transfer.empty())
+      fmt::print("{} steps of {:.3g} s: setup {:.1f} s, stepping {:.1f} s ({:.3g} s per step), ",
+                 summary.steps, summary.time_step, summary.seconds_setup,
+                 summary.seconds_stepping, summary.seconds_stepping / summary.steps);
+    else if (transfer_record.value("reused", false))
+      fmt::print("by transfer functions reused: no stepping; ");
+    else
+      fmt::print("by transfer functions: impulses set up in {:.1f} s, stepped in {:.1f} s; ",
+                 summary.seconds_setup, summary.seconds_stepping);
     fmt::print(
-        "{} steps of {:.3g} s: setup {:.1f} s, stepping {:.1f} s ({:.3g} s per step), peak "
-        "memory {:.0f} MB\nwrote receivers.csv, ppv.csv, spectra.csv, third_octaves.csv, "
+        "peak memory {:.0f} MB\nwrote receivers.csv, ppv.csv, spectra.csv, third_octaves.csv, "
         "run_record.json to {}\n",
-        summary.steps, summary.time_step, summary.seconds_setup, summary.seconds_stepping,
-        summary.seconds_stepping / summary.steps, soil::peak_memory_mb(), listed(written));
+        soil::peak_memory_mb(), listed(written));
     return 0;
   } catch (const std::exception& e) {
     std::cerr << "soilfe: error: " << e.what() << "\n";
