@@ -117,10 +117,10 @@ int main(int argc, char** argv) {
   study->add_flag_callback(
       "--transfer", [&] { study_options.transfer = true; },
       "sum every scenario from the ground's transfer functions (OUT/transfer.tf, reused; the "
-      "default from 6 scenarios on, or when OUT/transfer.tf is there)");
+      "default from 5 scenarios on, or when OUT/transfer.tf is there)");
   study->add_flag_callback(
       "--no-transfer", [&] { study_options.transfer = false; },
-      "step the soil models, up to 8 scenarios each (the default below 6 scenarios)");
+      "step the soil models, up to 8 scenarios each (the default below 5 scenarios)");
   add_options(study, given,
               {"vehicle", "fmax", "radius", "domain", "duration", "distances", "centre",
                "coarsening-depth", "site", "build-dir"});

@@ -12,10 +12,10 @@
 
 namespace bumpwave::driver {
 
-// Building the transfer functions costs about 5.3 direct runs (the reference site), a scenario
-// from them 0.05; stepped as load cases, a scenario costs about 0.95 of a run: the transfer
-// functions pay from 6 scenarios on (docs/benchmarks.md).
-constexpr std::size_t transfer_pays_from = 6;
+// Building the transfer functions costs about 4.3 direct runs (the reference site), a scenario
+// from them 0.034; stepped as load cases, a scenario costs about 0.95 of a run: the transfer
+// functions pay from 5 scenarios on (4.3 / (0.95 - 0.034) = 4.7; docs/benchmarks.md).
+constexpr std::size_t transfer_pays_from = 5;
 
 struct StudyOptions {
   std::string out = "results/study", shapes = "trapezoid halfsine", speeds = "30 60",
