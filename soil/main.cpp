@@ -229,8 +229,8 @@ int run(int argc, char** argv) {
     staging->commit();
     if (transfer.empty())
       fmt::print("{} steps of {:.3g} s: setup {:.1f} s, stepping {:.1f} s ({:.3g} s per step), ",
-                 summary.steps, summary.time_step, summary.seconds_setup,
-                 summary.seconds_stepping, summary.seconds_stepping / summary.steps);
+                 summary.steps, summary.time_step, summary.seconds_setup, summary.seconds_stepping,
+                 summary.seconds_stepping / summary.steps);
     else if (transfer_record.value("reused", false))
       fmt::print("by transfer functions reused: no stepping; ");
     else
