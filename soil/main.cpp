@@ -27,9 +27,8 @@
 #include "setup/run_report.h"
 #include "simulation/run_record.h"
 #include "simulation/simulation.h"
-#include "transfer/road_strip.h"
+#include "transfer/stored_transfer.h"
 #include "transfer/transfer_file.h"
-#include "transfer/transfer_key.h"
 #include "transfer/transfer_receivers.h"
 #include "transfer/transfer_run.h"
 
@@ -48,39 +47,6 @@ void share_cores() {
 }
 
 int run(int argc, char** argv);
-
-// The transfer functions in `path` when they serve this run (its site, mesh and receivers, a
-// window at least as long); none when there is no such file or one of another run (to be
-// replaced). Throws for another kind of file there (never overwritten) or a damaged one.
-std::optional<soil::TransferFunctions> matching_transfer(const soil::PreparedRun& prepared,
-                                                         const std::string& path,
-                                                         std::string& key) {
-  const soil::NodalMesh mesh = soil::make_nodal_mesh(prepared.mesh, prepared.run.order);
-  key = soil::transfer_key(prepared, mesh);
-  if (!std::filesystem::exists(path)) return std::nullopt;
-  const std::string stored_key = soil::transfer_file_key(path);
-  if (stored_key.empty())  // a load file given by mistake, say
-    throw std::invalid_argument(fmt::format(
-        "--transfer: {} exists and is not a transfer functions file (docs/transfer-format.md); "
-        "not overwritten",
-        path));
-  if (stored_key != key) return std::nullopt;
-  soil::TransferFunctions stored = soil::read_transfer_file(path);
-  if (stored.duration < prepared.run.duration * (1 - 1e-12)) return std::nullopt;
-  // The same mesh, but loads that reach beyond the strip it recorded (another draw of a
-  // population, say): computed anew for these loads.
-  std::vector<double> windows;
-  for (std::size_t i = 0; i < prepared.loads.size(); ++i)
-    windows.push_back(prepared.run.case_duration(i));
-  const std::vector<int> needed = soil::road_strip_nodes(mesh, prepared.loads, windows);
-  if (!std::includes(stored.nodes.begin(), stored.nodes.end(), needed.begin(), needed.end())) {
-    if (soil::world().root())
-      fmt::print("transfer functions: {} records a road strip these loads leave: computed anew\n",
-                 path);
-    return std::nullopt;
-  }
-  return stored;
-}
 
 // Whether this process sums load case j of a run by transfer functions.
 bool mine(std::size_t j) {
@@ -185,9 +151,12 @@ int run(int argc, char** argv) {
                    "GLL intervals than asked\n";
     // A check tells scripts whether the run would go: 3 when soilfe would refuse it.
     if (check) return prepared.estimate.excess.empty() || allow_large ? 0 : 3;
-    std::string transfer_key;
-    std::optional<soil::TransferFunctions> stored;
-    if (!transfer.empty()) stored = matching_transfer(prepared, transfer, transfer_key);
+    soil::StoredTransfer stored;
+    if (!transfer.empty()) {
+      stored = soil::stored_transfer(prepared, transfer);
+      if (root && !stored.why_not.empty())
+        fmt::print("transfer functions: {} are {}: computed anew\n", transfer, stored.why_not);
+    }
     if (root) bumpwave::check_output_folder("--out", out_dir);
     // The root writes everything into a staging folder and commits it as a whole at the end.
     std::optional<bumpwave::OutputStaging> staging;
@@ -201,8 +170,8 @@ int run(int argc, char** argv) {
                   prepared,
                   {.progress = !quiet, .output_directory = write_to, .allow_large = allow_large},
                   &summary)
-            : receivers_by_transfer(prepared, transfer, transfer_key, std::move(stored), quiet,
-                                    summary, transfer_record);
+            : receivers_by_transfer(prepared, transfer, stored.key, std::move(stored.functions),
+                                    quiet, summary, transfer_record);
     if (!transfer.empty()) {  // each process writes the load cases it summed
       const std::string staged = soil::text_from_root(write_to);
       for (std::size_t i = 0; i < receivers.size(); ++i)

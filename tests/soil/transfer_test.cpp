@@ -13,6 +13,7 @@
 #include <numbers>
 
 #include "simulation/simulation.h"
+#include "transfer/stored_transfer.h"
 #include "transfer/transfer_file.h"
 #include "transfer/transfer_receivers.h"
 #include "transfer/transfer_run.h"
@@ -134,6 +135,19 @@ TEST_CASE("transfer functions: the file keeps them, and what does not match is r
   PreparedRun moved = p;
   moved.loads.at(0) = read_load_history(write_moving_load("transfer-moved.csv", 2.5));
   CHECK_THROWS_WITH(receivers_from_transfer(moved, t), Catch::Contains("road strip"));
+  // The file serves the run it was made for, and says why not for the others (then computed
+  // anew): the same key but a longer window, or loads off its strip on the same mesh.
+  const StoredTransfer same = stored_transfer(p, path);
+  CHECK(same.functions.has_value());
+  CHECK(same.why_not.empty());
+  CHECK(same.key == t.key);
+  for (const auto& [run, why] : {std::pair{&other, "another site"},
+                                 {&longer, "shorter window"},
+                                 {&moved, "road strip these loads leave"}}) {
+    const StoredTransfer s = stored_transfer(*run, path);
+    CHECK(!s.functions);
+    CHECK_THAT(s.why_not, Catch::Contains(why));
+  }
   std::filesystem::resize_file(path, std::filesystem::file_size(path) - 9);
   CHECK_THROWS_WITH(read_transfer_file(path), Catch::Contains("cut short"));
 }
