@@ -142,8 +142,11 @@ std::pair<double, double> FrommTyre::equivalent_deflection(double area) const {
   return {d, h / dd_du};
 }
 
-// Distance from the centre along the spoke to the road, r0 if the spoke's end stays above it.
-double FrommTyre::spoke_length_to_road(const Spoke& s, const Eigen::Vector3d& c) const {
+// Distance from the centre along the spoke to the road, r0 if the spoke's end stays above it;
+// Newton starts where the spoke would meet the road at `guess_height` (the previous spoke's
+// contact: a step or two fewer than from the free end), or from the free end without one.
+double FrommTyre::spoke_length_to_road(const Spoke& s, const Eigen::Vector3d& c,
+                                       std::optional<double> guess_height) const {
   const double r0 = data_.radius;
   auto gap = [&](double rho) { return c.z() - rho * s.cos - road_->height(c.x() + rho * s.sin); };
   const double g_end = gap(r0);
@@ -151,8 +154,9 @@ double FrommTyre::spoke_length_to_road(const Spoke& s, const Eigen::Vector3d& c)
   // Newton from the free end; the bracket [0, r0] guards against kinks and steps (and a
   // centre under the road, where the spoke is fully compressed: rho -> 0).
   double lo = 0, hi = r0, rho = r0;
+  if (guess_height) rho = std::clamp((c.z() - *guess_height) / s.cos, 0.5 * r0, r0);
   for (int iteration = 0; iteration < 60; ++iteration) {
-    const double g = gap(rho);
+    const double g = rho == r0 ? g_end : gap(rho);  // (the free end's, already known)
     (g > 0 ? lo : hi) = rho;
     // Newton on the gap, kept inside the bracket (profiles may have kinks and steps).
     const double dg = -s.cos - road_->slope(c.x() + rho * s.sin) * s.sin;
@@ -174,12 +178,14 @@ FrommTyre::Solution FrommTyre::solve(const FrameKinematics& c) const {
     v->reserve(spokes_.size());
   s.index.reserve(spokes_.size());
   int first = -1, last = -1;
+  std::optional<double> contact_height;  // the last touching spoke's road height
   for (int i = 0; i < static_cast<int>(spokes_.size()); ++i) {
     const Spoke& spoke = spokes_[static_cast<std::size_t>(i)];
-    const double rho = spoke_length_to_road(spoke, c.p);
+    const double rho = spoke_length_to_road(spoke, c.p, contact_height);
     const double delta = r0 - rho;
     if (delta <= 0) continue;
     const double x = c.p.x() + rho * spoke.sin;
+    contact_height = c.p.z() - rho * spoke.cos;
     const double h_slope = road_->slope(x);
     // d(rho)/dt from the gap staying zero as the centre moves.
     const double rho_rate = (c.v.z() - h_slope * c.v.x()) / (spoke.cos + h_slope * spoke.sin);

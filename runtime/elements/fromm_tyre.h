@@ -17,6 +17,7 @@
 // Fromm's parabolic-pressure law F = mu N (1 - (1 - theta)^3), theta = C |slip| / (3 mu N),
 // C = 2 c_p a^2; lateral likewise.
 #include <memory>
+#include <optional>
 
 #include "elements/tyre_contact.h"
 #include "force_element.h"
@@ -66,7 +67,8 @@ class FrommTyre final : public ForceElement, public TyreContact {
 
   struct Solution;  // per-spoke geometry of one evaluation
   Solution solve(const FrameKinematics& c) const;
-  double spoke_length_to_road(const Spoke& s, const Eigen::Vector3d& centre) const;
+  double spoke_length_to_road(const Spoke& s, const Eigen::Vector3d& centre,
+                              std::optional<double> guess_height) const;
   double area_of(const std::vector<double>& signed_deflection, std::vector<double>* gradient) const;
   void build_flat_road_table();
   ContactPatch evaluate(const Kinematics& k, bool with_profile) const;
