@@ -51,6 +51,8 @@ double band_edge(double f, double max_frequency) {
 // One series' spectrum, zero-padded to the coarse transform's length.
 void load_spectrum(const Eigen::MatrixXd& change, long i, Eigen::FFT<double>& fft,
                    std::vector<double>& series, Spectrum& out) {
+  if (static_cast<std::size_t>(change.cols()) > series.size())
+    throw std::logic_error("transfer: a load series longer than its transform");
   std::fill(series.begin(), series.end(), 0.0);
   for (long n = 0; n < change.cols(); ++n) series[n] = change(i, n);
   fft.fwd(out, series);
