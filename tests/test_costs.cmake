@@ -15,6 +15,7 @@ foreach(entry
     "soil:transfer functions: an off-centre moving load on a layered site, by reciprocity=15"
     "soil:spectral elements, Lamb nu = 0.45 at the default resolution: RMS error at 5, 10, 20 m=43"
     "soil:box: the two-layer site against the layered reference, undamped, 2 to 16 m=35"
+    "soil:transfer functions: an off-centre moving load beside an open trench, by reciprocity=35"
     "soil:transfer functions: the file keeps them, and what does not match is refused=6"
     "soil:border: the wave reflected back to the receivers, against a domain twice as large=20")
   string(FIND "${entry}" "=" split REVERSE)

@@ -106,6 +106,17 @@ TEST_CASE("transfer functions: an off-centre moving load on a layered site, by r
       20));
 }
 
+// The ground's geometry (issue 24) keeps the operator symmetric: an open trench 4 m deep
+// between the road and the 9 m receiver, on the box.
+TEST_CASE("transfer functions: an off-centre moving load beside an open trench, by reciprocity") {
+  const std::string load = write_moving_load("transfer-trench.csv");
+  check_reciprocity(prepared_run(
+      R"({"halfspace": {"cs": 200, "nu": 0.3333333333333333, "rho": 1800, "damping": 0.02},
+          "features": [{"kind": "trench", "x": [-0.75, 3.25], "y": [4, 8], "depth": 4}]})",
+      R"({"shape": "box", "radius": 14})", load, R"({"line": {"x": 0.5, "distances": [2, 9]}})",
+      15));
+}
+
 TEST_CASE("transfer functions: the file keeps them, and what does not match is refused") {
   const std::string load = write_moving_load("transfer-file.csv");
   const std::string site =
