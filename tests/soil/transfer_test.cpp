@@ -1,9 +1,9 @@
 // The ground's transfer functions by reciprocity (transfer/): an off-centre moving load with a
 // dynamic part, on a homogeneous damped site (hemisphere), a layered one and one with an open
-// trench (box), stepped
-// directly and summed from the receivers' impulse responses, which must agree in PPV (vector
-// and |v_z|) to 0.5 % and in traces to 1 % RMS (Betti-Rayleigh: the operator is symmetric;
-// the absorbing layer's discrete form is not quite, a few tenths of a per cent of the peak);
+// trench (box), stepped directly and summed from the receivers' impulse responses, which must
+// agree in PPV (vector and |v_z|) to 0.5 % and in traces to 1 % RMS (Betti-Rayleigh: the
+// operator is symmetric; the absorbing layer's discrete form is not quite, a few tenths of a
+// per cent of the peak);
 // the file keeps them, refuses damage, and a set of another site or a load off the strip.
 #include <fmt/format.h>
 
