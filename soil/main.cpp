@@ -56,7 +56,6 @@ bool mine(std::size_t j) {
 // The receivers of every load case by way of the ground's transfer functions: `stored` when
 // given, else computed (every process steps them) and written to `path`; each process sums
 // the cases that are `mine` (the others' receivers are left without samples).
-
 std::vector<soil::Receivers> receivers_by_transfer(const soil::PreparedRun& prepared,
                                                    const std::string& path, const std::string& key,
                                                    std::optional<soil::TransferFunctions> t,

@@ -151,8 +151,8 @@ double FrommTyre::spoke_length_to_road(const Spoke& s, const Eigen::Vector3d& c,
   auto gap = [&](double rho) { return c.z() - rho * s.cos - road_->height(c.x() + rho * s.sin); };
   const double g_end = gap(r0);
   if (g_end > 0) return r0;
-  // Newton from the free end; the bracket [0, r0] guards against kinks and steps (and a
-  // centre under the road, where the spoke is fully compressed: rho -> 0).
+  // Newton from the guess or the free end; the bracket [0, r0] guards against kinks and steps
+  // (and a centre under the road, where the spoke is fully compressed: rho -> 0).
   double lo = 0, hi = r0, rho = r0;
   if (guess_height) rho = std::clamp((c.z() - *guess_height) / s.cos, 0.5 * r0, r0);
   for (int iteration = 0; iteration < 60; ++iteration) {

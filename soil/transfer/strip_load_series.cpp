@@ -26,7 +26,7 @@ void loads_at(const MovingLoads& loads, long n, double fine_step, const std::str
 
 }  // namespace
 
-double StripLoadSeries::triangle_response(double f, double fine_step) const {
+double triangle_response(double f, double fine_step, int decimation) {
   const double m = decimation, x = std::numbers::pi * f * fine_step;
   if (decimation == 1 || std::abs(std::sin(x)) < 1e-300) return 1;
   const double r = std::sin(m * x) / (m * std::sin(x));
@@ -38,7 +38,6 @@ StripLoadSeries strip_load_series(const MovingLoads& loads, long strip_dofs, lon
                                   const std::string& what) {
   StripLoadSeries s;
   const long m = decimation;
-  s.decimation = decimation;
   s.change = Eigen::MatrixXd::Zero(strip_dofs, (window + taper) / m + 2);
   Eigen::VectorXd column(strip_dofs);
   loads_at(loads, 0, fine_step, what, column);

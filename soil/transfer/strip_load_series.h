@@ -15,14 +15,13 @@
 namespace soil {
 
 struct StripLoadSeries {
-  int decimation = 1;       // m: fine samples per coarse one
   Eigen::MatrixXd change;   // row i: DOF i's change from t = 0, coarse samples (taper included)
   Eigen::VectorXd initial;  // the loads at t = 0
-
-  // The triangle's response at f over the fine step: its division makes the spectra the fine
-  // series' in the band.
-  double triangle_response(double f, double fine_step) const;
 };
+
+// The triangle's response at f for a decimation m over the fine step: dividing the coarse
+// spectra by it (times m) gives the fine series' in the band.
+double triangle_response(double f, double fine_step, int decimation);
 
 // `window` fine samples of `fine_step`, the taper `taper` fine samples long. Throws
 // std::invalid_argument naming `what` when a patch leaves the strip.

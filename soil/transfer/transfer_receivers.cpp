@@ -97,6 +97,10 @@ std::vector<Receivers> receivers_from_transfer(const PreparedRun& p, const Trans
   Eigen::FFT<double> fft;
   fft.SetFlag(Eigen::FFT<double>::HalfSpectrum);
   std::vector<double> series(static_cast<std::size_t>(N / m));
+  // The coarse transform's bins are the fine one's below its half: m Y / H(f) is the fine
+  // series' spectrum there.
+  std::vector<double> scale(static_cast<std::size_t>(K));
+  for (int k = 0; k < K; ++k) scale[k] = m / triangle_response(k / (N * step), step, m);
   std::vector<Receivers> result;
   for (std::size_t j = 0; j < p.loads.size(); ++j) {
     if (!computes(j)) {
@@ -109,10 +113,6 @@ std::vector<Receivers> receivers_from_transfer(const PreparedRun& p, const Trans
         strip_load_series(loads, J, window, taper, step, m, run.load_cases[j].file);
     const Eigen::MatrixXd& change = series_of.change;
     const Eigen::VectorXd& initial = series_of.initial;
-    // The coarse transform's bins are the fine one's below its half: m Y / H(f) is the fine
-    // series' spectrum there.
-    std::vector<double> scale(static_cast<std::size_t>(K));
-    for (int k = 0; k < K; ++k) scale[k] = m / series_of.triangle_response(k / (N * step), step);
     // The displacement's spectrum at each receiver and direction: dt-weighted sums of the
     // impulse responses against the loads (a convolution).
     std::vector<Spectrum> displacement(static_cast<std::size_t>(t.cases()),

@@ -67,7 +67,7 @@ TEST_CASE("the loads' series decimated by a triangle keep the fine series' spect
   double misfit = 0, norm = 0, droop = 0;
   for (int k = 1; k / (length * step) <= 1.25 * max_frequency; ++k) {
     const double f = k / (length * step);
-    const double scale = m / coarse.triangle_response(f, step);
+    const double scale = m / triangle_response(f, step, m);
     Eigen::VectorXcd phase(fine.cols());
     for (long s = 0; s < fine.cols(); ++s)
       phase[s] = std::polar(1.0, -2 * std::numbers::pi * k * s / length);
