@@ -3,7 +3,8 @@
 # run alone at the end of a clean clone's first run. Included after the discovered tests (the
 # scripts' costs are set beside their add_test).
 foreach(entry
-    "soil:local time stepping: a paved site against the layered reference=296"
+    "soil:implicit elements: a paved site against the layered reference=40"
+    "soil:implicit elements: a stiff layer stepped implicitly follows the small step=60"
     "soil:border: the perfectly matched layer stays at rest once the waves have left=98"
     "soil:local time stepping: a stiff layer substepped follows the small step everywhere=80"
     "soil:coarsened mesh: a layered site's PPV as on the conforming mesh, and converged=78"

@@ -13,8 +13,10 @@ PerfectlyMatchedLayer PerfectlyMatchedLayer::design(const Eigen::Vector3d& centr
     throw std::invalid_argument("perfectly matched layer: the thickness must be in (0, R)");
   if (!(reflection > 0 && reflection < 1))
     throw std::invalid_argument("perfectly matched layer: the reflection must be in (0, 1)");
-  return {centre, radius - thickness, thickness,
-          3 * fastest_speed * std::log(1 / reflection) / (2 * thickness)};
+  PerfectlyMatchedLayer layer;
+  layer.centre = centre, layer.inner_radius = radius - thickness, layer.thickness = thickness;
+  layer.peak_damping = 3 * fastest_speed * std::log(1 / reflection) / (2 * thickness);
+  return layer;
 }
 
 PerfectlyMatchedLayer PerfectlyMatchedLayer::design_box(const Eigen::Vector3d& centre,

@@ -18,6 +18,7 @@
 //            + (w0^2 e2 - 2 w0 e3) L^2 u + w0^2 e3 L^3 u),   L = 1 / q (a leaky integral),
 // and the stress term div(sigma~ det(L) L^-1) with sigma~ = C : sym(grad u L^-1), L = diag s_k.
 #include <Eigen/Dense>
+#include <vector>
 
 #include "mesh/hex_mesh.h"
 
@@ -49,6 +50,10 @@ struct PerfectlyMatchedLayer {
   // the layer drifts away without bound with 0.2 and 1 Hz, settles with 5 and 20 Hz; waves well
   // below 5 Hz (longer than the box) pass the layer to the dashpots.
   double frequency_shift = 0;  // w0 [1/s]
+  // Elements of the mesh it leaves plain ground (no stretch, their nodes none of its mass
+  // terms): the stiff elements stepped implicitly, whose trapezoidal rule cannot follow the
+  // stretched stress's memory (stepping/implicit_elements.h; measured to grow without bound).
+  std::vector<char> plain_elements;
 
   struct Point {
     Eigen::Vector3d direction;                       // sphere: n, outward

@@ -3,7 +3,7 @@ find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
 find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
 bumpwave_soil_room(operator SOURCES
   coarse_stiffness.cpp elastic_operator.cpp element_kernel.cpp share_plan.cpp
-  static_preconditioner.cpp
+  element_stiffness.cpp single_threaded_blas.cpp static_preconditioner.cpp
   viscoelastic_damping.cpp hysteretic_damping_fit.cpp
   DEPENDS soil_boundary soil_parallel soil_setup soil_mesh)
 target_include_directories(soil_operator PRIVATE ${CHOLMOD_INCLUDE_DIR})

@@ -145,7 +145,8 @@ void ElasticOperator::store_layer(const NodalMesh& m, const PerfectlyMatchedLaye
           for (int i = 0; i < n_; ++i) {
             const Eigen::Vector3d p = m.position(source, Eigen::Vector3d(x[i], x[j], x[k]));
             auto& point = points[std::size_t(i + n_ * (j + n_ * k)) * kernel_lanes + l];
-            point = layer.at(p);
+            const bool plain = !layer.plain_elements.empty() && layer.plain_elements[source];
+            point = plain ? PerfectlyMatchedLayer::Point{Eigen::Vector3d::Zero()} : layer.at(p);
             inside = inside || point.inside();
           }
     }

@@ -1,30 +1,12 @@
 #include "operator/static_preconditioner.h"
 
-#include <omp.h>
-
 #include <Eigen/CholmodSupport>
 #include <stdexcept>
 
 #include "operator/coarse_stiffness.h"
-
-// OpenBLAS's, when it is the BLAS (weak: absent with another BLAS).
-extern "C" void openblas_set_num_threads(int) __attribute__((weak));
+#include "operator/single_threaded_blas.h"
 
 namespace soil {
-namespace {
-
-// CHOLMOD's supernodal factor and solve run in BLAS, whose threads split sums differently for
-// each count: on one thread the static state is the same bit for bit whatever the number of
-// processes and threads (docs/soil-engine.md). BLAS is not used elsewhere; OpenMP's own count
-// is kept.
-void single_threaded_blas() {
-  if (!openblas_set_num_threads) return;
-  const int threads = omp_get_max_threads();
-  openblas_set_num_threads(1);
-  omp_set_num_threads(threads);
-}
-
-}  // namespace
 
 struct StaticPreconditioner::Coarse {
   Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>> factor;

@@ -66,6 +66,11 @@ void wait_for_all() {
   if (world().size > 1) MPI_Barrier(MPI_COMM_WORLD);
 }
 
+void sum_over_processes(double* values, long count) {
+  if (world().size == 1) return;
+  MPI_Allreduce(MPI_IN_PLACE, values, static_cast<int>(count), MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+}
+
 void sum_to_root(std::vector<double>& values) {
   const Processes p = world();
   if (p.size == 1) return;

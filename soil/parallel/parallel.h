@@ -30,6 +30,9 @@ std::vector<int> lowest_ranks_where(const std::vector<char>& mine);
 // The largest of `value` over the processes, on every process.
 double max_over_processes(double value);
 
+// The sum over the processes of `count` values, on every process (in place).
+void sum_over_processes(double* values, long count);
+
 // The sum over the processes of `values`, on the root (the others' left as they were).
 void sum_to_root(std::vector<double>& values);
 

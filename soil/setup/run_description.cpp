@@ -293,12 +293,27 @@ RunDescription parse_run_description(const std::string& text, const std::string&
   }
   if (res.has("coarsening_depth")) r.coarsening_depths = coarsening_depths(res, r.domain_radius);
   // Time.
-  const Object t = root.object("time", {"duration", "step", "scheme", "hht_alpha", "local_steps"});
+  const Object t = root.object(
+      "time", {"duration", "step", "scheme", "hht_alpha", "local_steps", "stiff_elements"});
   r.duration = t.positive("duration");
   if (t.has("step")) r.time_step = t.positive("step");
+  using Stiff = RunDescription::StiffElements;
   if (t.has("local_steps")) {
     if (!t.at("local_steps").is_boolean()) t.fail("local_steps", "must be true or false");
-    r.local_steps = t.at("local_steps").get<bool>();
+    if (t.has("stiff_elements"))
+      t.fail("local_steps", "is the older form of time.stiff_elements: give one of them");
+    r.stiff_elements = t.at("local_steps").get<bool>() ? Stiff::substeps : Stiff::explicit_step;
+  }
+  if (t.has("stiff_elements")) {
+    const std::string how = t.text("stiff_elements");
+    if (how == "implicit")
+      r.stiff_elements = Stiff::implicit;
+    else if (how == "substeps")
+      r.stiff_elements = Stiff::substeps;
+    else if (how == "explicit")
+      r.stiff_elements = Stiff::explicit_step;
+    else
+      t.fail("stiff_elements", "must be \"implicit\", \"substeps\" or \"explicit\"");
   }
   // Earlier run files name the scheme; explicit is the only one (Newmark went with the
   // trilinear hexahedra in 0.7).

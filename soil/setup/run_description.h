@@ -63,9 +63,12 @@ struct RunDescription {
     std::optional<double> width;
   };
   std::optional<Pavement> pavement;
-  // time.local_steps: the stiff elements substepped (stepping/time_levels.h); unset: where
-  // that evaluates at most half as many elements per simulated second.
-  std::optional<bool> local_steps;
+  // time.stiff_elements: how elements whose own stable step lies far below the rest's are
+  // stepped: implicitly (stepping/implicit_elements.h), by substeps (stepping/time_levels.h)
+  // or with one explicit step for all; unset: implicitly where that gains. (time.local_steps
+  // true or false, as earlier run files say it: substeps or explicit.)
+  enum class StiffElements { implicit, substeps, explicit_step };
+  std::optional<StiffElements> stiff_elements;
   // Vehicles' load files (resolved against the run file), stepped together on one mesh; a
   // single `load.file` is one case with an empty name (its outputs go straight into DIR).
   std::vector<LoadCase> load_cases;

@@ -33,11 +33,12 @@ void print_spectral_estimate(const PreparedRun& p) {
       p.run.order, nodes, 3 * nodes, e.steps, e.memory_mb, e.stepping_seconds);
   // The estimate takes one step for all; thin stiff cells are substepped once the run has
   // measured them (stepping/time_levels.h), at a fraction of that cost.
-  if (p.mesh.shape == DomainShape::box && p.run.local_steps != false &&
+  if (p.mesh.shape == DomainShape::box &&
+      p.run.stiff_elements != RunDescription::StiffElements::explicit_step &&
       box_thinnest_cell(p.layout.box) < 0.5 * p.resolution.element_size)
     fmt::print(
-        "  (one step for all, set by the thinnest cells: local time stepping, chosen when the "
-        "run starts, may take a fraction of it)\n");
+        "  (one step for all, set by the thinnest cells: their elements stepped implicitly or "
+        "substepped, chosen when the run starts, may take a fraction of it)\n");
 }
 
 }  // namespace

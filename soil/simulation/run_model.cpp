@@ -1,10 +1,15 @@
 #include "simulation/run_model.h"
 
+#include <fmt/format.h>
+
+#include <chrono>
 #include <cmath>
+#include <cstdio>
 
 #include "operator/element_kernel.h"
 #include "parallel/element_partition.h"
 #include "parallel/parallel.h"
+#include "stepping/implicit_elements.h"
 #include "stepping/local_time_stepper.h"
 #include "stepping/stable_time_step.h"
 
@@ -29,14 +34,17 @@ std::optional<double> symmetry_plane(const PreparedRun& p) {
 }
 
 PerfectlyMatchedLayer absorbing_layer(const PreparedRun& p) {
+  return absorbing_layer(p, p.run.site.fastest_pressure_speed());
+}
+
+PerfectlyMatchedLayer absorbing_layer(const PreparedRun& p, double fastest_speed) {
   const double thickness = p.layout.absorbing_layer;
   if (thickness <= 0) return {};
   if (p.mesh.shape == DomainShape::box)
-    return PerfectlyMatchedLayer::design_box(p.mesh.centre, p.mesh.extent, thickness,
-                                             p.run.site.fastest_pressure_speed(),
+    return PerfectlyMatchedLayer::design_box(p.mesh.centre, p.mesh.extent, thickness, fastest_speed,
                                              p.run.layer_reflection);
-  return PerfectlyMatchedLayer::design(p.mesh.centre, p.mesh.radius, thickness,
-                                       p.run.site.fastest_pressure_speed(), p.run.layer_reflection);
+  return PerfectlyMatchedLayer::design(p.mesh.centre, p.mesh.radius, thickness, fastest_speed,
+                                       p.run.layer_reflection);
 }
 
 namespace {
@@ -46,12 +54,12 @@ constexpr double coarse_step_margin = 0.6;
 }  // namespace
 
 TimeLevels time_levels(const GroundModel& whole, const RunDescription& run, double limit) {
-  if ((run.time_step && run.local_steps != true) || run.local_steps == false) return {};
-  // Where features are, only when asked: under the truck's loads a concrete slab's run diverged
-  // at 0.25 s even with the coarse step's margin (a pulse's had not); layers alone have held.
-  if (!run.local_steps && !run.site.features().empty()) return {};
+  // Only when asked: where features are, under the truck's loads a concrete slab's run diverged
+  // at 0.25 s even with the coarse step's margin (a pulse's had not); the implicit elements
+  // are stable by construction and, measured, cheaper on the paved site.
+  if (run.stiff_elements != RunDescription::StiffElements::substeps) return {};
   TimeLevels levels = choose_time_levels(whole.mesh(), run.site, limit);
-  if (!levels.active() || (!run.local_steps && levels.estimated_speedup < 2)) return {};
+  if (!levels.active()) return {};
   // The coarse step as the coarse part of the operator and the cells' estimate allow it, with
   // a margin: at that step a slab's run (0.4 m of concrete at the surface) grew without bound
   // after 0.2 s, at 0.6 of it stayed bounded and decayed (measured; Diaz & Grote note that the
@@ -66,8 +74,66 @@ TimeLevels time_levels(const GroundModel& whole, const RunDescription& run, doub
   levels.estimated_speedup =
       (elements / limit) /
       ((elements - levels.fine_elements + double(levels.ratio) * levels.inner_elements) / coarse);
-  if (!run.local_steps && levels.estimated_speedup < 2) return {};
   return levels;
+}
+
+ImplicitChoice implicit_elements(const GroundModel& whole, const RunDescription& run,
+                                 double limit) {
+  using Stiff = RunDescription::StiffElements;
+  const bool asked = run.stiff_elements == Stiff::implicit;
+  if (run.stiff_elements && !asked) return {};
+  if (run.time_step && !asked) return {};  // a step given is the run's, for all elements
+  if (run.time_step && *run.time_step <= limit) return {};  // nothing is too stiff for it
+  ImplicitChoice choice =
+      run.time_step ? implicit_elements_below(whole.mesh(), run.site, limit, *run.time_step)
+                    : choose_implicit_elements(whole.mesh(), run.site, limit, run.max_frequency);
+  if (!choice.active()) return {};
+  // The estimate's step, made exact by the explicit part's own power iteration.
+  const double estimated = choice.step;
+  // (A step given is taken as it is, else at most 1/40 of f_max's period: implicit_elements.h.)
+  choice.step = std::min(implicit_explicit_stable_step(whole, choice.element),
+                         run.time_step.value_or(1 / (40 * run.max_frequency)));
+  choice.estimated_speedup *= choice.step / estimated;
+  if (!asked && choice.estimated_speedup < 1.25) return {};
+  return choice;
+}
+
+void leave_implicit_elements_plain(const PreparedRun& p, const ImplicitChoice& choice,
+                                   PerfectlyMatchedLayer& layer,
+                                   std::unique_ptr<GroundModel>& whole) {
+  if (!choice.active() || !layer.active()) return;
+  // Its damping for the fastest wave it stretches: designed for the stiff elements' (the
+  // asphalt's c_p, five times the ground's), its node terms would outrun the explicit step.
+  const NodalMesh& mesh = whole->mesh();
+  double fastest = 0;
+  for (int e = 0; e < mesh.elements(); ++e)
+    if (!choice.element[e]) {
+      const Eigen::Vector3d c = mesh.position(e, Eigen::Vector3d::Zero());
+      fastest = std::max(fastest, p.run.site.at(c.x(), c.y(), -c.z()).pressure_wave_speed);
+    }
+  layer = absorbing_layer(p, fastest);
+  layer.plain_elements = choice.element;
+  whole = whole_model(p, layer);
+}
+
+std::optional<ImplicitSystem> implicit_system(const GroundModel& whole,
+                                              const ImplicitChoice& choice, double dt,
+                                              double limit) {
+  if (!choice.active()) return std::nullopt;
+  const auto start = std::chrono::steady_clock::now();
+  std::optional<ImplicitSystem> system(std::in_place, whole, choice.element, dt);
+  if (world().root()) {
+    fmt::print(
+        "implicit elements: {} of {} elements (their own step {:.3g} s) by the trapezoidal "
+        "rule at the step of the others; {} unknowns, factor {:.1f} M entries ({:.1f} s); "
+        "estimated {:.1f}x faster\n",
+        choice.elements, whole.mesh().elements(), limit, system->size(),
+        system->factor_nonzeros() / 1e6,
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
+        choice.estimated_speedup);
+    std::fflush(stdout);
+  }
+  return system;
 }
 
 }  // namespace soil

@@ -9,12 +9,15 @@
 #include "boundary/perfectly_matched_layer.h"
 #include "setup/prepared_run.h"
 #include "stepping/ground_model.h"
+#include "stepping/implicit_elements.h"
 #include "stepping/time_levels.h"
 
 namespace soil {
 
 // The border's perfectly matched layer for the run (none: inactive).
 PerfectlyMatchedLayer absorbing_layer(const PreparedRun& p);
+// The same designed for the fastest wave speed given.
+PerfectlyMatchedLayer absorbing_layer(const PreparedRun& p, double fastest_speed);
 
 // The whole model, on every process (the static state and the step come from it, so that
 // every process agrees bit for bit).
@@ -26,16 +29,36 @@ std::unique_ptr<GroundModel> process_part(const PreparedRun& p, const PerfectlyM
 // y of the plane a half mesh is cut at (none for a whole one).
 std::optional<double> symmetry_plane(const PreparedRun& p);
 
-// Local time stepping where the run asks for it or, on a site without features, where it
-// evaluates at most half as many elements per simulated second (time.local_steps); decided on
+// Local time stepping where the run asks for it (time.stiff_elements "substeps"); decided on
 // the whole model, so the same on every process. One level (inactive) otherwise. `limit` is
 // the whole model's stable step.
 TimeLevels time_levels(const GroundModel& whole, const RunDescription& run, double limit);
 
-// The step the run takes: the coarse one of local time stepping, else time.step or the limit.
-inline double run_time_step(const RunDescription& run, const TimeLevels& levels, double limit) {
-  return levels.active() ? levels.step : std::min(run.time_step.value_or(limit), limit);
+// The stiff elements stepped implicitly (stepping/implicit_elements.h) where the run asks for
+// it, or by default where that steps the model at least 1.25x faster (unless time.step is
+// given); their step the explicit rest's. Decided on the whole model. None otherwise.
+ImplicitChoice implicit_elements(const GroundModel& whole, const RunDescription& run, double limit);
+
+// The step the run takes: the coarse one of local time stepping, the explicit rest's with
+// implicit elements, else time.step or the limit.
+inline double run_time_step(const RunDescription& run, const TimeLevels& levels,
+                            const ImplicitChoice& implicit, double limit) {
+  if (levels.active()) return levels.step;
+  if (implicit.active()) return implicit.step;
+  return std::min(run.time_step.value_or(limit), limit);
 }
+
+// With implicit elements and an absorbing layer, the layer leaves them plain ground
+// (perfectly_matched_layer.h) and the whole model is built anew so.
+void leave_implicit_elements_plain(const PreparedRun& p, const ImplicitChoice& choice,
+                                   PerfectlyMatchedLayer& layer,
+                                   std::unique_ptr<GroundModel>& whole);
+
+// The implicit elements' system at dt, from the whole model (on every process alike), its
+// size printed; none without implicit elements.
+std::optional<ImplicitSystem> implicit_system(const GroundModel& whole,
+                                              const ImplicitChoice& choice, double dt,
+                                              double limit);
 
 // Samples a window of `duration` takes at every `stride` of steps of dt (as the receivers
 // record: steps 0, stride, ... below ceil(duration / dt)).

@@ -179,6 +179,10 @@ json run_record(const PreparedRun& p, const SimulationSummary& s) {
                       {"elements", s.fine_elements},
                       {"substeps", s.substeps},
                       {"evaluated_each_substep", s.substepped_elements}}});
+  if (s.implicit_elements > 0)  // the stiff elements by the trapezoidal rule
+    record["time"]["implicit"] = {{"elements", s.implicit_elements},
+                                  {"of_elements", s.elements},
+                                  {"unknowns", s.implicit_unknowns}};
   return record;
 }
 

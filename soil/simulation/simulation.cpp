@@ -110,14 +110,17 @@ std::vector<Receivers> simulate_cases(const PreparedRun& p, const SimulationOpti
   const Processes processes = world();
   // The whole model on every process for the static state and the step (the same on all, so
   // they agree bit for bit); with several processes, each then steps its own part.
-  const PerfectlyMatchedLayer layer = absorbing_layer(p);
+  PerfectlyMatchedLayer layer = absorbing_layer(p);
   std::unique_ptr<GroundModel> whole = whole_model(p, layer);
   SurfaceLoadIntegrator surface(p.mesh.surface, 8, symmetry_plane(p));
   surface.use_gll_faces(whole->mesh().surface_nodes, whole->mesh().basis);
   CaseOutputs outputs(p, surface, p.mesh, options);
   const double limit = stable_time_step(*whole);
   const TimeLevels levels = time_levels(*whole, run, limit);
-  const double dt = run_time_step(run, levels, limit);
+  const ImplicitChoice stiff =
+      levels.active() ? ImplicitChoice{} : implicit_elements(*whole, run, limit);
+  const double dt = run_time_step(run, levels, stiff, limit);
+  leave_implicit_elements_plain(p, stiff, layer, whole);
   const long steps = std::lround(std::ceil(run.duration / dt));
   // The estimate's bound, on the step the mesh allows (a finer mesh than estimated, or a
   // smaller step given, must not step for days).
@@ -141,7 +144,7 @@ std::vector<Receivers> simulate_cases(const PreparedRun& p, const SimulationOpti
           levels.inner_elements, levels.estimated_speedup,
           whole->damping().active() ? "; the substepped elements elastic (their damping left out)"
                                     : "");
-    else if (run.local_steps == true)
+    else if (run.stiff_elements == RunDescription::StiffElements::substeps)
       fmt::print("local time stepping: nothing to gain, one step for all elements\n");
     if (layer.active() && layer.axis_aligned())
       fmt::print(
@@ -174,6 +177,7 @@ std::vector<Receivers> simulate_cases(const PreparedRun& p, const SimulationOpti
   } else {
     offset = held_border_forces(*whole, u0);
   }
+  const std::optional<ImplicitSystem> implicit = implicit_system(*whole, stiff, dt, limit);
   const std::unique_ptr<GroundModel> part = process_part(p, layer);
   const GroundModel& model = part ? *part : *whole;
   if (part) whole.reset();
@@ -200,12 +204,15 @@ std::vector<Receivers> simulate_cases(const PreparedRun& p, const SimulationOpti
   if (levels.active())
     step_local_time_steps(model, levels, run.duration, forces, sample, initial);
   else
-    step_central_differences(model, dt, run.duration, forces, sample, initial);
+    step_central_differences(model, dt, run.duration, forces, sample, initial, {},
+                             implicit ? &*implicit : nullptr);
   if (summary) {
     summary->steps = steps, summary->time_step = dt, summary->dofs = model.dofs();
     summary->stable_time_step = limit, summary->static_iterations = iterations;
     summary->substeps = levels.ratio, summary->fine_elements = levels.fine_elements;
     summary->substepped_elements = levels.inner_elements;
+    summary->implicit_elements = stiff.elements;
+    summary->implicit_unknowns = implicit ? implicit->size() : 0;
     summary->elements = static_cast<int>(p.mesh.elements.size());
     summary->processes = processes.size, summary->damping = model.damping();
     summary->absorbing_layer = layer.active() ? layer.thickness : 0.0;

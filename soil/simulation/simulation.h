@@ -20,6 +20,8 @@ struct SimulationSummary {
   // Local time stepping (stepping/time_levels.h): substeps per step of time_step (1: none),
   // the elements that set them, those evaluated at each substep.
   int substeps = 1, fine_elements = 0, substepped_elements = 0, elements = 0;
+  // Stepped implicitly (stepping/implicit_elements.h), and their system's unknowns.
+  int implicit_elements = 0, implicit_unknowns = 0;
 };
 
 // Steps the prepared run's load cases together and returns their receivers, one per case

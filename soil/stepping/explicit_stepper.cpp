@@ -6,11 +6,14 @@
 #include <stdexcept>
 #include <vector>
 
+#include "parallel/parallel.h"
+
 namespace soil {
 
 void step_central_differences(const GroundModel& model, double dt, double duration,
                               const CaseForces& forces, const StateSampler& sample,
-                              const CaseMatrix& initial, const StopCondition& stop) {
+                              const CaseMatrix& initial, const StopCondition& stop,
+                              const ImplicitSystem* implicit) {
   if (!(dt > 0) || !(duration > 0))
     throw std::invalid_argument("explicit scheme: dt and duration must be positive");
   const long n = model.dofs(), k = initial.cols();
@@ -60,6 +63,36 @@ void step_central_differences(const GroundModel& model, double dt, double durati
       if (inverse_mass[3 * b.node + c] == 0) implicit_inverse.col(c).setZero();
     dashpots.push_back({b.node, implicit_inverse, explicit_part});
     on_border[b.node] = 1;
+  }
+  // The implicit elements' unknowns held here, and whether this process supplies their
+  // residual to the system (the lowest that holds the node: every process solves it alike).
+  if (implicit && implicit->dt() != dt)
+    throw std::invalid_argument("explicit scheme: the implicit system is for another step");
+  struct ImplicitNode {
+    int node;
+    bool supplies;
+    Eigen::Matrix3d damping;  // C: the dashpots' and the layer's
+  };
+  std::vector<ImplicitNode> implicit_nodes;
+  std::vector<char> is_implicit(n / 3, 0);
+  Eigen::MatrixXd implicit_rhs;
+  if (implicit) {
+    std::vector<char> held(n / 3, 0);
+    for (int node : model.stiffness().nodes()) held[node] = 1;
+    std::vector<char> mine;
+    for (int node : implicit->nodes()) mine.push_back(held[node]);
+    const std::vector<int> supplier = lowest_ranks_where(mine);
+    std::vector<Eigen::Matrix3d> damping_of(n / 3, Eigen::Matrix3d::Zero());
+    for (const BorderNode& b : model.border()) damping_of[b.node] += b.damping();
+    for (const auto& l : layer_nodes)
+      damping_of[l.node] += l.damping * Eigen::Matrix3d(mass.segment<3>(3L * l.node).asDiagonal());
+    for (std::size_t i = 0; i < implicit->nodes().size(); ++i) {
+      const int node = implicit->nodes()[i];
+      if (!held[node]) continue;
+      implicit_nodes.push_back({node, supplier[i] == world().rank, damping_of[node]});
+      is_implicit[node] = 1;
+    }
+    implicit_rhs.setZero(implicit->size(), k);
   }
   // Memory variables (displacement-like, one field per mechanism), at rest on the static
   // state: zeta_l = u; z = sum_l Y_l zeta_l enters the stress.
@@ -150,7 +183,7 @@ void step_central_differences(const GroundModel& model, double dt, double durati
 #pragma omp for schedule(static) nowait
       for (std::size_t i = 0; i < layer_nodes.size(); ++i) {
         const long node = layer_nodes[i].node;
-        if (on_border[node]) continue;
+        if (on_border[node] || is_implicit[node]) continue;
         layer_residual(i);
         const double h = 0.5 * dt * layer_nodes[i].damping;
         for (long e = 3 * node * k; e < 3 * (node + 1) * k; ++e) {
@@ -168,7 +201,7 @@ void step_central_differences(const GroundModel& model, double dt, double durati
 #pragma omp for schedule(static) nowait
       for (long i = 0; i < node_count; ++i) {
         const long node = nodes[i];
-        if (on_border[node] || layer_index[node] >= 0) continue;
+        if (on_border[node] || layer_index[node] >= 0 || is_implicit[node]) continue;
         for (long c = 0; c < 3; ++c) {
           const double im = inverse_mass[3 * node + c];
           for (long e = (3 * node + c) * k; e < (3 * node + c + 1) * k; ++e) {
@@ -183,6 +216,7 @@ void step_central_differences(const GroundModel& model, double dt, double durati
       }
 #pragma omp for schedule(static) nowait
       for (const Dashpot& d : dashpots) {
+        if (is_implicit[d.node]) continue;
         const int i = layer_index[d.node];
         if (i >= 0) layer_residual(i);
         for (long j = 0; j < k; ++j) {
@@ -204,6 +238,45 @@ void step_central_differences(const GroundModel& model, double dt, double durati
         }
         if (i >= 0) integrate(i);
       }
+      // The implicit unknowns' right-hand side dt (f - K u - C v-), rows of the system.
+#pragma omp for schedule(static) nowait
+      for (const ImplicitNode& in : implicit_nodes) {
+        const int i = layer_index[in.node];
+        if (i >= 0) layer_residual(i);
+        for (long j = 0; j < k; ++j) {
+          Eigen::Vector3d previous;
+          for (int c = 0; c < 3; ++c) previous[c] = V[(3 * in.node + c) * k + j];
+          const Eigen::Vector3d damped = in.damping * previous;
+          for (int c = 0; c < 3; ++c) {
+            const long e = (3 * in.node + c) * k + j;
+            const int row = implicit->index(3L * in.node + c);
+            // (+ 0.0: a negative zero would sum to a positive one over the processes.)
+            if (row >= 0 && in.supplies)
+              implicit_rhs(row, j) = dt * (F[e] - R[e] - damped[c]) + 0.0;
+            F[e] = 0;
+          }
+        }
+      }
+    }
+    if (implicit) {
+      if (world().size > 1) sum_over_processes(implicit_rhs.data(), implicit_rhs.size());
+      implicit->solve(implicit_rhs);
+#pragma omp parallel for schedule(static)
+      for (const ImplicitNode& in : implicit_nodes) {
+        for (int c = 0; c < 3; ++c) {
+          const int row = implicit->index(3L * in.node + c);
+          for (long j = 0; j < k; ++j) {
+            const long e = (3 * in.node + c) * k + j;
+            const double previous = V[e];
+            V[e] = row >= 0 ? previous + implicit_rhs(row, j) : 0.0;
+            S[e] = 0.5 * (previous + V[e]);
+            N[e] = U[e] + dt * V[e];
+            if (mechanisms) relax(e);
+          }
+        }
+        if (const int i = layer_index[in.node]; i >= 0) integrate(i);
+      }
+      implicit_rhs.setZero();
     }
     // Hanging nodes (held above) take their masters' new state.
     model.fill_hanging(next);

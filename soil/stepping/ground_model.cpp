@@ -62,9 +62,16 @@ GroundModel::GroundModel(NodalMesh mesh, const SoilProfile& site, double max_fre
       rank_(rank) {
   std::vector<char> hanging(mesh_.nodes.size(), 0);
   for (const HangingNode& h : mesh_.hanging) hanging[h.node] = 1;
+  // Nodes of the elements the layer leaves plain take none of its mass terms.
+  std::vector<char> plain(mesh_.nodes.size(), 0);
+  const int q = mesh_.nodes_per_element();
+  for (std::size_t e = 0; e < layer_.plain_elements.size(); ++e)
+    if (layer_.plain_elements[e])
+      for (int p = 0; p < q; ++p) plain[mesh_.element_nodes[e * q + p]] = 1;
   if (layer_.active())
     for (int node : stiffness_.nodes())
-      if (const auto p = layer_.at(mesh_.nodes[node]); p.inside() && !hanging[node]) {
+      if (const auto p = layer_.at(mesh_.nodes[node]);
+          p.inside() && !hanging[node] && !plain[node]) {
         const double w0 = layer_.frequency_shift, e1 = p.damping(), e2 = p.stiffness(),
                      e3 = p.integral();
         if (w0 == 0)
@@ -104,6 +111,10 @@ GroundModel::GroundModel(NodalMesh mesh, const SoilProfile& site, double max_fre
   far_field_static_.makeCompressed();
   for (const BorderNode& b : border_)
     for (int c = 0; c < 3; ++c) border_dofs_.push_back(3L * b.node + c);
+}
+
+MaterialAt GroundModel::material() const {
+  return unrelaxed(site_, damping_);
 }
 
 ElasticOperator GroundModel::part_stiffness(const std::vector<char>& included, bool without_layer,

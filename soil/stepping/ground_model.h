@@ -44,6 +44,8 @@ class GroundModel {
   ElasticOperator part_stiffness(const std::vector<char>& included, bool without_layer = false,
                                  const std::vector<char>& elastic = {}) const;
   const ViscoelasticDamping& damping() const { return damping_; }
+  // The unrelaxed material the stiffness takes at a point (valid while the model lives).
+  MaterialAt material() const;
   const std::vector<BorderNode>& border() const { return border_; }  // this process's
   // y += (the infinite elements' stiffness less the springs') x: the static border's part,
   // row by row over the border's DOFs only.

@@ -22,6 +22,7 @@ double stable_time_step(const GroundModel& model, const StiffnessProduct& produc
   double lambda = 0;
   for (int it = 0; it < 80; ++it) {
     bumpwave::stop_if_interrupted("the stable step's power iteration");
+    if (x.norm() == 0) return INFINITY;
     x /= x.norm();
     CaseMatrix scaled = s.asDiagonal() * x;
     model.fill_hanging(scaled);
@@ -31,7 +32,8 @@ double stable_time_step(const GroundModel& model, const StiffnessProduct& produc
     lambda = x.col(0).dot(y.col(0));
     x = y;
   }
-  return 0.85 * 2 / std::sqrt(lambda);
+  // (A product that vanishes, no element in it, bounds no step.)
+  return lambda > 0 ? 0.85 * 2 / std::sqrt(lambda) : INFINITY;
 }
 
 double stable_time_step(const GroundModel& model) {

@@ -35,7 +35,8 @@ std::string transfer_key(const PreparedRun& p, const NodalMesh& mesh) {
       {"border", record["border"]},
       {"layer_reflection", p.run.layer_reflection},
       {"time_step", p.run.time_step ? nlohmann::json(*p.run.time_step) : nullptr},
-      {"local_steps", p.run.local_steps ? nlohmann::json(*p.run.local_steps) : nullptr},
+      {"stiff_elements",
+       p.run.stiff_elements ? nlohmann::json(static_cast<int>(*p.run.stiff_elements)) : nullptr},
       {"receivers", p.run.receivers}};
   const std::string text = what.dump();
   std::uint64_t hash = fnv1a(text.data(), text.size(), 14695981039346656037ull);

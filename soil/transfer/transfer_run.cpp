@@ -122,8 +122,9 @@ struct GroupRecord {
 };
 
 GroupRecord record_impulses(const GroundModel& model, const TimeLevels& levels,
-                            const TransferFunctions& t, const CaseMatrix& unit, long samples,
-                            const std::string& what, bool progress) {
+                            const ImplicitSystem* implicit, const TransferFunctions& t,
+                            const CaseMatrix& unit, long samples, const std::string& what,
+                            bool progress) {
   const double dt = t.time_step;
   const long J = t.strip_dofs(), cases = unit.cols();
   GroupRecord g;
@@ -173,7 +174,7 @@ GroupRecord record_impulses(const GroundModel& model, const TimeLevels& levels,
   if (levels.active())
     step_local_time_steps(model, levels, cap, forces, sample, initial, stop);
   else
-    step_central_differences(model, dt, cap, forces, sample, initial, stop);
+    step_central_differences(model, dt, cap, forces, sample, initial, stop, implicit);
   if (progress && world().root() && last_progress > 0) std::fprintf(stderr, "\n");
   g.stepped = g.died_away ? last_sample + 1 : samples;
   // Cut where it has died away or at the cap (the window and a taper's length): the last
@@ -248,7 +249,7 @@ TransferFunctions compute_transfer_functions(const PreparedRun& p, const Simulat
         fmt::format("{}: transfer functions need the load cases whose road they serve (load.file "
                     "or load.cases), not a test pulse",
                     run.file));
-  const PerfectlyMatchedLayer layer = absorbing_layer(p);
+  PerfectlyMatchedLayer layer = absorbing_layer(p);
   std::unique_ptr<GroundModel> whole = whole_model(p, layer);
   SurfaceLoadIntegrator surface(p.mesh.surface, 8, symmetry_plane(p));
   surface.use_gll_faces(whole->mesh().surface_nodes, whole->mesh().basis);
@@ -263,7 +264,10 @@ TransferFunctions compute_transfer_functions(const PreparedRun& p, const Simulat
   t.duration = run.duration;
   const double limit = stable_time_step(*whole);
   const TimeLevels levels = time_levels(*whole, run, limit);
-  t.time_step = run_time_step(run, levels, limit);
+  const ImplicitChoice stiff =
+      levels.active() ? ImplicitChoice{} : implicit_elements(*whole, run, limit);
+  t.time_step = run_time_step(run, levels, stiff, limit);
+  leave_implicit_elements_plain(p, stiff, layer, whole);
   t.output_stride =
       static_cast<int>(std::max(1L, std::lround(options.output_interval / t.time_step)));
   recorded = std::min(recorded, run.duration) + cut_taper;  // the taper beyond the window
@@ -291,6 +295,7 @@ TransferFunctions compute_transfer_functions(const PreparedRun& p, const Simulat
         static_cast<double>(samples * t.stride) * t.time_step, t.nodes.size(), iterations);
     std::fflush(stdout);
   }
+  const std::optional<ImplicitSystem> implicit = implicit_system(*whole, stiff, t.time_step, limit);
   const std::unique_ptr<GroundModel> part = process_part(p, layer);
   const GroundModel& model = part ? *part : *whole;
   const std::vector<int> local_nodes = model.stiffness().nodes();
@@ -304,8 +309,8 @@ TransferFunctions compute_transfer_functions(const PreparedRun& p, const Simulat
   long stepped = 0;
   for (long r = 0; r < static_cast<long>(receivers.size()); ++r) {
     const std::string what = fmt::format("receiver {} of {}", r + 1, receivers.size());
-    GroupRecord g = record_impulses(model, levels, t, receiver_columns(unit, r), samples, what,
-                                    options.progress);
+    GroupRecord g = record_impulses(model, levels, implicit ? &*implicit : nullptr, t,
+                                    receiver_columns(unit, r), samples, what, options.progress);
     gather_strip(g.history, t.nodes, local_nodes, node_count, 3 * samples);
     stepped += g.stepped * t.stride;
     t.recorded = std::max(t.recorded, static_cast<double>(g.stepped * t.stride) * t.time_step);

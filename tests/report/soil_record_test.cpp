@@ -120,6 +120,17 @@ TEST_CASE("report: each level's step under local time stepping, nothing without 
                                             "5.76e-06 s (10 substeps; 309 evaluated at each)"));
 }
 
+TEST_CASE("report: the stiff elements stepped implicitly, their step and their own limit") {
+  json r = record(true, true, true);
+  CHECK_THAT(soil_model(r), !Catch::Contains("implicitly"));
+  r["time"]["time_step_s"] = 6.36e-4;
+  r["time"]["stable_time_step_s"] = 6.06e-6;
+  r["time"]["implicit"] = {{"elements", 306}, {"of_elements", 1263}, {"unknowns", 65774}};
+  CHECK_THAT(soil_model(r), Catch::Contains("Stiff elements stepped implicitly: 306 of 1263 (the "
+                                            "trapezoidal rule, at the step of the others, 0.000636 "
+                                            "s; their own explicit limit 6.06e-06 s)"));
+}
+
 TEST_CASE("report: receivers by reciprocity named with their file's origin, nothing stepped") {
   json r = record(true, true, true);
   CHECK_THAT(soil_model(r), !Catch::Contains("reciprocity"));

@@ -43,6 +43,8 @@ cases=(
   "features on a hemisphere|s/\"radius\": 12/\"shape\": \"hemisphere\", \"radius\": 12/; s/\"damping\": 0.02}}/\"damping\": 0.02}, \"features\": [{\"kind\": \"trench\", \"x\": [0, 2], \"y\": [3, 4], \"depth\": 1}]}/|-|a hemisphere cannot hold site.features"
   "pavement without layers|s/\"damping\": 0.02}}/\"damping\": 0.02}, \"pavement\": {\"width\": 7}}/|-|site.pavement.layers: must be a non-empty array"
   "local steps a word|s/\"duration\": 0.2}/\"duration\": 0.2, \"local_steps\": \"yes\"}/|-|time.local_steps: must be true or false"
+  "stiff elements a word|s/\"duration\": 0.2}/\"duration\": 0.2, \"stiff_elements\": \"fast\"}/|-|time.stiff_elements: must be \"implicit\", \"substeps\" or \"explicit\""
+  "stiff elements twice|s/\"duration\": 0.2}/\"duration\": 0.2, \"stiff_elements\": \"implicit\", \"local_steps\": true}/|-|time.local_steps: is the older form of time.stiff_elements"
   "zero duration|s/\"duration\": 0.2/\"duration\": 0/|-|time.duration: must be positive"
   "run longer than loads|s/\"duration\": 0.2/\"duration\": 0.5/|-|before the run's time.duration = 0.5 s"
   "too large|s/\"fmax\": 10/\"fmax\": 2000/|-|of memory, more than 80 % of this machine's"

@@ -1,15 +1,13 @@
 // Local time stepping (stepping/local_time_stepper.h, stepping/time_levels.h): a thin stiff
 // layer's elements substepped against the same run stepped everywhere at a small step, and
-// the second order of the scheme (the difference falls four times with half the coarse step);
-// a paved site against the layered half-space reference (direct stiffness method).
+// the second order of the scheme (the difference falls four times with half the coarse step).
+// (The paved site, stepped implicitly by default: implicit_elements_test.cpp.)
 #include <fmt/format.h>
 
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <string>
 
-#include "io/spectra.h"
-#include "layered_halfspace.h"
 #include "simulation/simulation.h"
 
 using namespace soil;
@@ -80,43 +78,5 @@ TEST_CASE("local time stepping: a stiff layer substepped follows the small step 
     INFO("receiver " << k << ": " << 100 * e1 << " % at 0.25 ms, " << 100 * e2 << " % at 0.125 ms");
     CHECK(e1 < 1e-3);
     CHECK(e2 < 0.5 * e1);  // second order: a quarter, less the reference's own error
-  }
-}
-
-// The paved site of issue 23 (0.2 m of asphalt c_s 1000 and 0.3 m of base c_s 300 over c_s
-// 200; Ricker 20 Hz, f_max 50, box of 24 m with its absorbing layer), by itself substepped,
-// to 8 m (the benchmark's 16 m takes 0.2 s more: bench_layered_site --paved measured 0.20,
-// 0.42, 0.69, 2.08 % at 2, 4, 8, 16 m).
-TEST_CASE("local time stepping: a paved site against the layered reference", "[layered]") {
-  const std::vector<double> distances = {2, 4, 8};
-  const PreparedRun prepared = prepare(parse_run_description(
-      R"({"site": {"layers": [{"thickness": 0.2, "cs": 1000, "nu": 0.35, "rho": 2300, "damping": 0},
-                              {"thickness": 0.3, "cs": 300, "nu": 0.3, "rho": 2000, "damping": 0}],
-                   "halfspace": {"cs": 200, "nu": 0.3333333333333333, "rho": 1800, "damping": 0}},
-          "domain": {"shape": "box", "radius": 24}, "resolution": {"fmax": 50},
-          "time": {"duration": 0.12},
-          "load": {"pulse": {"kind": "ricker", "frequency": 20, "amplitude": 1000, "half_size": 0.1}},
-          "receivers": {"line": {"x": 0, "distances": [2, 4, 8]}}})",
-      "paved.json"));
-  SimulationSummary summary;
-  const Receivers rec =
-      simulate(
-          prepared,
-          {.progress = false, .output_interval = 0, .output_directory = "", .limit_band = false},
-          &summary)
-          .at(0);
-  REQUIRE(summary.substeps > 1);  // chosen by itself: the asphalt would set the step
-  const auto& t = rec.times();
-  const double dt = t[1] - t[0];
-  using namespace soil::testing;
-  const LayeredSite site{{{0.2, 1000, 0, 0.35, 2300, 0}, {0.3, 300, 0, 0.3, 2000, 0}},
-                         {0, 200, 0, 1.0 / 3.0, 1800, 0}};
-  const PulseSpec load{PulseShape::ricker, 1000, 0, 20, 0.1, 0};
-  const auto ref = layered_surface_motion_z(site, load, distances, t, {.f_max = 80}).velocity;
-  for (std::size_t k = 0; k < distances.size(); ++k) {
-    const double e = rms_difference(bumpwave::low_pass(vertical_velocity(rec, k), dt, 50),
-                                    bumpwave::low_pass(ref[k], dt, 50));
-    INFO("receiver at " << distances[k] << " m: RMS error " << 100 * e << " %");
-    CHECK(e < 0.03);
   }
 }

@@ -4,8 +4,9 @@
 # the same on a coarsened mesh (hanging nodes), a pulse over two coarser levels, a test pulse on
 # the whole hemisphere (receivers on both sides of the road, surface
 # snapshots), and the truck's loads on a layered box, with a trench and a block on another, and
-# on a paved one (local time stepping); the transfer run on the first. The one process steps
-# on 2 OpenMP threads, the two on 1 each (tools/test sets 1 for every test).
+# on a paved one (local time stepping, and its stiff elements implicit); the transfer run on the
+# first. The one process steps on 2 OpenMP threads, the two on 1 each (tools/test sets 1 for
+# every test).
 # Every receiver's history must be the same to the last digit written (the bar is
 # 1e-10 relative; the sums run in the same order on any number of processes, so they are bit
 # for bit equal); snapshots to 1e-10 of each field's largest value (components that vanish by
@@ -103,7 +104,10 @@ cat >"$work/paved.json" <<'JSON'
  "time": {"duration": 0.1, "local_steps": true}, "load": {"file": "loads.csv"},
  "receivers": {"line": {"x": 3, "distances": [2, 4, 8]}}}
 JSON
-for run in truck coarse levels pulse box features paved; do
+# The same stepped implicitly (the default): the asphalt's and base's elements by the
+# trapezoidal rule, their system solved on every process alike.
+sed 's/"duration": 0.1, "local_steps": true/"duration": 0.1/' "$work/paved.json" >"$work/implicit.json"
+for run in truck coarse levels pulse box features paved implicit; do
   OMP_NUM_THREADS=2 "$build/soil/soilfe" "$work/$run.json" --out "$work/$run-1" --quiet >"$work/$run-1.log"
   OMP_NUM_THREADS=1 "${mpi[@]}" "$build/soil/soilfe" "$work/$run.json" --out "$work/$run-2" --quiet >"$work/$run-2.log"
   grep -q "on 2 processes" "$work/$run-2.log" || fail "$run: soilfe did not run on 2 processes"
@@ -112,6 +116,8 @@ for run in truck coarse levels pulse box features paved; do
     fail "box: not a half box refined near the loads"
   [ "$run" != paved ] || grep -q "local time stepping: .* substeps" "$work/$run-1.log" ||
     fail "paved: no local time stepping"
+  [ "$run" != implicit ] || grep -q "implicit elements: [0-9]* of" "$work/$run-1.log" ||
+    fail "implicit: no implicit elements"
   [ "$run" != levels ] || [ "$(grep -c "coarser cells" "$work/$run-1.log")" -eq 2 ] ||
     fail "levels: not two coarser levels"
   files=(receivers.csv ppv.csv spectra.csv)

@@ -98,8 +98,17 @@ std::string domain_text(const nlohmann::json& m, const nlohmann::json& border) {
 
 namespace {
 
-// Local time stepping: each level's step and its elements (none: one step for all).
+// Stiff elements implicit, or local time stepping's levels: their steps and elements (none:
+// one step for all).
 std::string levels_text(const nlohmann::json& time) {
+  if (time.contains("implicit")) {
+    const auto& i = time.at("implicit");
+    return fmt::format(
+        "Stiff elements stepped implicitly: {} of {} (the trapezoidal rule, at the step of the "
+        "others, {:.3g} s; their own explicit limit {:.3g} s).\n\n",
+        i.at("elements").get<int>(), i.at("of_elements").get<int>(),
+        time.at("time_step_s").get<double>(), time.at("stable_time_step_s").get<double>());
+  }
   if (!time.contains("levels")) return "";
   const auto& coarse = time.at("levels").at(0);
   const auto& fine = time.at("levels").at(1);

@@ -1,0 +1,185 @@
+#include "stepping/implicit_elements.h"
+
+#include <Eigen/CholmodSupport>
+#include <Eigen/Sparse>
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "operator/element_stiffness.h"
+#include "operator/single_threaded_blas.h"
+#include "stepping/stable_time_step.h"
+#include "stepping/time_levels.h"
+
+namespace soil {
+
+namespace {
+
+// Below this gain one explicit step for all is kept.
+constexpr double least_speedup = 1.25;
+// Elements whose estimated step is within this factor of the one asked are implicit too: the
+// estimate is the cells' (time_levels.h), the explicit rest's own step a power iteration.
+constexpr double step_margin = 1.25;
+
+}  // namespace
+
+ImplicitChoice implicit_elements_below(const NodalMesh& mesh, const SoilProfile& site,
+                                       double stable_step, double step) {
+  const std::vector<double> estimate = element_step_estimates(mesh, site);
+  const double scale = stable_step / *std::min_element(estimate.begin(), estimate.end());
+  ImplicitChoice choice;
+  choice.element.assign(mesh.elements(), 0);
+  for (int e = 0; e < mesh.elements(); ++e)
+    if (scale * estimate[e] < step_margin * step) choice.element[e] = 1, ++choice.elements;
+  choice.step = step;
+  choice.estimated_speedup = step / stable_step;
+  return choice;
+}
+
+ImplicitChoice choose_implicit_elements(const NodalMesh& mesh, const SoilProfile& site,
+                                        double stable_step, double max_frequency,
+                                        double solve_cost) {
+  const std::vector<double> estimate = element_step_estimates(mesh, site);
+  const int elements = mesh.elements();
+  std::vector<double> sorted = estimate;
+  std::sort(sorted.begin(), sorted.end());
+  const double scale = stable_step / sorted.front();  // estimate -> step, by the stiffest
+  const double single_cost = elements / stable_step;
+  ImplicitChoice best;
+  double best_cost = single_cost;
+  // Implicit: the m stiffest elements; the step then that of the (m+1)-th, at most 1/40 of
+  // f_max's period: the trapezoidal rule's period error there is (w dt)^2 / 12 = 0.2 %
+  // (measured on a small paved box under the truck's loads, against a step of 5 us, its
+  // receivers band-limited to f_max = 20 Hz: 0.1-0.4 % RMS at 1/140, 0.7-1.0 % at 1/70 and
+  // 0.5-1.4 % at 1/36 of the period; the explicit scheme's own step is about 1/60).
+  const double largest_step = 1 / (40 * max_frequency);
+  for (int m = 1; m < elements; ++m) {
+    if (sorted[m] == sorted[m - 1]) continue;
+    const double step = std::min(scale * sorted[m], largest_step);
+    const double cost = (elements + solve_cost * m) / step;
+    if (cost < best_cost) {
+      best_cost = cost;
+      best.elements = m, best.step = step;
+    }
+  }
+  best.estimated_speedup = single_cost / best_cost;
+  if (best.estimated_speedup < least_speedup) return {};
+  const double threshold = best.step / scale;
+  best.element.assign(elements, 0);
+  for (int e = 0; e < elements; ++e) best.element[e] = estimate[e] < threshold;
+  return best;
+}
+
+double implicit_explicit_stable_step(const GroundModel& whole, const std::vector<char>& implicit) {
+  std::vector<char> explicit_elements(implicit.size());
+  for (std::size_t e = 0; e < implicit.size(); ++e) explicit_elements[e] = !implicit[e];
+  const ElasticOperator rest = whole.part_stiffness(explicit_elements, true);
+  return stable_time_step(whole, [&](const CaseMatrix& x, CaseMatrix& y) {
+    y.resize(x.rows(), x.cols());
+    for (Eigen::Index j = 0; j < x.cols(); ++j)
+      rest.apply(x.data() + j, nullptr, y.data() + j, x.cols());
+  });
+}
+
+struct ImplicitSystem::Factor {
+  // The supernodal factor, its size readable.
+  struct Llt : Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>, Eigen::Lower> {
+    long entries() const { return m_cholmodFactor ? static_cast<long>(m_cholmodFactor->xsize) : 0; }
+  } llt;
+};
+
+ImplicitSystem::ImplicitSystem(const GroundModel& whole, const std::vector<char>& implicit,
+                               double dt)
+    : dt_(dt), factor_(std::make_unique<Factor>()) {
+  const NodalMesh& mesh = whole.mesh();
+  const long n = whole.dofs();
+  const int q = mesh.nodes_per_element();
+  const Eigen::VectorXd& mass = whole.stiffness().lumped_mass();
+  std::vector<char> fixed(n, 0);
+  for (int d : whole.constrained_dofs()) fixed[d] = 1;
+  for (long d = 0; d < n; ++d) fixed[d] = fixed[d] || !(mass[d] > 0);
+  // A node's unknowns: itself, or a hanging node's masters with their weights.
+  std::vector<std::vector<std::pair<int, double>>> unknowns(mesh.nodes.size());
+  for (std::size_t i = 0; i < unknowns.size(); ++i) unknowns[i] = {{static_cast<int>(i), 1.0}};
+  for (const HangingNode& h : mesh.hanging) {
+    unknowns[h.node].clear();
+    for (std::size_t m = 0; m < h.masters.size(); ++m)
+      unknowns[h.node].emplace_back(h.masters[m], h.weights[m]);
+  }
+  index_.assign(n, -1);
+  std::vector<char> reached(n, 0);
+  for (int e = 0; e < mesh.elements(); ++e)
+    if (implicit[e])
+      for (int p = 0; p < q; ++p)
+        for (const auto& [u, w] : unknowns[mesh.element_nodes[std::size_t(e) * q + p]])
+          for (int c = 0; c < 3; ++c) reached[3L * u + c] = !fixed[3L * u + c];
+  for (long d = 0; d < n; ++d)
+    if (reached[d]) {
+      index_[d] = static_cast<int>(dofs_.size());
+      dofs_.push_back(d);
+      if (nodes_.empty() || nodes_.back() != d / 3) nodes_.push_back(static_cast<int>(d / 3));
+    }
+  if (dofs_.empty()) throw std::invalid_argument("implicit elements: no unknowns to step");
+  const int m = size();
+  // Node by node: M + dt/2 C (the dashpots' 3 x 3, the layer's damping times the mass).
+  std::vector<Eigen::Matrix3d> damping(mesh.nodes.size(), Eigen::Matrix3d::Zero());
+  for (const BorderNode& b : whole.border()) damping[b.node] += b.damping();
+  for (const GroundModel::LayerNode& l : whole.layer_nodes())
+    damping[l.node] += l.damping * Eigen::Matrix3d(mass.segment<3>(3L * l.node).asDiagonal());
+  std::vector<Eigen::Triplet<double>> entries;
+  for (int node : nodes_)
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j <= i; ++j) {
+        const int a = index_[3L * node + i], b = index_[3L * node + j];
+        if (a < 0 || b < 0) continue;
+        entries.emplace_back(a, b,
+                             (i == j ? mass[3L * node + i] : 0.0) + 0.5 * dt * damping[node](i, j));
+      }
+  Eigen::SparseMatrix<double> A(m, m);
+  A.setFromTriplets(entries.begin(), entries.end());
+  // + dt^2/4 K_I, element by element (C^T K_e C through the hanging nodes), a chunk at a time.
+  const MaterialAt material = whole.material();
+  const double beta = 0.25 * dt * dt;
+  std::vector<std::vector<std::pair<int, double>>> local(3 * q);
+  int chunk = 0;
+  entries.clear();
+  auto flush = [&] {
+    Eigen::SparseMatrix<double> part(m, m);
+    part.setFromTriplets(entries.begin(), entries.end());
+    A += part;
+    entries.clear(), chunk = 0;
+  };
+  for (int e = 0; e < mesh.elements(); ++e) {
+    if (!implicit[e]) continue;
+    const Eigen::MatrixXd K = element_stiffness(mesh, e, material);
+    for (int p = 0; p < q; ++p)
+      for (int c = 0; c < 3; ++c) {
+        local[3 * p + c].clear();
+        for (const auto& [u, w] : unknowns[mesh.element_nodes[std::size_t(e) * q + p]])
+          if (const int i = index_[3L * u + c]; i >= 0) local[3 * p + c].emplace_back(i, w);
+      }
+    for (int a = 0; a < 3 * q; ++a)
+      for (int b = 0; b < 3 * q; ++b) {
+        if (K(a, b) == 0) continue;
+        for (const auto& [i, wi] : local[a])
+          for (const auto& [j, wj] : local[b])
+            if (i >= j) entries.emplace_back(i, j, beta * wi * wj * K(a, b));
+      }
+    if (++chunk == 32) flush();
+  }
+  flush();
+  single_threaded_blas();
+  factor_->llt.compute(A);
+  if (factor_->llt.info() != Eigen::Success)
+    throw std::runtime_error("implicit elements: the system's factorisation failed");
+  nonzeros_ = static_cast<int>(factor_->llt.entries());
+}
+
+ImplicitSystem::~ImplicitSystem() = default;
+ImplicitSystem::ImplicitSystem(ImplicitSystem&&) noexcept = default;
+
+void ImplicitSystem::solve(Eigen::MatrixXd& b) const {
+  b = factor_->llt.solve(b).eval();
+}
+
+}  // namespace soil
