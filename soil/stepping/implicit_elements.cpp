@@ -15,6 +15,10 @@ namespace soil {
 
 namespace {
 
+// The factor's entries per implicit element grow with their number as m^0.4 (measured: 120,
+// 155 and 200 thousand for 306, 336 and 1151 elements: a paved road, a concrete wall and its
+// thin neighbours, a slab and half the ground around it).
+constexpr double fill_growth = 0.4;
 // Below this gain one explicit step for all is kept.
 constexpr double least_speedup = 1.25;
 // Elements whose estimated step is within this factor of the one asked are implicit too: the
@@ -56,7 +60,7 @@ ImplicitChoice choose_implicit_elements(const NodalMesh& mesh, const SoilProfile
   for (int m = 1; m < elements; ++m) {
     if (sorted[m] == sorted[m - 1]) continue;
     const double step = std::min(scale * sorted[m], largest_step);
-    const double cost = (elements + solve_cost * m) / step;
+    const double cost = (elements + solve_cost * m * std::pow(m / 300.0, fill_growth)) / step;
     if (cost < best_cost) {
       best_cost = cost;
       best.elements = m, best.step = step;

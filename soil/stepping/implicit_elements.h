@@ -32,10 +32,10 @@ struct ImplicitChoice {
 
 // The elements whose own step (time_levels.h's estimate) lies below a threshold, for the
 // threshold that steps the model at the least cost per simulated second, an implicit
-// element's share of the solve counted as `solve_cost` element evaluations; the step at most
-// 1/40 of the period of `max_frequency`; none unless that gains. `stable_step` is the whole
-// model's. The default is measured: the factor holds
-// 120-170 thousand entries per implicit element on thin layers and walls (a paved road, a
+// element's share of the solve counted as `solve_cost` element evaluations (at 300 of them;
+// more fill more), the step at most 1/40 of the period of `max_frequency`; none unless that
+// gains. `stable_step` is the whole model's. The default is measured: the factor holds
+// 120-155 thousand entries per implicit element on thin layers and walls (a paved road, a
 // concrete barrier), each read twice per solve at about 1.1 ns an entry on one core, where an
 // element's stiffness product takes about 3.2 us on two.
 ImplicitChoice choose_implicit_elements(const NodalMesh& mesh, const SoilProfile& site,
