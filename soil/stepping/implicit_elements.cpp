@@ -1,5 +1,7 @@
 #include "stepping/implicit_elements.h"
 
+#include <fmt/format.h>
+
 #include <Eigen/CholmodSupport>
 #include <Eigen/Sparse>
 #include <algorithm>
@@ -19,6 +21,8 @@ namespace {
 // 155 and 200 thousand for 306, 336 and 1151 elements: a paved road, a concrete wall and its
 // thin neighbours, a slab and half the ground around it).
 constexpr double fill_growth = 0.4;
+// The factor's largest size [GB]: a scenario's run must fit in 4 GB.
+constexpr double largest_factor_gb = 2;
 // Below this gain one explicit step for all is kept.
 constexpr double least_speedup = 1.25;
 // Elements whose estimated step is within this factor of the one asked are implicit too: the
@@ -173,7 +177,14 @@ ImplicitSystem::ImplicitSystem(const GroundModel& whole, const std::vector<char>
   }
   flush();
   single_threaded_blas();
-  factor_->llt.compute(A);
+  factor_->llt.analyzePattern(A);
+  // The factor's size is known from its pattern: refused before it is allocated.
+  if (const double gb = 8e-9 * static_cast<double>(factor_->llt.entries()); gb > largest_factor_gb)
+    throw std::runtime_error(fmt::format(
+        "implicit elements: the factor of their system ({} unknowns) would take {:.1f} GB (at "
+        "most {:.0f}): give time.stiff_elements \"explicit\" or \"substeps\", or coarser cells",
+        m, gb, largest_factor_gb));
+  factor_->llt.factorize(A);
   if (factor_->llt.info() != Eigen::Success)
     throw std::runtime_error("implicit elements: the system's factorisation failed");
   nonzeros_ = static_cast<int>(factor_->llt.entries());
