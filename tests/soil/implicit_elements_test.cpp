@@ -14,58 +14,10 @@
 #include "operator/element_stiffness.h"
 #include "simulation/run_model.h"
 #include "simulation/simulation.h"
+#include "stepped_runs.h"
 
 using namespace soil;
-
-namespace {
-
-std::vector<double> vertical_velocity(const Receivers& rec, std::size_t k) {
-  std::vector<double> v;
-  for (const auto& m : rec.motion(k)) v.push_back(m[5]);
-  return v;
-}
-
-double rms_difference(const std::vector<double>& a, const std::vector<double>& b) {
-  REQUIRE(a.size() == b.size());
-  double misfit = 0, norm = 0;
-  for (std::size_t i = 0; i < a.size(); ++i)
-    misfit += std::pow(a[i] - b[i], 2), norm += b[i] * b[i];
-  return std::sqrt(misfit / norm);
-}
-
-// 0.5 m of c_s 600 over c_s 200, a box of 12 m with dashpots alone on its faces (the stiff
-// layer runs to them), a Ricker of 10 Hz; `time` the run's time block.
-std::string stiff_layer_text(const std::string& time) {
-  return fmt::format(
-      R"({{"site": {{"layers": [{{"thickness": 0.5, "cs": 600, "nu": 0.3, "rho": 2000, "damping": 0}}],
-           "halfspace": {{"cs": 200, "nu": 0.3333333333333333, "rho": 1800, "damping": 0}}}},
-          "domain": {{"shape": "box", "radius": 12, "absorbing_layer": 0}},
-          "resolution": {{"fmax": 20}}, "time": {{{}}},
-          "load": {{"pulse": {{"kind": "ricker", "frequency": 10, "amplitude": 1000, "half_size": 0.2}}}},
-          "receivers": {{"line": {{"x": 0, "distances": [1, 3, 6]}}}}}})",
-      time);
-}
-
-struct Stepped {
-  Receivers receivers;
-  SimulationSummary summary;
-};
-
-// Receivers sampled every 1 ms exactly (steps that divide it), so runs compare sample by sample.
-Stepped run(const std::string& text, double interval = 1e-3) {
-  const PreparedRun prepared = prepare(parse_run_description(text, "implicit.json"));
-  SimulationSummary summary;
-  Receivers receivers = simulate(prepared,
-                                 {.progress = false,
-                                  .output_interval = interval,
-                                  .output_directory = "",
-                                  .limit_band = false},
-                                 &summary)
-                            .at(0);
-  return {std::move(receivers), summary};
-}
-
-}  // namespace
+using namespace soil::testing;
 
 // Independent of the kernel: the element matrix is summed point by point from each shape
 // function's gradient; the kernel's product runs by sum factorisation.
@@ -110,31 +62,24 @@ TEST_CASE("implicit elements: an element's assembled stiffness is the kernel's p
 
 // The stiff layer's cells would set a step of 28 us; implicit, the others set 0.25 ms or less.
 TEST_CASE("implicit elements: a stiff layer stepped implicitly follows the small step") {
-  const Stepped reference = run(stiff_layer_text(R"("duration": 0.12, "step": 1e-5)"));
+  const Stepped reference = stepped_run(stiff_layer_text(R"("duration": 0.12, "step": 1e-5)"));
   REQUIRE(reference.summary.implicit_elements == 0);
-  const Stepped coarse =
-      run(stiff_layer_text(R"("duration": 0.12, "step": 2.5e-4, "stiff_elements": "implicit")"));
-  const Stepped finer =
-      run(stiff_layer_text(R"("duration": 0.12, "step": 1.25e-4, "stiff_elements": "implicit")"));
+  const Stepped coarse = stepped_run(
+      stiff_layer_text(R"("duration": 0.12, "step": 2.5e-4, "stiff_elements": "implicit")"));
+  const Stepped finer = stepped_run(
+      stiff_layer_text(R"("duration": 0.12, "step": 1.25e-4, "stiff_elements": "implicit")"));
   REQUIRE(coarse.summary.implicit_elements > 0);
   REQUIRE(coarse.summary.time_step == Approx(2.5e-4));
   REQUIRE(coarse.summary.time_step > 8 * coarse.summary.stable_time_step);
-  for (std::size_t k = 0; k < 3; ++k) {
-    const auto exact = vertical_velocity(reference.receivers, k);
-    const double e1 = rms_difference(vertical_velocity(coarse.receivers, k), exact);
-    const double e2 = rms_difference(vertical_velocity(finer.receivers, k), exact);
-    INFO("receiver " << k << ": " << 100 * e1 << " % at 0.25 ms, " << 100 * e2 << " % at 0.125 ms");
-    CHECK(e1 < 2e-3);
-    CHECK(e2 < 0.35 * e1);  // second order: a quarter, less the reference's own error
-  }
+  check_second_order(reference.receivers, coarse.receivers, finer.receivers, 2e-3, 0.35);
 }
 
 // The paved site of issue 23 (0.2 m of asphalt c_s 1000 and 0.3 m of base c_s 300 over c_s
 // 200; Ricker 20 Hz, f_max 50, box of 24 m with its absorbing layer), implicit by itself, to
-// 16 m (bench_layered_site --paved measured 0.27, 0.44, 0.47, 0.67 % RMS at 2, 4, 8, 16 m).
+// 16 m (bench_layered_site --paved measured 0.21, 0.41, 0.52, 0.66 % RMS at 2, 4, 8, 16 m).
 TEST_CASE("implicit elements: a paved site against the layered reference", "[layered]") {
   const std::vector<double> distances = {2, 4, 8, 16};
-  const Stepped paved = run(
+  const Stepped paved = stepped_run(
       R"({"site": {"layers": [{"thickness": 0.2, "cs": 1000, "nu": 0.35, "rho": 2300, "damping": 0},
                               {"thickness": 0.3, "cs": 300, "nu": 0.3, "rho": 2000, "damping": 0}],
                    "halfspace": {"cs": 200, "nu": 0.3333333333333333, "rho": 1800, "damping": 0}},
@@ -147,7 +92,6 @@ TEST_CASE("implicit elements: a paved site against the layered reference", "[lay
   REQUIRE(paved.summary.time_step > 50 * paved.summary.stable_time_step);
   const auto& t = paved.receivers.times();
   const double dt = t[1] - t[0];
-  using namespace soil::testing;
   const LayeredSite site{{{0.2, 1000, 0, 0.35, 2300, 0}, {0.3, 300, 0, 0.3, 2000, 0}},
                          {0, 200, 0, 1.0 / 3.0, 1800, 0}};
   const PulseSpec load{PulseShape::ricker, 1000, 0, 20, 0.1, 0};
