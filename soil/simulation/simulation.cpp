@@ -117,8 +117,7 @@ std::vector<Receivers> simulate_cases(const PreparedRun& p, const SimulationOpti
   CaseOutputs outputs(p, surface, p.mesh, options);
   const double limit = stable_time_step(*whole);
   const TimeLevels levels = time_levels(*whole, run, limit);
-  const ImplicitChoice stiff =
-      levels.active() ? ImplicitChoice{} : implicit_elements(*whole, run, limit);
+  const ImplicitChoice stiff = implicit_elements(*whole, run, limit);
   const double dt = run_time_step(run, levels, stiff, limit);
   leave_implicit_elements_plain(p, stiff, layer, whole);
   const long steps = std::lround(std::ceil(run.duration / dt));

@@ -82,14 +82,10 @@ void step_central_differences(const GroundModel& model, double dt, double durati
     std::vector<char> mine;
     for (int node : implicit->nodes()) mine.push_back(held[node]);
     const std::vector<int> supplier = lowest_ranks_where(mine);
-    std::vector<Eigen::Matrix3d> damping_of(n / 3, Eigen::Matrix3d::Zero());
-    for (const BorderNode& b : model.border()) damping_of[b.node] += b.damping();
-    for (const auto& l : layer_nodes)
-      damping_of[l.node] += l.damping * Eigen::Matrix3d(mass.segment<3>(3L * l.node).asDiagonal());
     for (std::size_t i = 0; i < implicit->nodes().size(); ++i) {
       const int node = implicit->nodes()[i];
       if (!held[node]) continue;
-      implicit_nodes.push_back({node, supplier[i] == world().rank, damping_of[node]});
+      implicit_nodes.push_back({node, supplier[i] == world().rank, implicit->node_damping(i)});
       is_implicit[node] = 1;
     }
     implicit_rhs.setZero(implicit->size(), k);

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "mesh/hanging_nodes.h"
 #include "operator/element_stiffness.h"
 #include "operator/single_threaded_blas.h"
 #include "stepping/stable_time_step.h"
@@ -96,6 +97,19 @@ struct ImplicitSystem::Factor {
   } llt;
 };
 
+namespace {
+
+using ConstraintRows = Eigen::SparseMatrix<double, Eigen::RowMajor>;
+
+// What an element's local DOF becomes among the unknowns: itself, or a hanging node's masters
+// with their weights (C, mesh/hanging_nodes.h).
+template <class Visit>
+void for_each_unknown(const ConstraintRows& C, long dof, Visit visit) {
+  for (ConstraintRows::InnerIterator it(C, dof); it; ++it) visit(it.col(), it.value());
+}
+
+}  // namespace
+
 ImplicitSystem::ImplicitSystem(const GroundModel& whole, const std::vector<char>& implicit,
                                double dt)
     : dt_(dt), factor_(std::make_unique<Factor>()) {
@@ -103,24 +117,18 @@ ImplicitSystem::ImplicitSystem(const GroundModel& whole, const std::vector<char>
   const long n = whole.dofs();
   const int q = mesh.nodes_per_element();
   const Eigen::VectorXd& mass = whole.stiffness().lumped_mass();
+  const ConstraintRows C = constraint_matrix(mesh.hanging, static_cast<int>(mesh.nodes.size()));
   std::vector<char> fixed(n, 0);
   for (int d : whole.constrained_dofs()) fixed[d] = 1;
   for (long d = 0; d < n; ++d) fixed[d] = fixed[d] || !(mass[d] > 0);
-  // A node's unknowns: itself, or a hanging node's masters with their weights.
-  std::vector<std::vector<std::pair<int, double>>> unknowns(mesh.nodes.size());
-  for (std::size_t i = 0; i < unknowns.size(); ++i) unknowns[i] = {{static_cast<int>(i), 1.0}};
-  for (const HangingNode& h : mesh.hanging) {
-    unknowns[h.node].clear();
-    for (std::size_t m = 0; m < h.masters.size(); ++m)
-      unknowns[h.node].emplace_back(h.masters[m], h.weights[m]);
-  }
-  index_.assign(n, -1);
   std::vector<char> reached(n, 0);
   for (int e = 0; e < mesh.elements(); ++e)
     if (implicit[e])
       for (int p = 0; p < q; ++p)
-        for (const auto& [u, w] : unknowns[mesh.element_nodes[std::size_t(e) * q + p]])
-          for (int c = 0; c < 3; ++c) reached[3L * u + c] = !fixed[3L * u + c];
+        for (int c = 0; c < 3; ++c)
+          for_each_unknown(C, 3L * mesh.element_nodes[std::size_t(e) * q + p] + c,
+                           [&](long u, double) { reached[u] = !fixed[u]; });
+  index_.assign(n, -1);
   for (long d = 0; d < n; ++d)
     if (reached[d]) {
       index_[d] = static_cast<int>(dofs_.size());
@@ -135,7 +143,8 @@ ImplicitSystem::ImplicitSystem(const GroundModel& whole, const std::vector<char>
   for (const GroundModel::LayerNode& l : whole.layer_nodes())
     damping[l.node] += l.damping * Eigen::Matrix3d(mass.segment<3>(3L * l.node).asDiagonal());
   std::vector<Eigen::Triplet<double>> entries;
-  for (int node : nodes_)
+  for (int node : nodes_) {
+    node_damping_.push_back(damping[node]);
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j <= i; ++j) {
         const int a = index_[3L * node + i], b = index_[3L * node + j];
@@ -143,6 +152,7 @@ ImplicitSystem::ImplicitSystem(const GroundModel& whole, const std::vector<char>
         entries.emplace_back(a, b,
                              (i == j ? mass[3L * node + i] : 0.0) + 0.5 * dt * damping[node](i, j));
       }
+  }
   Eigen::SparseMatrix<double> A(m, m);
   A.setFromTriplets(entries.begin(), entries.end());
   // + dt^2/4 K_I, element by element (C^T K_e C through the hanging nodes), a chunk at a time.
@@ -160,12 +170,13 @@ ImplicitSystem::ImplicitSystem(const GroundModel& whole, const std::vector<char>
   for (int e = 0; e < mesh.elements(); ++e) {
     if (!implicit[e]) continue;
     const Eigen::MatrixXd K = element_stiffness(mesh, e, material);
-    for (int p = 0; p < q; ++p)
-      for (int c = 0; c < 3; ++c) {
-        local[3 * p + c].clear();
-        for (const auto& [u, w] : unknowns[mesh.element_nodes[std::size_t(e) * q + p]])
-          if (const int i = index_[3L * u + c]; i >= 0) local[3 * p + c].emplace_back(i, w);
-      }
+    for (int a = 0; a < 3 * q; ++a) {
+      local[a].clear();
+      for_each_unknown(C, 3L * mesh.element_nodes[std::size_t(e) * q + a / 3] + a % 3,
+                       [&](long u, double w) {
+                         if (index_[u] >= 0) local[a].emplace_back(index_[u], w);
+                       });
+    }
     for (int a = 0; a < 3 * q; ++a)
       for (int b = 0; b < 3 * q; ++b) {
         if (K(a, b) == 0) continue;
@@ -176,6 +187,10 @@ ImplicitSystem::ImplicitSystem(const GroundModel& whole, const std::vector<char>
     if (++chunk == 32) flush();
   }
   flush();
+  factorise(A);
+}
+
+void ImplicitSystem::factorise(const Eigen::SparseMatrix<double>& A) {
   single_threaded_blas();
   factor_->llt.analyzePattern(A);
   // The factor's size is known from its pattern: refused before it is allocated.
@@ -183,7 +198,7 @@ ImplicitSystem::ImplicitSystem(const GroundModel& whole, const std::vector<char>
     throw std::runtime_error(fmt::format(
         "implicit elements: the factor of their system ({} unknowns) would take {:.1f} GB (at "
         "most {:.0f}): give time.stiff_elements \"explicit\" or \"substeps\", or coarser cells",
-        m, gb, largest_factor_gb));
+        size(), gb, largest_factor_gb));
   factor_->llt.factorize(A);
   if (factor_->llt.info() != Eigen::Success)
     throw std::runtime_error("implicit elements: the system's factorisation failed");

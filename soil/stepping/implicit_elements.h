@@ -13,6 +13,7 @@
 // alike (each supplies the residual of the unknowns it holds), so that any number of processes
 // gives the same bits.
 #include <Eigen/Dense>
+#include <Eigen/Sparse>
 #include <memory>
 #include <vector>
 
@@ -66,14 +67,19 @@ class ImplicitSystem {
   const std::vector<long>& dofs() const { return dofs_; }
   int index(long dof) const { return index_[dof]; }
   const std::vector<int>& nodes() const { return nodes_; }  // nodes with a system DOF
+  // The dashpots' and the absorbing layer's damping C at nodes()[i] (in the system).
+  const Eigen::Matrix3d& node_damping(std::size_t i) const { return node_damping_[i]; }
   int factor_nonzeros() const { return nonzeros_; }
   // b (size() x cases) := A^-1 b.
   void solve(Eigen::MatrixXd& b) const;
 
  private:
+  void factorise(const Eigen::SparseMatrix<double>& A);
+
   double dt_;
   std::vector<long> dofs_;
   std::vector<int> index_, nodes_;
+  std::vector<Eigen::Matrix3d> node_damping_;
   int nonzeros_ = 0;
   struct Factor;
   std::unique_ptr<Factor> factor_;

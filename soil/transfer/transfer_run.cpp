@@ -264,8 +264,7 @@ TransferFunctions compute_transfer_functions(const PreparedRun& p, const Simulat
   t.duration = run.duration;
   const double limit = stable_time_step(*whole);
   const TimeLevels levels = time_levels(*whole, run, limit);
-  const ImplicitChoice stiff =
-      levels.active() ? ImplicitChoice{} : implicit_elements(*whole, run, limit);
+  const ImplicitChoice stiff = implicit_elements(*whole, run, limit);
   t.time_step = run_time_step(run, levels, stiff, limit);
   leave_implicit_elements_plain(p, stiff, layer, whole);
   t.output_stride =
