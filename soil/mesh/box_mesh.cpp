@@ -73,10 +73,28 @@ void place_planes(std::vector<double>& base, std::vector<double>& fine,
                                   std::to_string(0.05 * h) + " m)");
 }
 
+// The node planes a shaped surface needs across the road (topography.h): an embankment's toes,
+// a cutting's walls and the ends of the ground it moves.
+std::vector<double> topography_planes(const BoxSpec& s) {
+  const Topography& t = s.topography;
+  if (t.flat()) return {};
+  std::vector<double> offsets{t.kind == Topography::Kind::embankment ? t.foot_half_width()
+                                                                     : t.road_half_width()};
+  if (t.kind == Topography::Kind::cutting)
+    offsets.push_back(t.road_half_width() + t.cutting_reach(s.element_size));
+  std::vector<double> planes;
+  for (double o : offsets) {
+    planes.push_back(t.centre_y + o);
+    if (!s.half) planes.push_back(t.centre_y - o);
+  }
+  return planes;
+}
+
 struct Lattice {
   std::vector<double> x, y;                 // the surface level's planes
   std::vector<double> x_base, y_base;       // the lattice the coarser levels take every 2^L-th of
   std::vector<std::vector<double>> depths;  // per level, its z planes (depths, top down)
+  std::vector<double> fill_heights;         // an embankment's z planes from 0 up
 };
 
 Lattice lattice(const BoxSpec& s) {
@@ -92,25 +110,59 @@ Lattice lattice(const BoxSpec& s) {
   for (int i = 0; i <= nx; ++i) l.x_base.push_back(x0 + 2 * s.half_length * i / nx);
   for (int j = 0; j <= ny; ++j) l.y_base.push_back(y0 + width * j / ny);
   place_planes(l.x_base, l.x, s.x_planes, h, "x");
-  place_planes(l.y_base, l.y, s.y_planes, h, "y");
+  std::vector<double> y_planes = s.y_planes;
+  for (double y : topography_planes(s)) y_planes.push_back(y);
+  place_planes(l.y_base, l.y, y_planes, h, "y");
+  std::vector<double> interfaces = s.interfaces;
+  if (s.topography.kind == Topography::Kind::cutting) {
+    interfaces.push_back(s.topography.height);
+    std::sort(interfaces.begin(), interfaces.end());
+  }
   for (int level = 0; level <= levels; ++level) {
     const double bottom = level < levels ? tops[level + 1] : s.depth;
-    l.depths.push_back(depth_planes(tops[level], bottom, h * (1 << level), s.interfaces));
+    l.depths.push_back(depth_planes(tops[level], bottom, h * (1 << level), interfaces));
+  }
+  if (s.topography.kind == Topography::Kind::embankment) {
+    const int n = std::max(1, static_cast<int>(std::ceil(s.topography.height / h - 1e-9)));
+    for (int k = 0; k <= n; ++k) l.fill_heights.push_back(s.topography.height * k / n);
   }
   return l;
 }
 
-bool in_void(const BoxSpec& s, const Eigen::Vector3d& centre) {
-  return std::any_of(s.voids.begin(), s.voids.end(), [&](const VoidRegion& v) {
-    return centre.x() > v.x_min && centre.x() < v.x_max && centre.y() > v.y_min &&
-           centre.y() < v.y_max && -centre.z() < v.depth;
-  });
+// The embankment's fill stands on the cells whose centre lies within its base.
+bool under_fill(const BoxSpec& s, double y) {
+  return s.topography.kind == Topography::Kind::embankment &&
+         std::abs(y - s.topography.centre_y) < s.topography.foot_half_width();
 }
 
-bool refined(const BoxSpec& s, const Eigen::Vector3d& centre) {
+// The cutting's ground taken away over the road's bottom.
+bool in_cutting(const BoxSpec& s, const Eigen::Vector3d& centre) {
+  const Topography& t = s.topography;
+  return t.kind == Topography::Kind::cutting &&
+         std::abs(centre.y() - t.centre_y) < t.road_half_width() && -centre.z() < t.height;
+}
+
+// A lattice point where the shaped ground puts it.
+Eigen::Vector3d shaped(const BoxSpec& s, const Eigen::Vector3d& p) {
+  return {p.x(), shaped_y(s.topography, s.topography.cutting_reach(s.element_size), p.y(), p.z()),
+          p.z()};
+}
+
+bool in_void(const BoxSpec& s, const Eigen::Vector3d& centre) {
+  return in_cutting(s, centre) ||
+         std::any_of(s.voids.begin(), s.voids.end(), [&](const VoidRegion& v) {
+           return centre.x() > v.x_min && centre.x() < v.x_max && centre.y() > v.y_min &&
+                  centre.y() < v.y_max && -centre.z() < v.depth;
+         });
+}
+
+// By where the cell's centre lies on the shaped ground, its depth below the surface there.
+bool refined(const BoxSpec& s, const Eigen::Vector3d& lattice_centre) {
+  const Eigen::Vector3d centre = shaped(s, lattice_centre);
+  const double depth = s.topography.surface(centre.y()) - centre.z();
   return std::any_of(s.refined.begin(), s.refined.end(), [&](const RefinedRegion& r) {
     return centre.x() > r.x_min && centre.x() < r.x_max && centre.y() > r.y_min &&
-           centre.y() < r.y_max && -centre.z() < r.depth;
+           centre.y() < r.y_max && depth < r.depth;
   });
 }
 
@@ -150,7 +202,10 @@ class BoxBuilder {
               add_cell(lo, hi, level + (any_refined ? 1 : 0));
           }
     }
+    add_fill(any_refined ? 1 : 0);
     if (!any_refined && levels == 1) mesh_.levels.clear();
+    for (Eigen::Vector3d& p : mesh_.nodes) p = shaped(s_, p);
+    orient_surface();
     return std::move(mesh_);
   }
 
@@ -165,6 +220,69 @@ class BoxBuilder {
         mesh_.symmetry_nodes.push_back(it->second);
     }
     return it->second;
+  }
+
+  // An embankment's cells on the surface level's columns under its base, refined like the
+  // ground's surface cells near the loads.
+  void add_fill(int unrefined_level) {
+    const auto& z = l_.fill_heights;
+    for (std::size_t k = 0; k + 1 < z.size(); ++k)
+      for (std::size_t j = 0; j + 1 < l_.y.size(); ++j)
+        for (std::size_t i = 0; i + 1 < l_.x.size(); ++i) {
+          const Eigen::Vector3d lo(l_.x[i], l_.y[j], z[k]), hi(l_.x[i + 1], l_.y[j + 1], z[k + 1]);
+          if (!under_fill(s_, 0.5 * (lo.y() + hi.y()))) continue;
+          if (refined(s_, 0.5 * (lo + hi)))
+            add_split_cell(lo, hi);
+          else
+            add_cell(lo, hi, unrefined_level);
+        }
+  }
+
+  // The surface faces' corners where the shaped ground puts them, each face counter-clockwise
+  // seen from above (a slope's, taken from a cell's side, may come the other way round).
+  void orient_surface() {
+    for (SurfaceFace& f : mesh_.surface) {
+      for (int a = 0; a < 4; ++a) f.corner[a] = mesh_.nodes[f.nodes[a]].head<2>();
+      double area = 0;
+      for (int a = 0; a < 4; ++a) {
+        const Eigen::Vector2d &p = f.corner[a], &q = f.corner[(a + 1) % 4];
+        area += p.x() * q.y() - q.x() * p.y();
+      }
+      if (area < 0) {
+        std::swap(f.nodes[1], f.nodes[3]);
+        std::swap(f.corner[1], f.corner[3]);
+      }
+    }
+  }
+
+  // The column's top at the cell's centre line: the crest, the cutting's floor or z = 0.
+  double column_top(double y) const {
+    const Topography& t = s_.topography;
+    if (under_fill(s_, y)) return t.height;
+    if (t.kind == Topography::Kind::cutting && std::abs(y - t.centre_y) < t.road_half_width())
+      return -t.height;
+    return 0;
+  }
+
+  // The cell's faces on the free surface: its top where it tops its column, and the sides that
+  // become an embankment's or a cutting's slopes.
+  void add_surface_faces(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi,
+                         const std::array<int, 8>& c) {
+    auto at = [&](double v, double edge) { return std::abs(v - edge) <= q_; };
+    if (at(hi.z(), column_top(0.5 * (lo.y() + hi.y()))))
+      mesh_.surface.push_back({{c[4], c[5], c[6], c[7]}, {}});
+    const Topography& t = s_.topography;
+    if (t.flat()) return;
+    const bool fill = t.kind == Topography::Kind::embankment && lo.z() >= -q_;
+    const bool beside_cutting =
+        t.kind == Topography::Kind::cutting && hi.z() <= q_ && lo.z() >= -t.height - q_;
+    const double edge = fill ? t.foot_half_width() : t.road_half_width();
+    if (!fill && !beside_cutting) return;
+    // The fill's outer sides face away from the road, the cutting's walls towards it.
+    const double low_side = fill ? t.centre_y - edge : t.centre_y + edge;
+    const double high_side = fill ? t.centre_y + edge : t.centre_y - edge;
+    if (at(lo.y(), low_side)) mesh_.surface.push_back({{c[0], c[1], c[5], c[4]}, {}});
+    if (at(hi.y(), high_side)) mesh_.surface.push_back({{c[3], c[2], c[6], c[7]}, {}});
   }
 
   void add_split_cell(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
@@ -191,11 +309,7 @@ class BoxBuilder {
     }
     mesh_.elements.push_back(c);
     mesh_.levels.push_back(level);
-    if (std::abs(hi.z()) <= q_) {
-      SurfaceFace f{{c[4], c[5], c[6], c[7]}, {}};
-      for (int a = 0; a < 4; ++a) f.corner[a] = mesh_.nodes[f.nodes[a]].head<2>();
-      mesh_.surface.push_back(f);
-    }
+    add_surface_faces(lo, hi, c);
     auto at = [&](double v, double edge) { return std::abs(v - edge) <= q_; };
     if (at(lo.x(), l_.x.front())) mesh_.border.push_back({{c[0], c[3], c[7], c[4]}});
     if (at(hi.x(), l_.x.back())) mesh_.border.push_back({{c[1], c[2], c[6], c[5]}});
@@ -216,6 +330,22 @@ void check(const BoxSpec& s) {
     throw std::invalid_argument("box mesh: the half-length, half-width and depth must be positive");
   if (!(s.element_size > 0))
     throw std::invalid_argument("box mesh: the element size must be positive");
+  const Topography& t = s.topography;
+  if (t.flat()) return;
+  if (!(t.height > 0 && t.top_width > 0 && t.slope >= 0))
+    throw std::invalid_argument(
+        "box mesh: an embankment's or cutting's height and width must be positive, its slope "
+        "not negative");
+  if (t.moved_half_width(s.element_size) + s.element_size > s.half_width ||
+      (s.half && std::abs(t.centre_y - s.centre.y()) > 1e-9) ||
+      (!s.half &&
+       std::abs(t.centre_y - s.centre.y()) + t.moved_half_width(s.element_size) + s.element_size >
+           s.half_width))
+    throw std::invalid_argument("box mesh: the embankment or cutting reaches the box's sides");
+  if (t.kind == Topography::Kind::cutting && !s.coarsening_depths.empty() &&
+      s.coarsening_depths.front() < t.height + s.element_size)
+    throw std::invalid_argument(
+        "box mesh: a cutting must end a cell above the first coarsening depth");
 }
 
 }  // namespace
@@ -233,7 +363,14 @@ double box_thinnest_cell(const BoxSpec& spec) {
     for (std::size_t i = 0; i + 1 < lines.size(); ++i)
       thinnest = std::min(thinnest, std::abs(lines[i + 1] - lines[i]));
   };
-  scan(l.x), scan(l.y), scan(l.depths.front());
+  scan(l.x), scan(l.y), scan(l.depths.front()), scan(l.fill_heights);
+  // The shaped ground narrows cells across the road: an embankment's towards its crest, a
+  // cutting's beside its walls (by at most a third: topography.h).
+  const Topography& t = spec.topography;
+  if (t.kind == Topography::Kind::embankment)
+    thinnest *= t.road_half_width() / t.foot_half_width();
+  else if (t.kind == Topography::Kind::cutting)
+    thinnest *= 1 - t.slope * t.height / t.cutting_reach(spec.element_size);
   return spec.refined.empty() ? thinnest : 0.5 * thinnest;
 }
 
@@ -248,6 +385,11 @@ long box_element_count(const BoxSpec& spec) {
     cells += static_cast<long>(l.depths[level].size() - 1) * ((xs.size() - 1) / step) *
              ((ys.size() - 1) / step);
   }
+  if (!l.fill_heights.empty())
+    cells += static_cast<long>(l.fill_heights.size() - 1) * (l.x.size() - 1) *
+             std::count_if(l.y.begin(), l.y.end() - 1, [&](const double& y) {
+               return under_fill(spec, 0.5 * (y + *(&y + 1)));
+             });
   // Each refined region adds seven cells per surface-level cell it holds, roughly.
   const double h = spec.element_size;
   for (const RefinedRegion& r : spec.refined)

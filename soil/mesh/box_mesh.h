@@ -8,11 +8,14 @@
 // spacing), and in each `refined` region near the surface they are halved every way (the near
 // field of the tyres); where sizes meet the mesh does not conform and the finer cells' nodes
 // hang on the coarser faces (hanging_nodes.h). With `half`, only y >= centre.y is built: the
-// symmetry plane of loads symmetric about the vehicle's centre line.
+// symmetry plane of loads symmetric about the vehicle's centre line. An embankment or a cutting
+// (topography.h) shapes the surface across the road; the surface faces are then the crest or
+// floor, the slopes and the ground beyond, each face counter-clockwise seen from above.
 #include <Eigen/Dense>
 #include <vector>
 
 #include "mesh/hex_mesh.h"
+#include "mesh/topography.h"
 
 namespace soil {
 
@@ -40,6 +43,9 @@ struct BoxSpec {
   // onto them (their depths join the interfaces), so that no cell is cut by one.
   std::vector<double> x_planes, y_planes;
   std::vector<VoidRegion> voids;
+  // An embankment or a cutting across the road (topography.h): its slopes' feet and tops are
+  // node planes, a cutting's depth an interface; the surface faces follow the shaped ground.
+  Topography topography;
 };
 
 // Throws std::invalid_argument for sizes that are not positive, or two feature planes that

@@ -28,10 +28,10 @@ struct HexMesh {
   std::vector<Eigen::Vector3d> nodes;
   std::vector<std::array<int, 8>> elements;  // hex8 node order, see hex8_element.h
   std::vector<int> levels;                   // each element's coarsening level (0: finest)
-  std::vector<SurfaceFace> surface;          // faces on z = 0, counter-clockwise from above
-  std::vector<BorderFace> border;            // faces on the outer border
-  std::vector<int> symmetry_nodes;           // on the plane y = centre.y (half meshes)
-  std::vector<double> coarsened_below;       // where each coarser level begins [m]
+  std::vector<SurfaceFace> surface;     // faces on the free surface, counter-clockwise from above
+  std::vector<BorderFace> border;       // faces on the outer border
+  std::vector<int> symmetry_nodes;      // on the plane y = centre.y (half meshes)
+  std::vector<double> coarsened_below;  // where each coarser level begins [m]
 };
 
 // Moves the cells with a vertex `beyond` (the absorbing layer's) after the others, each group

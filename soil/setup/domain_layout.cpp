@@ -125,6 +125,9 @@ BoxSpec box_spec(const RunDescription& run, const DomainLayout& layout,
       b.refined.push_back({f.x[0] - m, f.x[1] + m, f.y[0] - m, f.y[1] + m, f.depth[1] + m});
     deepest = std::max(deepest, f.depth[1]);
   }
+  b.topography = run.site.topography();
+  if (b.topography.kind == Topography::Kind::cutting)
+    deepest = std::max(deepest, b.topography.height);
   // (Features that touch share a depth: one plane.)
   std::sort(b.interfaces.begin(), b.interfaces.end());
   b.interfaces.erase(std::unique(b.interfaces.begin(), b.interfaces.end(),
@@ -171,6 +174,38 @@ void check_features(const RunDescription& run, const Eigen::Vector2d& c, double 
   }
 }
 
+// The embankment or cutting inside the box clear of its absorbing layer, no feature where it
+// moves the ground, every tyre on the crest's or the floor's flat road (a test pulse may lie
+// anywhere: on a slope it pushes vertically).
+void check_topography(const RunDescription& run, const Eigen::Vector2d& c, double layer,
+                      double element_size, const std::vector<LoadHistory>& loads) {
+  const Topography& t = run.site.topography();
+  if (t.flat()) return;
+  const double moved = t.moved_half_width(element_size);
+  const double ay = run.box_extent[1] - layer;
+  if (std::abs(t.centre_y - c.y()) + moved > ay - element_size)
+    throw std::invalid_argument(fmt::format(
+        "{}: site.topography: the ground it shapes (|y - {}| <= {:.2f} m) reaches the box's "
+        "absorbing layer (|y - {}| <= {} m, less a cell): widen the box (domain.half_width)",
+        run.file, t.centre_y, moved, c.y(), ay));
+  for (const SiteFeature& f : run.site.features())
+    if (f.y[0] < t.centre_y + moved && f.y[1] > t.centre_y - moved)
+      throw std::invalid_argument(fmt::format(
+          "{}: {}: lies where site.topography shapes the ground (|y - {}| < {:.2f} m): features "
+          "beside an embankment or cutting are not modelled yet",
+          run.file, f.name, t.centre_y, moved));
+  const double road = t.road_half_width();
+  for (std::size_t i = 0; i < loads.size(); ++i)
+    for (const auto& [y0, y1] : loads[i].lateral_bands(run.case_duration(i)))
+      if (y0 < t.centre_y - road || y1 > t.centre_y + road)
+        throw std::invalid_argument(fmt::format(
+            "{}: load: the tyres of {} (y {:.2f} to {:.2f} m) leave the {} ({:.2f} m wide about "
+            "y = {})",
+            run.file, run.load_cases[i].file, y0, y1,
+            t.kind == Topography::Kind::embankment ? "embankment's crest" : "cutting's floor",
+            t.top_width, t.centre_y));
+}
+
 // Empty when half a hemisphere will do; else the reason it will not.
 std::string symmetry_obstacle(const RunDescription& run, const Eigen::Vector2d& c,
                               const std::vector<LoadHistory>& loads) {
@@ -179,6 +214,8 @@ std::string symmetry_obstacle(const RunDescription& run, const Eigen::Vector2d& 
       return "the tyre loads of " + run.load_cases[i].file +
              " are not mirror images about the centre line";
   if (run.pulse && std::abs(run.pulse->y - c.y()) > 1e-12) return "the test load is off the plane";
+  if (!run.site.topography().flat() && std::abs(run.site.topography().centre_y - c.y()) > 1e-9)
+    return "the embankment or cutting is not centred on the centre line";
   // Each feature its own mirror image, or another's (a trench on each side of the road).
   const auto& features = run.site.features();
   auto mirrors = [&](const SiteFeature& a, const SiteFeature& b) {
@@ -222,6 +259,7 @@ DomainLayout plan_domain(const RunDescription& run, const Resolution& resolution
   if (box) {
     check_inside_box(run, c, resolution.element_size / run.order, layout.absorbing_layer, loads);
     check_features(run, c, layout.absorbing_layer, loads);
+    check_topography(run, c, layout.absorbing_layer, resolution.element_size, loads);
   } else
     check_inside(run, c, resolution.element_size / run.order, layout.absorbing_layer, loads);
   layout.mesh.centre = c;

@@ -114,6 +114,36 @@ RunDescription::Pavement add_pavement(const Object& s, const std::string& file,
   return given;
 }
 
+// site.topography: an embankment carrying the road or a cutting with the road in it, across y.
+void add_topography(const Object& site, SoilProfile& profile) {
+  const Object t =
+      site.object("topography", {"kind", "height", "depth", "crest_width", "bottom_width", "slope",
+                                 "centre_y", "cs", "cp", "nu", "rho", "damping"});
+  Topography shape;
+  const std::string kind = t.text("kind");
+  Material fill{};
+  if (kind == "embankment") {
+    shape.kind = Topography::Kind::embankment;
+    for (const char* key : {"depth", "bottom_width"})
+      if (t.has(key)) t.fail(key, "is a cutting's (an embankment has a height and crest_width)");
+    shape.height = t.positive("height");
+    shape.top_width = t.positive("crest_width");
+    fill = material(t);
+  } else if (kind == "cutting") {
+    shape.kind = Topography::Kind::cutting;
+    for (const char* key : {"height", "crest_width", "cs", "cp", "nu", "rho", "damping"})
+      if (t.has(key))
+        t.fail(key, "is an embankment's (a cutting has a depth and bottom_width, no material)");
+    shape.height = t.positive("depth");
+    shape.top_width = t.positive("bottom_width");
+  } else {
+    t.fail("kind", fmt::format("must be \"embankment\" or \"cutting\" (got \"{}\")", kind));
+  }
+  shape.slope = t.in_range("slope", 0, 100, "must be in [0, 100] (horizontal per vertical)");
+  shape.centre_y = t.has("centre_y") ? t.number("centre_y") : 0.0;
+  profile.set_topography(shape, fill);
+}
+
 }  // namespace
 
 namespace {
@@ -149,8 +179,9 @@ RunDescription parse_run_description(const std::string& text, const std::string&
   const Object root(j, "", file,
                     {"site", "domain", "resolution", "time", "load", "receivers", "outputs"});
   // Site: layers over a half-space.
-  const Object s = root.object("site", {"layers", "halfspace", "reference_frequency",
-                                        "damping_model", "damping_band", "features", "pavement"});
+  const Object s =
+      root.object("site", {"layers", "halfspace", "reference_frequency", "damping_model",
+                           "damping_band", "features", "pavement", "topography"});
   std::vector<Layer> layers;
   if (s.has("layers")) {
     if (!s.at("layers").is_array()) s.fail("layers", "must be an array");
@@ -174,6 +205,11 @@ RunDescription parse_run_description(const std::string& text, const std::string&
                         file, f.name, strip.name));
   all.insert(all.end(), strips.begin(), strips.end());
   if (!all.empty()) r.site.set_features(std::move(all));
+  if (s.has("topography")) {
+    if (s.has("pavement"))
+      s.fail("topography", "an embankment or cutting with site.pavement is not modelled yet");
+    add_topography(s, r.site);
+  }
   // Domain and resolution.
   const Object d =
       root.object("domain", {"shape", "radius", "half_length", "half_width", "depth", "centre",
@@ -182,13 +218,16 @@ RunDescription parse_run_description(const std::string& text, const std::string&
   // By default a layered site gets the box, whose cells no interface cuts (measured on the
   // two-layer site: 1.2-1.6 % RMS at 2-16 m, where the hemisphere's shell misses 3 % at 2 m), and
   // the homogeneous half-space the hemisphere (its shell the cheaper for the same reach).
-  if (!r.site.layers().empty() || !r.site.features().empty()) r.domain_shape = DomainShape::box;
+  const bool shaped = !r.site.features().empty() || !r.site.topography().flat();
+  if (!r.site.layers().empty() || shaped) r.domain_shape = DomainShape::box;
   if (d.has("shape")) {
     const std::string shape = d.text("shape");
     if (shape == "box")
       r.domain_shape = DomainShape::box;
-    else if (shape == "hemisphere" && !r.site.features().empty())
-      d.fail("shape", "a hemisphere cannot hold site.features: they need the box (\"box\")");
+    else if (shape == "hemisphere" && shaped)
+      d.fail("shape",
+             "a hemisphere cannot hold site.features or site.topography: they need the box "
+             "(\"box\")");
     else if (shape == "hemisphere")
       r.domain_shape = DomainShape::hemisphere;
     else

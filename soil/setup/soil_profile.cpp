@@ -52,39 +52,34 @@ const Material& SoilProfile::at_depth(double depth) const {
 const Material& SoilProfile::at(double x, double y, double depth) const {
   for (const SiteFeature& f : features_)
     if (f.kind == SiteFeature::Kind::block && f.contains(x, y, depth)) return f.material;
+  if (depth < 0 && topography_.kind == Topography::Kind::embankment) return fill_;
   return at_depth(depth);
 }
 
-namespace {
-
-// Every material of the site: the layers', the half-space's, the blocks'.
-std::vector<const Material*> materials(const std::vector<Layer>& layers, const Material& half,
-                                       const std::vector<SiteFeature>& features) {
-  std::vector<const Material*> all{&half};
-  for (const Layer& l : layers) all.push_back(&l.material);
-  for (const SiteFeature& f : features)
+// Every material of the site: the layers', the half-space's, the blocks', an embankment's fill.
+std::vector<const Material*> SoilProfile::materials() const {
+  std::vector<const Material*> all{&half_space_};
+  for (const Layer& l : layers_) all.push_back(&l.material);
+  for (const SiteFeature& f : features_)
     if (f.kind == SiteFeature::Kind::block) all.push_back(&f.material);
+  if (topography_.kind == Topography::Kind::embankment) all.push_back(&fill_);
   return all;
 }
 
-}  // namespace
-
 double SoilProfile::slowest_shear_speed() const {
   double c = half_space_.shear_wave_speed;
-  for (const Material* m : materials(layers_, half_space_, features_))
-    c = std::min(c, m->shear_wave_speed);
+  for (const Material* m : materials()) c = std::min(c, m->shear_wave_speed);
   return c;
 }
 
 double SoilProfile::largest_damping_ratio() const {
   double xi = half_space_.damping_ratio;
-  for (const Material* m : materials(layers_, half_space_, features_))
-    xi = std::max(xi, m->damping_ratio);
+  for (const Material* m : materials()) xi = std::max(xi, m->damping_ratio);
   return xi;
 }
 
 bool SoilProfile::uniform_damping() const {
-  const auto all = materials(layers_, half_space_, features_);
+  const auto all = materials();
   return std::all_of(all.begin(), all.end(), [&](const Material* m) {
     return m->damping_ratio == half_space_.damping_ratio;
   });
@@ -92,8 +87,7 @@ bool SoilProfile::uniform_damping() const {
 
 double SoilProfile::fastest_pressure_speed() const {
   double c = half_space_.pressure_wave_speed;
-  for (const Material* m : materials(layers_, half_space_, features_))
-    c = std::max(c, m->pressure_wave_speed);
+  for (const Material* m : materials()) c = std::max(c, m->pressure_wave_speed);
   return c;
 }
 

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "mesh/topography.h"
 #include "setup/damping_choice.h"
 
 namespace soil {
@@ -52,12 +53,19 @@ class SoilProfile {
  public:
   SoilProfile(std::vector<Layer> layers, Material half_space);
   const Material& at_depth(double depth) const;
-  // The material at a point: a block's where one holds it, else its layer's.
+  // The material at a point: a block's where one holds it, an embankment's fill above the
+  // original ground (depth < 0), else its layer's.
   const Material& at(double x, double y, double depth) const;
   void set_features(std::vector<SiteFeature> features) { features_ = std::move(features); }
   const std::vector<SiteFeature>& features() const { return features_; }
+  // The surface across the road (flat unless an embankment or a cutting), and an embankment's
+  // fill: the layers follow the original ground below either.
+  void set_topography(const Topography& t, const Material& fill) { topography_ = t, fill_ = fill; }
+  const Topography& topography() const { return topography_; }
+  const Material& fill() const { return fill_; }
   const std::vector<Layer>& layers() const { return layers_; }
   const Material& half_space() const { return half_space_; }
+  std::vector<const Material*> materials() const;  // every one the site holds
   double slowest_shear_speed() const;
   double fastest_pressure_speed() const;
   double largest_damping_ratio() const;
@@ -77,6 +85,8 @@ class SoilProfile {
   std::vector<Layer> layers_;
   Material half_space_;
   std::vector<SiteFeature> features_;
+  Topography topography_;
+  Material fill_{};
   std::optional<double> reference_frequency_;
   DampingModel damping_model_ = DampingModel::constant_q;
   DampingBand damping_band_;
