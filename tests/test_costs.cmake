@@ -18,7 +18,9 @@ foreach(entry
     "soil:box: the two-layer site against the layered reference, undamped, 2 to 16 m=35"
     "soil:transfer functions: an off-centre moving load beside an open trench, by reciprocity=35"
     "soil:transfer functions: the file keeps them, and what does not match is refused=6"
-    "soil:border: the wave reflected back to the receivers, against a domain twice as large=20")
+    "soil:border: the wave reflected back to the receivers, against a domain twice as large=20"
+    "soil:topography: an embankment of the ground's material, the crest as flat ground=40"
+    "soil:topography: reciprocity between the road and a slope or the ground beyond=50")
   string(FIND "${entry}" "=" split REVERSE)
   string(SUBSTRING "${entry}" 0 ${split} name)
   math(EXPR from "${split} + 1")

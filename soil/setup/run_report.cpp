@@ -41,6 +41,26 @@ void print_spectral_estimate(const PreparedRun& p) {
         "substepped, chosen when the run starts, may take a fraction of it)\n");
 }
 
+// An embankment's or cutting's shape across the road, as soilfe meshes it.
+void print_topography(const SoilProfile& site) {
+  const Topography& t = site.topography();
+  if (t.flat()) return;
+  if (t.kind == Topography::Kind::embankment) {
+    const Material& m = site.fill();
+    fmt::print(
+        "  site.topography: embankment {:.2f} m high, crest {:.2f} m wide about y = {:.2f} m, "
+        "slopes 1 : {:.2f} (toes at {:.2f} m from it), fill c_s {:.0f}, c_p {:.0f} m/s, rho "
+        "{:.0f}, xi {:.3f}\n",
+        t.height, t.top_width, t.centre_y, t.slope, t.foot_half_width(), m.shear_wave_speed,
+        m.pressure_wave_speed, m.density, m.damping_ratio);
+  } else {
+    fmt::print(
+        "  site.topography: cutting {:.2f} m deep, floor {:.2f} m wide about y = {:.2f} m, "
+        "slopes 1 : {:.2f} (top edges at {:.2f} m from it)\n",
+        t.height, t.top_width, t.centre_y, t.slope, t.foot_half_width());
+  }
+}
+
 }  // namespace
 
 void print_report(const PreparedRun& p) {
@@ -101,6 +121,7 @@ void print_report(const PreparedRun& p) {
               : fmt::format(" (c_s {:.0f}, c_p {:.0f} m/s, rho {:.0f}, xi {:.3f})",
                             f.material.shear_wave_speed, f.material.pressure_wave_speed,
                             f.material.density, f.material.damping_ratio));
+    print_topography(run.site);
     if (!p.layout.box.refined.empty() && fine > 0)
       fmt::print("  near the loads{}: {} cells of {:.3f} m (halved every way)\n",
                  run.site.features().empty() ? "" : " and the features", fine,

@@ -93,6 +93,25 @@ json resolution(const PreparedRun& p) {
           {"coarser_levels", levels}};
 }
 
+// An embankment or cutting across the road (null: flat ground).
+json topography(const SoilProfile& site) {
+  const Topography& t = site.topography();
+  if (t.flat()) return nullptr;
+  const bool embankment = t.kind == Topography::Kind::embankment;
+  json j = {{"kind", embankment ? "embankment" : "cutting"},
+            {embankment ? "height_m" : "depth_m", t.height},
+            {embankment ? "crest_width_m" : "bottom_width_m", t.top_width},
+            {"slope", t.slope},
+            {"centre_y_m", t.centre_y},
+            {"foot_half_width_m", t.foot_half_width()}};
+  if (embankment)
+    j["material"] = {{"cs_m_s", site.fill().shear_wave_speed},
+                     {"cp_m_s", site.fill().pressure_wave_speed},
+                     {"rho_kg_m3", site.fill().density},
+                     {"damping", site.fill().damping_ratio}};
+  return j;
+}
+
 json mesh(const PreparedRun& p, const SimulationSummary& s) {
   const HexMesh& m = p.mesh;
   if (m.shape == DomainShape::box) {
@@ -118,6 +137,7 @@ json mesh(const PreparedRun& p, const SimulationSummary& s) {
     }
     return {{"kind", p.layout.mesh.half ? "half box" : "box"},
             {"features", features},
+            {"topography", topography(p.run.site)},
             {"extent_m", {m.extent.x(), m.extent.y(), m.extent.z()}},
             {"centre_m", {m.centre.x(), m.centre.y()}},
             {"hexahedra", m.elements.size()},

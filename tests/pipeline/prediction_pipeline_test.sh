@@ -16,7 +16,7 @@ tiny=(--fmax 15 --radius 14 --duration 0.6 --distances "2, 4, 8" --centre 0.5 --
 for f in loads.csv axle_loads.csv axle_loads.png axle_spectra.png report.md report.html \
   soil/receivers.csv soil/ppv.csv soil/spectra.csv soil/third_octaves.csv \
   soil/velocity_history.png soil/velocity_spectrum.png soil/third_octaves.png \
-  soil/ppv_distance.png; do
+  soil/ppv_distance.png soil/site_section.png; do
   [ -s "$work/low/$f" ] || fail "$f is missing or empty"
 done
 for f in loads.csv soil/receivers.csv soil/ppv.csv soil/spectra.csv; do

@@ -4,7 +4,8 @@
 # the same on a coarsened mesh (hanging nodes), a pulse over two coarser levels, a test pulse on
 # the whole hemisphere (receivers on both sides of the road, surface
 # snapshots), and the truck's loads on a layered box, with a trench and a block on another, and
-# on a paved one (local time stepping, and its stiff elements implicit); the transfer run on the
+# on a paved one (local time stepping, and its stiff elements implicit), on an embankment and in
+# a cutting; the transfer run on the
 # first. The one process steps on 2 OpenMP threads, the two on 1 each (tools/test sets 1 for
 # every test).
 # Every receiver's history must be the same to the last digit written (the bar is
@@ -107,7 +108,28 @@ JSON
 # The same stepped implicitly (the default): the asphalt's and base's elements by the
 # trapezoidal rule, their system solved on every process alike.
 sed 's/"duration": 0.1, "local_steps": true/"duration": 0.1/' "$work/paved.json" >"$work/implicit.json"
-for run in truck coarse levels pulse box features paved implicit; do
+# The road on an embankment (the truck's loads on its crest, a half box; fill cells leaning
+# towards the crest, receivers on the crest, the slope and beyond) and in a cutting (a pulse off
+# the centre line on its floor, a whole box).
+cat >"$work/embankment.json" <<'JSON'
+{"site": {"halfspace": {"cs": 200, "nu": 0.3333333333333333, "rho": 1800, "damping": 0.02},
+          "topography": {"kind": "embankment", "height": 1.5, "crest_width": 6, "slope": 1.5,
+                         "cs": 250, "nu": 0.3, "rho": 1900, "damping": 0.03}},
+ "domain": {"radius": 14, "centre": [3, 0]},
+ "resolution": {"fmax": 20, "element_size": 2},
+ "time": {"duration": 0.15}, "load": {"file": "loads.csv"},
+ "receivers": {"line": {"x": 3, "distances": [2, 4, 8]}}}
+JSON
+cat >"$work/cutting.json" <<'JSON'
+{"site": {"halfspace": {"cs": 200, "nu": 0.3333333333333333, "rho": 1800, "damping": 0.02},
+          "topography": {"kind": "cutting", "depth": 1.5, "bottom_width": 6, "slope": 1}},
+ "domain": {"radius": 12, "half_width": 14, "centre": [0, 0]},
+ "resolution": {"fmax": 15, "element_size": 2},
+ "time": {"duration": 0.1},
+ "load": {"pulse": {"kind": "ricker", "amplitude": 1000, "frequency": 10, "x": 0.5, "y": 1.3}},
+ "receivers": {"points": [[2, 0], [1, 3.5], [-3, -6]]}}
+JSON
+for run in truck coarse levels pulse box features paved implicit embankment cutting; do
   OMP_NUM_THREADS=2 "$build/soil/soilfe" "$work/$run.json" --out "$work/$run-1" --quiet >"$work/$run-1.log"
   OMP_NUM_THREADS=1 "${mpi[@]}" "$build/soil/soilfe" "$work/$run.json" --out "$work/$run-2" --quiet >"$work/$run-2.log"
   grep -q "on 2 processes" "$work/$run-2.log" || fail "$run: soilfe did not run on 2 processes"
@@ -118,6 +140,8 @@ for run in truck coarse levels pulse box features paved implicit; do
     fail "paved: no local time stepping"
   [ "$run" != implicit ] || grep -q "implicit elements: [0-9]* of" "$work/$run-1.log" ||
     fail "implicit: no implicit elements"
+  [ "$run" != embankment ] || grep -q "site.topography: embankment" "$work/$run-1.log" ||
+    fail "embankment: not meshed"
   [ "$run" != levels ] || [ "$(grep -c "coarser cells" "$work/$run-1.log")" -eq 2 ] ||
     fail "levels: not two coarser levels"
   files=(receivers.csv ppv.csv spectra.csv)

@@ -140,7 +140,7 @@ std::vector<std::vector<double>> traces(const std::string& topography,
 // The fill of the ground's own material raises the surface by 2 m over a crest of 20 m: at
 // 2 and 4 m from the source on the crest the response is the flat ground's until the waves
 // sent back by the slopes (at least 6 m beyond the receivers) arrive. The fill's cells lean
-// and narrow (to 10 of 13 m at the crest), the ground's do not. Measured: RMS ... %.
+// and narrow (to 10 of 13 m at the crest), the ground's do not. Measured: RMS 0.77 and 0.37 %.
 TEST_CASE("topography: an embankment of the ground's material, the crest as flat ground",
           "[topography]") {
   const std::vector<std::array<double, 2>> receivers{{0.25, 2.25}, {0.25, -4.25}};
@@ -162,14 +162,26 @@ TEST_CASE("topography: an embankment of the ground's material, the crest as flat
 }
 
 // Betti-Rayleigh reciprocity across the shaped ground: the vertical response on a slope to a
-// vertical load on the crest is the crest's to the load on the slope. Measured: ... % RMS.
-TEST_CASE("topography: reciprocity between an embankment's crest and its slope", "[topography]") {
+// vertical load on an embankment's crest is the crest's to the load on the slope; likewise
+// between a cutting's floor and the ground beyond its top. Measured: 0.095 and 0.0087 % RMS.
+TEST_CASE("topography: reciprocity between the road and a slope or the ground beyond",
+          "[topography]") {
   const std::string embankment =
       R"(, "topography": {"kind": "embankment", "height": 2, "crest_width": 6, "slope": 1.5,
            "cs": 250, "nu": 0.3, "rho": 1900, "damping": 0})";
-  const std::array<double, 2> crest{0.25, 1.25}, slope{-1.25, -4.5};
-  const auto ab = traces(embankment, crest, {slope}), ba = traces(embankment, slope, {crest});
-  const double e = rms_difference(ab[0], ba[0]);
-  INFO("RMS difference " << 100 * e << " %");
-  CHECK(e < 0.01);
+  const std::string cutting =
+      R"(, "topography": {"kind": "cutting", "depth": 1.5, "bottom_width": 6, "slope": 1.5})";
+  struct Pair {
+    const std::string& topography;
+    std::array<double, 2> road, away;
+  };
+  for (const Pair& p : {Pair{embankment, {0.25, 1.25}, {-1.25, -4.5}},
+                        Pair{cutting, {0.25, 1.25}, {-1.25, -7.5}}}) {
+    const auto ab = traces(p.topography, p.road, {p.away}),
+               ba = traces(p.topography, p.away, {p.road});
+    const double e = rms_difference(ab[0], ba[0]);
+    INFO((&p.topography == &embankment ? "embankment" : "cutting")
+         << ": RMS difference " << 100 * e << " %");
+    CHECK(e < 0.01);
+  }
 }

@@ -130,6 +130,9 @@ std::vector<Command> report_stage(const Prediction& p, const Programs& programs,
   if (p.given.without_features) report.insert(report.end(), {"--without", in("soil-without")});
   return {
       errors_only({programs.plot("ground-vibration"), in("soil"), "8", title(p)}, log),
+      errors_only({programs.plot("site-section"), in("soil"), title(p), "--build-dir",
+                   programs.build.string()},
+                  log),
       logged(report, log),
   };
 }

@@ -148,7 +148,8 @@ std::vector<Assessed> write_ppv(std::ostream& out, const std::string& soil,
   out << "\n![PPV against distance](soil/ppv_distance.png)\n"
          "![velocity history](soil/velocity_history.png)\n"
          "![velocity spectrum](soil/velocity_spectrum.png)\n"
-         "![one-third octave bands](soil/third_octaves.png)\n\n";
+         "![one-third octave bands](soil/third_octaves.png)\n"
+         "![the site across the road](soil/site_section.png)\n\n";
   return assessed;
 }
 

@@ -87,6 +87,19 @@ std::string domain_text(const nlohmann::json& m, const nlohmann::json& border) {
         f.at("y_m")[0].get<double>(), f.at("y_m")[1].get<double>(),
         f.at("depth_m")[0].get<double>(), f.at("depth_m")[1].get<double>());
   }
+  const auto t = m.value("topography", nlohmann::json());
+  if (t.is_object())
+    features += t.at("kind") == "embankment"
+                    ? fmt::format(
+                          "; the road on an embankment {} m high, its crest {} m wide, "
+                          "slopes 1 : {}",
+                          t.at("height_m").get<double>(), t.at("crest_width_m").get<double>(),
+                          t.at("slope").get<double>())
+                    : fmt::format(
+                          "; the road in a cutting {} m deep, its floor {} m wide, "
+                          "slopes 1 : {}",
+                          t.at("depth_m").get<double>(), t.at("bottom_width_m").get<double>(),
+                          t.at("slope").get<double>());
   return fmt::format(
       "| domain | {} of half-length {:.1f} m, half-width {:.1f} m, depth {:.1f} m around the "
       "bump{}; {} |\n",
