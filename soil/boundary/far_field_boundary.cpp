@@ -48,7 +48,7 @@ std::vector<BorderNode> border_nodes(const NodalMesh& mesh, const SoilProfile& s
     }
   std::vector<BorderNode> border;
   for (const auto& [node, a] : area) {
-    const Material& m = site.at_depth(-mesh.nodes[node].z());
+    const Material& m = site.at(mesh.nodes[node].x(), mesh.nodes[node].y(), -mesh.nodes[node].z());
     // A box's border is not a sphere: each node takes the springs of its own distance.
     const double R = mesh.hex.shape == DomainShape::box
                          ? (mesh.nodes[node] - mesh.hex.centre).norm()

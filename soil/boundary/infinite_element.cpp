@@ -44,7 +44,7 @@ FaceMatrix infinite_element_stiffness(const FaceNodes& face, const Eigen::Vector
 
 Eigen::SparseMatrix<double> infinite_elements(const HexMesh& mesh, const SoilProfile& site) {
   const ElasticityAt D = [&](const Eigen::Vector3d& p) {
-    const Material& m = site.at_depth(-p.z());
+    const Material& m = site.at(p.x(), p.y(), -p.z());
     return isotropic_elasticity(m.lame_lambda(), m.shear_modulus());
   };
   std::vector<Eigen::Triplet<double>> k;
@@ -110,7 +110,7 @@ Eigen::MatrixXd infinite_element_stiffness(const FaceNodes& face, const Eigen::V
 
 Eigen::SparseMatrix<double> infinite_elements(const NodalMesh& mesh, const SoilProfile& site) {
   const ElasticityAt D = [&](const Eigen::Vector3d& p) {
-    const Material& m = site.at_depth(-p.z());
+    const Material& m = site.at(p.x(), p.y(), -p.z());
     return isotropic_elasticity(m.lame_lambda(), m.shear_modulus());
   };
   const int n = mesh.order() + 1;

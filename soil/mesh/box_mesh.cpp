@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <map>
 #include <stdexcept>
 
@@ -23,16 +24,19 @@ int cells_along(double length, double h, int levels) {
 }
 
 // The node planes' depths from `top` to `bottom`, each interface among them, no cell thicker
-// than `h`.
+// than `h` where dipping interfaces have moved them (`thickening` at a lattice depth: the most
+// its cells thicken).
 std::vector<double> depth_planes(double top, double bottom, double h,
-                                 const std::vector<double>& interfaces) {
+                                 const std::vector<double>& interfaces,
+                                 const std::function<double(double)>& thickening) {
   std::vector<double> stops{top};
   for (double d : interfaces)  // (ascending; one stop for planes closer than 1e-9 h)
     if (d > stops.back() + 1e-9 * h && d < bottom - 1e-9 * h) stops.push_back(d);
   stops.push_back(bottom);
   std::vector<double> planes{top};
   for (std::size_t i = 0; i + 1 < stops.size(); ++i) {
-    const int n = std::max(1, static_cast<int>(std::ceil((stops[i + 1] - stops[i]) / h - 1e-9)));
+    const double gap = (stops[i + 1] - stops[i]) * thickening(0.5 * (stops[i] + stops[i + 1]));
+    const int n = std::max(1, static_cast<int>(std::ceil(gap / h - 1e-9)));
     for (int k = 1; k < n; ++k) planes.push_back(stops[i] + (stops[i + 1] - stops[i]) * k / n);
     planes.push_back(stops[i + 1]);
   }
@@ -90,6 +94,91 @@ std::vector<double> topography_planes(const BoxSpec& s) {
   return planes;
 }
 
+// Depth planes that stay or tilt (the surface, the interfaces, the bottom) and where each
+// lies under (x, y): the nodes between two move along z in proportion. The moves are linear
+// across the box, so its corners bound how much the cells between two planes thin or thicken.
+class DepthAnchors {
+ public:
+  explicit DepthAnchors(const BoxSpec& s) {
+    add(0, Eigen::Vector2d::Zero());
+    for (double d : s.interfaces) add(d, Eigen::Vector2d::Zero());
+    for (const DippingPlane& p : s.dipping) add(p.depth, p.gradient);
+    add(s.depth, Eigen::Vector2d::Zero());
+    std::sort(anchors_.begin(), anchors_.end(),
+              [](const Anchor& a, const Anchor& b) { return a.depth < b.depth; });
+    const double x0 = s.centre.x() - s.half_length, x1 = s.centre.x() + s.half_length;
+    const double y0 = s.half ? s.centre.y() : s.centre.y() - s.half_width,
+                 y1 = s.centre.y() + s.half_width;
+    corners_ = {Eigen::Vector2d(x0, y0), Eigen::Vector2d(x0, y1), Eigen::Vector2d(x1, y0),
+                Eigen::Vector2d(x1, y1)};
+  }
+  bool any_dip() const {
+    return std::any_of(anchors_.begin(), anchors_.end(),
+                       [](const Anchor& a) { return !a.gradient.isZero(); });
+  }
+  // The depth a lattice depth d takes under (x, y).
+  double depth(double d, double x, double y) const {
+    if (d <= 0 || d >= anchors_.back().depth) return d;
+    const std::size_t j = interval(d);
+    const Anchor &a = anchors_[j - 1], &b = anchors_[j];
+    const double ta = a.at(x, y), tb = b.at(x, y);
+    return ta + (d - a.depth) * (tb - ta) / (b.depth - a.depth);
+  }
+  // The most the cells about lattice depth d thicken (1 where nothing dips).
+  double largest_ratio(double d) const {
+    if (d <= 0 || d >= anchors_.back().depth) return 1;
+    double r = 0;
+    for (const auto& c : corners_) r = std::max(r, ratio(interval(d), c));
+    return r;
+  }
+  // The least ratio of the cells' thickness to the lattice's.
+  double least_ratio() const {
+    double least = 1;
+    for (std::size_t j = 1; j < anchors_.size(); ++j)
+      for (const auto& c : corners_) least = std::min(least, ratio(j, c));
+    return least;
+  }
+  // Refuses planes that cross or come within a quarter of their distance at x = y = 0 (the
+  // lattice gives the thickened cells more planes, the thinned ones thin the step).
+  void check() const {
+    for (std::size_t j = 1; j < anchors_.size(); ++j)
+      for (const auto& c : corners_)
+        if (!(ratio(j, c) >= 0.25))
+          throw std::invalid_argument(
+              "box mesh: a dipping interface comes within a quarter of its distance at x = y = "
+              "0 of the plane above or below it (or crosses it) at the box's corner (" +
+              std::to_string(c.x()) + ", " + std::to_string(c.y()) +
+              "): dip it less or shrink the box");
+  }
+
+ private:
+  struct Anchor {
+    double depth;
+    Eigen::Vector2d gradient;
+    double at(const Eigen::Vector2d& p) const { return depth + gradient.dot(p); }
+    double at(double x, double y) const { return at(Eigen::Vector2d(x, y)); }
+  };
+  std::size_t interval(double d) const {
+    std::size_t j = 1;
+    while (j + 1 < anchors_.size() && anchors_[j].depth < d) ++j;
+    return j;
+  }
+  double ratio(std::size_t j, const Eigen::Vector2d& c) const {
+    return (anchors_[j].at(c) - anchors_[j - 1].at(c)) /
+           (anchors_[j].depth - anchors_[j - 1].depth);
+  }
+  void add(double d, const Eigen::Vector2d& g) {
+    for (Anchor& a : anchors_)
+      if (std::abs(a.depth - d) < 1e-9) {
+        if (!g.isZero()) a.gradient = g;
+        return;
+      }
+    anchors_.push_back({d, g});
+  }
+  std::vector<Anchor> anchors_;
+  std::array<Eigen::Vector2d, 4> corners_;
+};
+
 struct Lattice {
   std::vector<double> x, y;                 // the surface level's planes
   std::vector<double> x_base, y_base;       // the lattice the coarser levels take every 2^L-th of
@@ -118,9 +207,11 @@ Lattice lattice(const BoxSpec& s) {
     interfaces.push_back(s.topography.height);
     std::sort(interfaces.begin(), interfaces.end());
   }
+  const DepthAnchors anchors(s);
   for (int level = 0; level <= levels; ++level) {
     const double bottom = level < levels ? tops[level + 1] : s.depth;
-    l.depths.push_back(depth_planes(tops[level], bottom, h * (1 << level), interfaces));
+    l.depths.push_back(depth_planes(tops[level], bottom, h * (1 << level), interfaces,
+                                    [&](double d) { return anchors.largest_ratio(d); }));
   }
   if (s.topography.kind == Topography::Kind::embankment) {
     const int n = std::max(1, static_cast<int>(std::ceil(s.topography.height / h - 1e-9)));
@@ -204,6 +295,9 @@ class BoxBuilder {
     }
     add_fill(any_refined ? 1 : 0);
     if (!any_refined && levels == 1) mesh_.levels.clear();
+    const DepthAnchors anchors(s_);
+    if (anchors.any_dip())
+      for (Eigen::Vector3d& p : mesh_.nodes) p.z() = -anchors.depth(-p.z(), p.x(), p.y());
     for (Eigen::Vector3d& p : mesh_.nodes) p = shaped(s_, p);
     orient_surface();
     return std::move(mesh_);
@@ -330,8 +424,12 @@ void check(const BoxSpec& s) {
     throw std::invalid_argument("box mesh: the half-length, half-width and depth must be positive");
   if (!(s.element_size > 0))
     throw std::invalid_argument("box mesh: the element size must be positive");
+  DepthAnchors(s).check();
   const Topography& t = s.topography;
   if (t.flat()) return;
+  if (!s.dipping.empty())
+    throw std::invalid_argument(
+        "box mesh: dipping interfaces under an embankment or cutting are not modelled yet");
   if (!(t.height > 0 && t.top_width > 0 && t.slope >= 0))
     throw std::invalid_argument(
         "box mesh: an embankment's or cutting's height and width must be positive, its slope "
@@ -371,6 +469,7 @@ double box_thinnest_cell(const BoxSpec& spec) {
     thinnest *= t.road_half_width() / t.foot_half_width();
   else if (t.kind == Topography::Kind::cutting)
     thinnest *= 1 - t.slope * t.height / t.cutting_reach(spec.element_size);
+  thinnest *= DepthAnchors(spec).least_ratio();
   return spec.refined.empty() ? thinnest : 0.5 * thinnest;
 }
 

@@ -29,6 +29,13 @@ struct VoidRegion {
   double x_min, x_max, y_min, y_max, depth;  // from the surface down to depth
 };
 
+// A layer interface that dips: the plane through `depth` at x = y = 0 (one of the spec's
+// interfaces), deeper by `gradient` per metre along x and y.
+struct DippingPlane {
+  double depth;
+  Eigen::Vector2d gradient;
+};
+
 struct BoxSpec {
   Eigen::Vector2d centre = Eigen::Vector2d::Zero();  // on the surface
   double half_length = 0;                            // along x, each side [m]
@@ -46,6 +53,11 @@ struct BoxSpec {
   // An embankment or a cutting across the road (topography.h): its slopes' feet and tops are
   // node planes, a cutting's depth an interface; the surface faces follow the shaped ground.
   Topography topography;
+  // Dipping interfaces: their node planes tilted onto them, the nodes between an interface and
+  // the next node plane that stays (the surface, a horizontal interface, the bottom) moved
+  // along z in proportion, as many planes between as the thickest part needs; planes that come
+  // within a quarter of their distance at x = y = 0 are refused.
+  std::vector<DippingPlane> dipping;
 };
 
 // Throws std::invalid_argument for sizes that are not positive, or two feature planes that

@@ -126,6 +126,11 @@ BoxSpec box_spec(const RunDescription& run, const DomainLayout& layout,
     deepest = std::max(deepest, f.depth[1]);
   }
   b.topography = run.site.topography();
+  for (std::size_t i = 0; i < run.site.layers().size(); ++i)
+    if (run.site.layers()[i].dips()) {
+      const auto& g = run.site.layers()[i].bottom_gradient;
+      b.dipping.push_back({run.site.interface_depth(i, 0, 0), {g[0], g[1]}});
+    }
   if (b.topography.kind == Topography::Kind::cutting)
     deepest = std::max(deepest, b.topography.height);
   // (Features that touch share a depth: one plane.)
@@ -214,6 +219,8 @@ std::string symmetry_obstacle(const RunDescription& run, const Eigen::Vector2d& 
       return "the tyre loads of " + run.load_cases[i].file +
              " are not mirror images about the centre line";
   if (run.pulse && std::abs(run.pulse->y - c.y()) > 1e-12) return "the test load is off the plane";
+  for (const Layer& l : run.site.layers())
+    if (l.bottom_gradient[1] != 0) return "a layer's interface dips across the road";
   if (!run.site.topography().flat() && std::abs(run.site.topography().centre_y - c.y()) > 1e-9)
     return "the embankment or cutting is not centred on the centre line";
   // Each feature its own mirror image, or another's (a trench on each side of the road).
@@ -278,7 +285,16 @@ DomainLayout plan_domain(const RunDescription& run, const Resolution& resolution
     layout.symmetry_note = symmetry_obstacle(run, c, loads);
     layout.mesh.half = layout.symmetry_note.empty();
   }
-  if (box) layout.box = box_spec(run, layout, loads);
+  if (box) {
+    layout.box = box_spec(run, layout, loads);
+    // The lattice's own checks (features' planes, an embankment's or cutting's shape, dipping
+    // interfaces), named by the run file.
+    try {
+      box_element_count(layout.box);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(fmt::format("{}: site: {}", run.file, e.what()));
+    }
+  }
   if (layout.absorbing_layer > 0 && layout.absorbing_layer < 2 * resolution.element_size * 0.999)
     layout.warnings.push_back(fmt::format(
         "the absorbing layer ({:.2f} m) is thinner than two elements ({:.2f} m): its echo grows "

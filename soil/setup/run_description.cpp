@@ -114,6 +114,21 @@ RunDescription::Pavement add_pavement(const Object& s, const std::string& file,
   return given;
 }
 
+// A layer's bottom dipping by dip_deg towards dip_direction_deg (0: +x along the road, 90: +y
+// across it, the default): d(depth)/dx and d(depth)/dy.
+std::array<double, 2> bottom_gradient(const Object& layer) {
+  if (!layer.has("dip_deg")) {
+    if (layer.has("dip_direction_deg")) layer.fail("dip_direction_deg", "needs dip_deg");
+    return {0, 0};
+  }
+  constexpr double degree = 3.14159265358979323846 / 180;
+  const double dip = layer.in_range("dip_deg", 0, 45, "must be in [0, 45) degrees");
+  const double towards = layer.has("dip_direction_deg") ? layer.number("dip_direction_deg") : 90;
+  const double slope = std::tan(dip * degree);
+  const double gx = slope * std::cos(towards * degree), gy = slope * std::sin(towards * degree);
+  return {std::abs(gx) < 1e-15 ? 0.0 : gx, std::abs(gy) < 1e-15 ? 0.0 : gy};
+}
+
 // site.topography: an embankment carrying the road or a cutting with the road in it, across y.
 void add_topography(const Object& site, SoilProfile& profile) {
   const Object t =
@@ -186,9 +201,11 @@ RunDescription parse_run_description(const std::string& text, const std::string&
   if (s.has("layers")) {
     if (!s.at("layers").is_array()) s.fail("layers", "must be an array");
     for (std::size_t i = 0; i < s.at("layers").size(); ++i) {
-      const Object l(s.at("layers")[i], fmt::format("site.layers[{}]", i), file,
-                     {"thickness", "cs", "cp", "nu", "rho", "damping"});
+      const Object l(
+          s.at("layers")[i], fmt::format("site.layers[{}]", i), file,
+          {"thickness", "cs", "cp", "nu", "rho", "damping", "dip_deg", "dip_direction_deg"});
       layers.push_back({l.positive("thickness"), material(l)});
+      layers.back().bottom_gradient = bottom_gradient(l);
     }
   }
   std::vector<SiteFeature> strips;
@@ -218,7 +235,7 @@ RunDescription parse_run_description(const std::string& text, const std::string&
   // By default a layered site gets the box, whose cells no interface cuts (measured on the
   // two-layer site: 1.2-1.6 % RMS at 2-16 m, where the hemisphere's shell misses 3 % at 2 m), and
   // the homogeneous half-space the hemisphere (its shell the cheaper for the same reach).
-  const bool shaped = !r.site.features().empty() || !r.site.topography().flat();
+  const bool shaped = !r.site.features().empty() || !r.site.topography().flat() || r.site.dipping();
   if (!r.site.layers().empty() || shaped) r.domain_shape = DomainShape::box;
   if (d.has("shape")) {
     const std::string shape = d.text("shape");
@@ -226,8 +243,8 @@ RunDescription parse_run_description(const std::string& text, const std::string&
       r.domain_shape = DomainShape::box;
     else if (shape == "hemisphere" && shaped)
       d.fail("shape",
-             "a hemisphere cannot hold site.features or site.topography: they need the box "
-             "(\"box\")");
+             "a hemisphere cannot hold site.features, site.topography or dipping layers: they "
+             "need the box (\"box\")");
     else if (shape == "hemisphere")
       r.domain_shape = DomainShape::hemisphere;
     else

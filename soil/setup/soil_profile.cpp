@@ -49,11 +49,24 @@ const Material& SoilProfile::at_depth(double depth) const {
   return half_space_;
 }
 
+double SoilProfile::interface_depth(std::size_t i, double x, double y) const {
+  double depth = 0;
+  for (std::size_t k = 0; k <= i; ++k) depth += layers_[k].thickness;
+  return depth + layers_[i].bottom_gradient[0] * x + layers_[i].bottom_gradient[1] * y;
+}
+
+bool SoilProfile::dipping() const {
+  return std::any_of(layers_.begin(), layers_.end(), [](const Layer& l) { return l.dips(); });
+}
+
 const Material& SoilProfile::at(double x, double y, double depth) const {
   for (const SiteFeature& f : features_)
     if (f.kind == SiteFeature::Kind::block && f.contains(x, y, depth)) return f.material;
   if (depth < 0 && topography_.kind == Topography::Kind::embankment) return fill_;
-  return at_depth(depth);
+  if (!dipping()) return at_depth(depth);
+  for (std::size_t i = 0; i < layers_.size(); ++i)
+    if (depth < interface_depth(i, x, y)) return layers_[i].material;
+  return half_space_;
 }
 
 // Every material of the site: the layers', the half-space's, the blocks', an embankment's fill.

@@ -1,7 +1,7 @@
 #pragma once
-// The ground: horizontal layers over a half-space, each linear elastic with hysteretic
-// damping ratio xi, and the blocks and trenches in it. Depth is measured downwards from the
-// surface (z = 0, z up).
+// The ground: layers over a half-space (their interfaces horizontal or dipping planes), each
+// linear elastic with hysteretic damping ratio xi, and the blocks and trenches in it. Depth is
+// measured downwards from the original ground's surface (z = 0, z up).
 #include <array>
 #include <optional>
 #include <string>
@@ -28,8 +28,12 @@ struct Material {
 };
 
 struct Layer {
-  double thickness;  // [m]
+  double thickness;  // [m] (under x = y = 0 where its bottom dips)
   Material material;
+  // A dipping bottom interface: its depth grows by these per metre along x and y (the plane
+  // through its depth at x = y = 0); zero: horizontal.
+  std::array<double, 2> bottom_gradient{0, 0};
+  bool dips() const { return bottom_gradient[0] != 0 || bottom_gradient[1] != 0; }
 };
 
 // The ground's geometry beyond its layers, aligned with the axes (x along the road, y across,
@@ -52,7 +56,11 @@ struct SiteFeature {
 class SoilProfile {
  public:
   SoilProfile(std::vector<Layer> layers, Material half_space);
+  // By depth alone, the interfaces where they lie under x = y = 0.
   const Material& at_depth(double depth) const;
+  // The depth of the bottom of layer `i` under (x, y) [m].
+  double interface_depth(std::size_t i, double x, double y) const;
+  bool dipping() const;  // any interface not horizontal
   // The material at a point: a block's where one holds it, an embankment's fill above the
   // original ground (depth < 0), else its layer's.
   const Material& at(double x, double y, double depth) const;

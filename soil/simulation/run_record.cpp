@@ -24,6 +24,7 @@ json site(const SoilProfile& profile, const std::optional<RunDescription::Paveme
   for (const auto& l : profile.layers()) {
     json layer = material(l.material);
     layer["thickness_m"] = l.thickness;
+    if (l.dips()) layer["bottom_gradient"] = l.bottom_gradient;  // d(depth)/dx, d(depth)/dy
     layers.push_back(layer);
   }
   json j = {{"layers", layers}, {"halfspace", material(profile.half_space())}};

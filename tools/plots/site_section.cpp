@@ -77,10 +77,15 @@ int main(int argc, char** argv) {
                            -d1, y0, -d0);
       deepest = std::max(deepest, d1 + 2);
     }
+    // Interfaces at the receivers' x (the first's): a dipping one's depth varies along y.
+    const double x = ppv.numbers("x_m").front();
     double top = 0;
     for (const auto& l : record.at("site").at("layers")) {
       top += l.at("thickness_m").get<double>();
-      lines += fmt::format("{} {}\n{} {}\n\n", lo, -top, hi, -top);
+      double gx = 0, gy = 0;
+      if (l.contains("bottom_gradient")) gx = l["bottom_gradient"][0], gy = l["bottom_gradient"][1];
+      lines += fmt::format("{} {}\n{} {}\n\n", lo, -(top + gx * x + gy * lo), hi,
+                           -(top + gx * x + gy * hi));
     }
     deepest = std::max(deepest, std::min(top + 3, 30.0));
     if (!shape.flat) deepest = std::max(deepest, 3 * shape.height);

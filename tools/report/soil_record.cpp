@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
 #include <fstream>
 #include <ostream>
 #include <stdexcept>
@@ -71,7 +72,8 @@ std::string mesh_text(const nlohmann::json& r, const nlohmann::json& m) {
                      3 * m.at("gll_nodes").get<long>());
 }
 
-std::string domain_text(const nlohmann::json& m, const nlohmann::json& border) {
+std::string domain_text(const nlohmann::json& m, const nlohmann::json& site,
+                        const nlohmann::json& border) {
   if (!is_box(m))
     return fmt::format("| domain | {} of radius {:.1f} m around the bump; {} |\n",
                        m.at("kind").get<std::string>(), m.at("radius_m").get<double>(),
@@ -86,6 +88,16 @@ std::string domain_text(const nlohmann::json& m, const nlohmann::json& border) {
         x.is_null() ? "" : fmt::format("x {} to {} m, ", x[0].get<double>(), x[1].get<double>()),
         f.at("y_m")[0].get<double>(), f.at("y_m")[1].get<double>(),
         f.at("depth_m")[0].get<double>(), f.at("depth_m")[1].get<double>());
+  }
+  const auto& layers = site.at("layers");
+  for (std::size_t i = 0; i < layers.size(); ++i) {
+    if (!layers[i].contains("bottom_gradient")) continue;
+    const double gx = layers[i].at("bottom_gradient")[0], gy = layers[i].at("bottom_gradient")[1];
+    features += fmt::format(
+        "; layer {}'s bottom dipping {:.1f} degrees towards {:.0f} degrees "
+        "(0: along the road, 90: across it)",
+        i + 1, std::atan(std::hypot(gx, gy)) * 180 / 3.14159265358979323846,
+        std::atan2(gy, gx) * 180 / 3.14159265358979323846);
   }
   const auto t = m.value("topography", nlohmann::json());
   if (t.is_object())
@@ -157,7 +169,7 @@ void write_soil_model(std::ostream& out, const nlohmann::json& record, const std
       << "| site | " << site << " |\n"
       << "| damping | " << damping_text(record.at("damping"), r.at("fmax_hz").get<double>())
       << " |\n"
-      << mesh_text(r, m) << domain_text(m, record.at("border"))
+      << mesh_text(r, m) << domain_text(m, record.at("site"), record.at("border"))
       << fmt::format(
              "| time | {:.0f} steps of {:.3g} s: setup {:.1f} s, stepping {:.1f} s "
              "({:.3g} s per step), peak memory {:.0f} MB |\n\n",

@@ -1,0 +1,122 @@
+// A dipping layer interface (site.layers[i].dip_deg): the box's node planes tilted onto it
+// (mesh/box_mesh.h). Checked by hand and by physics: the cells still fill the box, none is cut
+// by the dipping plane, none is thicker than the element size, the finer cells' nodes lie on
+// the coarser faces they hang on; an interface between two equal materials changes nothing
+// (the distorted mesh against the flat one); reciprocity across a dipping interface.
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "mesh/box_mesh.h"
+#include "mesh/hex8_element.h"
+#include "mesh/nodal_mesh.h"
+#include "stepped_runs.h"
+
+using namespace soil;
+using namespace soil::testing;
+
+namespace {
+
+// An interface 3 m deep under x = y = 0 dipping 8 degrees towards +y, a horizontal one at
+// 6 m, cells coarser below 8 m and halved near a load.
+BoxSpec dipping_box() {
+  BoxSpec s;
+  s.half_length = 8, s.half_width = 10, s.depth = 12;
+  s.element_size = 1;
+  s.interfaces = {3, 6};
+  s.coarsening_depths = {8};
+  s.refined = {{-2.0, 2.0, -1.5, 1.5, 1.0}};
+  s.dipping = {{3, {0, std::tan(8 * 3.14159265358979323846 / 180)}}};
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("dipping interface: cells fill the box, none cut by the plane or thicker than a cell") {
+  const BoxSpec s = dipping_box();
+  const HexMesh m = make_box_mesh(s);
+  const double g = s.dipping[0].gradient.y();
+  double volume = 0;
+  for (const auto& e : m.elements) {
+    ElementNodes x;
+    for (int a = 0; a < 8; ++a) x.row(a) = m.nodes[e[a]].transpose();
+    volume += hex8_lumped_mass(x, 1.0).sum();
+    // Each vertex on one side of the plane depth = 3 + g y (or on it).
+    double below = -1e9, above = 1e9, top = -1e9, bottom = 1e9;
+    for (int v : e) {
+      const Eigen::Vector3d& p = m.nodes[v];
+      const double off = -p.z() - (3 + g * p.y());
+      below = std::max(below, off), above = std::min(above, off);
+      top = std::max(top, p.z()), bottom = std::min(bottom, p.z());
+    }
+    CHECK_FALSE((above < -1e-9 && below > 1e-9));
+    // Above the coarser level no cell is thicker than the element size.
+    if (-top < 7.5) CHECK(top - bottom <= 1 + 1e-9);
+  }
+  CHECK(volume == Approx(2 * s.half_length * 2 * s.half_width * s.depth).epsilon(1e-12));
+  const NodalMesh n = make_nodal_mesh(make_box_mesh(s), 4);
+  REQUIRE(n.hanging.size() > 100);
+  double worst = 0;
+  for (const HangingNode& h : n.hanging) {
+    Eigen::Vector3d x = Eigen::Vector3d::Zero();
+    for (std::size_t i = 0; i < h.masters.size(); ++i) x += h.weights[i] * n.nodes[h.masters[i]];
+    worst = std::max(worst, (x - n.nodes[h.node]).norm());
+  }
+  CHECK(worst < 1e-9);
+}
+
+TEST_CASE("dipping interface: planes that cross or come too close are refused") {
+  BoxSpec s = dipping_box();
+  s.dipping[0].gradient.y() = 0.3;  // rises to 0 m at y = -10
+  CHECK_THROWS_AS(make_box_mesh(s), std::invalid_argument);
+}
+
+namespace {
+
+// A Ricker of 10 Hz at `source`, v_z at `receiver`, on a whole box of 12 m (1 m cells of order
+// 2, none refined near the load), under `layers` over a half-space of c_s 250.
+std::vector<double> trace(const std::string& layers, const std::array<double, 2>& source,
+                          const std::array<double, 2>& receiver) {
+  return vertical_velocity(stepped_run(fmt::format(
+                                           R"({{"site": {{"layers": [{}],
+                  "halfspace": {{"cs": 250, "nu": 0.3333333333333333, "rho": 1900, "damping": 0}}}},
+          "domain": {{"shape": "box", "radius": 12, "centre": [0, 0], "symmetry": false}},
+          "resolution": {{"fmax": 20, "order": 2, "element_size": 1, "near_load_refinement": 0}},
+          "time": {{"duration": 0.2, "step": 1.25e-4}},
+          "load": {{"pulse": {{"kind": "ricker", "frequency": 10, "amplitude": 1000, "half_size": 0.05, "x": {}, "y": {}}}}},
+          "receivers": {{"points": [[{}, {}]]}}}})",
+                                           layers, source[0], source[1], receiver[0], receiver[1]))
+                               .receivers,
+                           0);
+}
+
+}  // namespace
+
+// The half-space's own material above an interface dipping 8 degrees across the road: the
+// cells above it thinned and thickened to 0.44-1.56 of their lattice's at the box's sides
+// (more planes where they thicken), the response as the flat mesh's. Measured: 0.084 and
+// 0.13 % RMS at 4.5 m up and down the dip.
+TEST_CASE("dipping interface: between equal materials, the flat ground's response", "[dipping]") {
+  const std::string same = R"("cs": 250, "nu": 0.3333333333333333, "rho": 1900, "damping": 0)";
+  for (const std::array<double, 2> receiver : {std::array<double, 2>{0.5, 4.5}, {0.5, -4.5}}) {
+    const auto flat = trace(fmt::format(R"({{"thickness": 3, {}}})", same), {0.5, 0.5}, receiver);
+    const auto dipping =
+        trace(fmt::format(R"({{"thickness": 3, "dip_deg": 8, "dip_direction_deg": 90, {}}})", same),
+              {0.5, 0.5}, receiver);
+    const double e = rms_difference(dipping, flat);
+    INFO("receiver at y = " << receiver[1] << ": RMS difference " << 100 * e << " %");
+    CHECK(e < 0.02);
+  }
+}
+
+// Betti-Rayleigh reciprocity across a soft layer whose bottom dips 8 degrees along the road
+// (one side over 2.4 m, the other over 3.5 m of it). Measured: 0.0064 % RMS.
+TEST_CASE("dipping interface: reciprocity across it, source and receiver swapped", "[dipping]") {
+  const std::string layer =
+      R"({"thickness": 3, "cs": 150, "nu": 0.3333333333333333, "rho": 1800, "damping": 0,
+          "dip_deg": 8, "dip_direction_deg": 0})";
+  const std::array<double, 2> a{-4.5, 0.5}, b{3.5, -2.5};
+  const auto ab = trace(layer, a, b), ba = trace(layer, b, a);
+  const double e = rms_difference(ab, ba);
+  INFO("RMS difference " << 100 * e << " %");
+  CHECK(e < 0.01);
+}
