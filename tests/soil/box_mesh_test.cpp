@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "mesh/nodal_mesh.h"
+#include "mesh_checks.h"
 
 using namespace soil;
 
@@ -81,13 +82,7 @@ TEST_CASE("box mesh: hanging nodes where sizes meet interpolate a linear field e
   const NodalMesh m = make_nodal_mesh(make_box_mesh(layered_box(false)), 4);
   // Both the refined cells' faces and the coarser level's carry hanging nodes.
   REQUIRE(m.hanging.size() > 100);
-  double worst = 0;
-  for (const HangingNode& h : m.hanging) {
-    Eigen::Vector3d x = Eigen::Vector3d::Zero();
-    for (std::size_t i = 0; i < h.masters.size(); ++i) x += h.weights[i] * m.nodes[h.masters[i]];
-    worst = std::max(worst, (x - m.nodes[h.node]).norm());
-  }
-  CHECK(worst < 1e-9);
+  CHECK(soil::testing::worst_hanging_offset(m) < 1e-9);
   // Every node of a refined cell's corner that lies inside a coarser face hangs.
   bool refined_hangs = false;
   for (const HangingNode& h : m.hanging)

@@ -7,8 +7,8 @@
 #include <cmath>
 
 #include "mesh/box_mesh.h"
-#include "mesh/hex8_element.h"
 #include "mesh/nodal_mesh.h"
+#include "mesh_checks.h"
 #include "stepped_runs.h"
 
 using namespace soil;
@@ -35,11 +35,7 @@ TEST_CASE("dipping interface: cells fill the box, none cut by the plane or thick
   const BoxSpec s = dipping_box();
   const HexMesh m = make_box_mesh(s);
   const double g = s.dipping[0].gradient.y();
-  double volume = 0;
   for (const auto& e : m.elements) {
-    ElementNodes x;
-    for (int a = 0; a < 8; ++a) x.row(a) = m.nodes[e[a]].transpose();
-    volume += hex8_lumped_mass(x, 1.0).sum();
     // Each vertex on one side of the plane depth = 3 + g y (or on it).
     double below = -1e9, above = 1e9, top = -1e9, bottom = 1e9;
     for (int v : e) {
@@ -52,16 +48,10 @@ TEST_CASE("dipping interface: cells fill the box, none cut by the plane or thick
     // Above the coarser level no cell is thicker than the element size.
     if (-top < 7.5) CHECK(top - bottom <= 1 + 1e-9);
   }
-  CHECK(volume == Approx(2 * s.half_length * 2 * s.half_width * s.depth).epsilon(1e-12));
+  CHECK(cells_volume(m) == Approx(2 * s.half_length * 2 * s.half_width * s.depth).epsilon(1e-12));
   const NodalMesh n = make_nodal_mesh(make_box_mesh(s), 4);
   REQUIRE(n.hanging.size() > 100);
-  double worst = 0;
-  for (const HangingNode& h : n.hanging) {
-    Eigen::Vector3d x = Eigen::Vector3d::Zero();
-    for (std::size_t i = 0; i < h.masters.size(); ++i) x += h.weights[i] * n.nodes[h.masters[i]];
-    worst = std::max(worst, (x - n.nodes[h.node]).norm());
-  }
-  CHECK(worst < 1e-9);
+  CHECK(worst_hanging_offset(n) < 1e-9);
 }
 
 TEST_CASE("dipping interface: planes that cross or come too close are refused") {

@@ -8,8 +8,8 @@
 #include <cmath>
 
 #include "mesh/box_mesh.h"
-#include "mesh/hex8_element.h"
 #include "mesh/nodal_mesh.h"
+#include "mesh_checks.h"
 #include "stepped_runs.h"
 
 using namespace soil;
@@ -38,16 +38,6 @@ double surface_by_hand(const BoxSpec& s, double y) {
   return s.topography.kind == Topography::Kind::embankment ? z : -z;
 }
 
-double volume(const HexMesh& m) {
-  double v = 0;
-  for (const auto& e : m.elements) {
-    ElementNodes x;
-    for (int a = 0; a < 8; ++a) x.row(a) = m.nodes[e[a]].transpose();
-    v += hex8_lumped_mass(x, 1.0).sum();  // exact for trilinear cells
-  }
-  return v;
-}
-
 }  // namespace
 
 TEST_CASE("topography: the cells fill the shaped ground, the surface tiles the plan") {
@@ -58,7 +48,7 @@ TEST_CASE("topography: the cells fill the shaped ground, the surface tiles the p
     const HexMesh m = make_box_mesh(s);
     const double h = s.topography.height, trapezoid = h * (6 + 1.5 * h);
     const double box = 2 * s.half_length * 2 * s.half_width * s.depth;
-    CHECK(volume(m) ==
+    CHECK(cells_volume(m) ==
           Approx(box + (embankment ? 1 : -1) * trapezoid * 2 * s.half_length).epsilon(1e-12));
     double plan = 0;
     for (const SurfaceFace& f : m.surface) {
@@ -87,13 +77,7 @@ TEST_CASE("topography: finer cells' nodes lie on the coarser faces they hang on"
     INFO((kind == Topography::Kind::embankment ? "embankment" : "cutting"));
     const NodalMesh m = make_nodal_mesh(make_box_mesh(shaped_box(kind)), 4);
     REQUIRE(m.hanging.size() > 100);
-    double worst = 0;
-    for (const HangingNode& n : m.hanging) {
-      Eigen::Vector3d x = Eigen::Vector3d::Zero();
-      for (std::size_t i = 0; i < n.masters.size(); ++i) x += n.weights[i] * m.nodes[n.masters[i]];
-      worst = std::max(worst, (x - m.nodes[n.node]).norm());
-    }
-    CHECK(worst < 1e-9);
+    CHECK(worst_hanging_offset(m) < 1e-9);
   }
 }
 
