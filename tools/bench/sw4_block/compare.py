@@ -8,6 +8,7 @@ Prints JSON lines: receiver, rms_diff (RMS(soilfe - sw4)/RMS(sw4)), peak_diff
 (max|soilfe - sw4| / max|sw4|), shift_ms (lag of max cross-correlation, + = soilfe later),
 ppv_soilfe, ppv_sw4."""
 import sys, json, csv, os
+from sw4_receivers import lagrange_w
 import numpy as np
 FC = 20.0
 def low_pass(x, dt, fc=FC):
@@ -29,14 +30,6 @@ def low_pass_at(x, dt, t_out, fc=FC):
     wt = np.full(len(f), 2.0 / n); wt[0] = 1.0 / n
     if n % 2 == 0 and len(f) == n // 2 + 1: wt[-1] = 1.0 / n
     return (np.exp(2j * np.pi * np.outer(t_out, f)) @ (wt * w * X)).real
-def lagrange_w(f, nodes):
-    w = []
-    for a in nodes:
-        p = 1.0
-        for b in nodes:
-            if b != a: p *= (f - b) / (a - b)
-        w.append(p)
-    return w
 def read_sw4(path):
     d = np.loadtxt(path, comments="#")
     return d[:, 0], d[:, 3]

@@ -10,6 +10,7 @@ by compare.py: sw4 records at a grid node only, and picks it by floor(x/h), floo
 (EW::computeNearestGridPoint2), so each rec is written a quarter cell past its node.
 """
 import sys, json, math
+from sw4_receivers import receiver_lines
 name, h, block = sys.argv[1], eval(sys.argv[2]), int(sys.argv[3])
 D = float(sys.argv[4]) if len(sys.argv) > 4 else 15.0    # interior margin beyond sources/receivers/block
 L = float(sys.argv[5]) if len(sys.argv) > 5 else 10.0    # supergrid layer thickness
@@ -38,15 +39,8 @@ lines.append(f"source x={src[0]+X0:.12g} y={src[1]+Y0:.12g} z=0 fx=0 fy=0 fz=-10
 meta = {"h": h, "X0": X0, "Y0": Y0, "block": block, "gp": gp, "receivers": []}
 for k, (x, y) in enumerate(recs):
     fi, fj = (x + X0) / h, (y + Y0) / h
-    def stencil(f):
-        if abs(f - round(f)) < 1e-6: return [int(round(f))]
-        i0 = math.floor(f); return [i0 - 1, i0, i0 + 1, i0 + 2]
-    pts = []
-    for i in stencil(fi):
-        for j in stencil(fj):
-            fname = f"r{k}_{i}_{j}"
-            lines.append(f"rec x={(i+0.25)*h:.12g} y={(j+0.25)*h:.12g} z=0 file={fname} usgsformat=1 sacformat=0 variables=velocity nsew=0")
-            pts.append([fname, i, j])
+    rec_lines, pts = receiver_lines(k, fi, fj, h, "z=0")
+    lines += rec_lines
     meta["receivers"].append({"x": x, "y": y, "fi": fi, "fj": fj, "points": pts})
 open(f"{name}.in", "w").write("\n".join(lines) + "\n")
 json.dump(meta, open(f"{name}.json", "w"), indent=1)

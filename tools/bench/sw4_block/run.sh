@@ -9,20 +9,14 @@ HERE=$(cd "$(dirname "$0")" && pwd)
 SOILFE=${SOILFE:-$HERE/../../../build/soil/soilfe}
 ROOT=${WORK:-/tmp/sw4_block}
 mkdir -p "$ROOT/soilfe" "$ROOT/sw4runs"
-cp "$HERE"/*.py "$ROOT/" && cp "$HERE"/soilfe/*.json "$ROOT/soilfe/"
+cp "$HERE"/*.py "$HERE"/../sw4_common/*.py "$ROOT/" && cp "$HERE"/soilfe/*.json "$ROOT/soilfe/"
 cd "$ROOT"
 HS=${HS:-"1/3 1"}
 NP=${NP:-2}
 steps="${*:-build soilfe sw4 compare}"
 tag() { echo "$1" | tr -d '/' | sed 's/^/h/'; }   # 1/3 -> h13
-if [[ $steps == *build* ]] && [ ! -x build-sw4/sw4 ]; then
-  G=${SW4_GIT:-/work/.mirror/geodynamics+sw4/repo}
-  mkdir -p sw4 build-sw4
-  git --git-dir=$G archive HEAD src CMakeLists.txt configs wave.txt > /tmp/sw4src.$$.tar || true
-  tar -x -C sw4 -f /tmp/sw4src.$$.tar; rm -f /tmp/sw4src.$$.tar
-  (cd build-sw4 && cmake ../sw4 -DCMAKE_BUILD_TYPE=Release > cmake.log && make -j2 > make.log)
-  ln -sf bin/sw4 build-sw4/sw4 2>/dev/null || true
-fi
+. "$HERE/../sw4_common/build_sw4.sh"
+[[ $steps != *build* ]] || build_sw4
 SW4=$(ls $ROOT/build-sw4/bin/sw4 2>/dev/null || ls $ROOT/build-sw4/sw4)
 if [[ $steps == *soilfe* ]]; then
   cd $ROOT/soilfe

@@ -12,6 +12,7 @@ Prints JSON lines per receiver and component: rms_diff = RMS(test - ref) / RMS(r
 0 <= t <= 0.3 s, peak_diff = max|test - ref| / max|ref|, ppv_ratio = max|test| / max|ref|,
 shift_ms (lag of max cross-correlation, + = test later), corr."""
 import sys, json, csv, os, math, cmath
+from sw4_receivers import lagrange_w
 FC = 20.0
 def weight(f):
     if f <= 0.8 * FC: return 1.0
@@ -30,14 +31,6 @@ def low_pass_at(x, dt, t_out):
         terms.append((f, wt * weight(f) * X))
         k += 1
     return [sum((c * cmath.exp(2j * math.pi * f * t)).real for f, c in terms) for t in t_out]
-def lagrange_w(f, nodes):
-    w = []
-    for a in nodes:
-        p = 1.0
-        for b in nodes:
-            if b != a: p *= (f - b) / (a - b)
-        w.append(p)
-    return w
 def read_sw4(path):
     t, vy, vz = [], [], []
     for line in open(path):

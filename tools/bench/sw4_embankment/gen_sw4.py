@@ -5,9 +5,9 @@ usage: gen_sw4.py NAME H [REFINE_ZMAX] [MARGIN_M] [SG_WIDTH_M] [TOPO_ZMAX]
   REFINE_ZMAX  0: one spacing throughout; > 0: sw4 "refinement zmax=": H above that depth,
                2 H below it (the grid command's h)
 Frame: soilfe (x along the road, y across, z up, original ground z = 0) -> sw4 (X = x + X0,
-Y = y + Y0, Z = -z, positive down). X0, Y0 are multiples of 0.5 m, so for H = 0.5/2^k the
-embankment's kinks (y = +-3 crest edges, +-6 toes), the source and the receivers' y lie on
-grid lines (x = 0.25 on them for H <= 0.25).
+Y = y + Y0, Z = -z, positive down). X0, Y0 are whole metres, so for H = 1/2, 1/3, 1/4 the
+embankment's kinks (y = +-3 crest edges, +-6 toes) lie on grid lines (for H = 1/4 also the
+source and the receivers).
 Topography: `topography input=cartesian file=NAME.topo zmax=TOPO_ZMAX order=3 smooth=0`; the
 file (EW::extractTopographyFromCartesianFile: "Nx Ny", then Nx*Ny lines "x y elevation", x
 fastest, elevation positive up) samples the trapezoid on the grid's own y nodes, so sw4's
@@ -18,7 +18,8 @@ floor(q), floor(r) (EW::computeNearestGridPoint2), so each rec is written a quar
 its node; off-node receivers get a 4x4 patch that compare.py interpolates (Lagrange cubic).
 """
 import sys, json, math
-name, h = sys.argv[1], eval(sys.argv[2])
+from sw4_receivers import receiver_lines
+name, h = sys.argv[1], float(eval(sys.argv[2]))
 rz = float(sys.argv[3]) if len(sys.argv) > 3 else 0.0
 D = float(sys.argv[4]) if len(sys.argv) > 4 else 15.0    # interior margin beyond source/receivers
 L = float(sys.argv[5]) if len(sys.argv) > 5 else 10.0    # supergrid layer width
@@ -34,7 +35,7 @@ recs = [(0.25, 2.25), (0.25, 4.5), (0.25, 8.0), (0.25, -10.0)]
 xs = [r[0] for r in recs] + [src[0]]; ys = [r[1] for r in recs] + [src[1], -b, b]
 xmin, xmax = min(xs) - D - L, max(xs) + D + L
 ymin, ymax = min(ys) - D - L, max(ys) + D + L
-X0 = 0.5 * math.ceil(-xmin / 0.5); Y0 = 0.5 * math.ceil(-ymin / 0.5)
+X0 = float(math.ceil(-xmin)); Y0 = float(math.ceil(-ymin))
 NX = math.ceil((xmax + X0) / hc); NY = math.ceil((ymax + Y0) / hc)
 zbot = 20.0 + L; NZ = math.ceil(zbot / hc)
 LX, LY = NX * hc, NY * hc
@@ -66,15 +67,8 @@ meta = {"h": h, "X0": X0, "Y0": Y0, "refine_zmax": rz, "margin": D, "sg_width": 
         "topo_zmax": ZT, "receivers": []}
 for k, (x, y) in enumerate(recs):
     fi, fj = (x + X0) / h, (y + Y0) / h
-    def stencil(f):
-        if abs(f - round(f)) < 1e-6: return [int(round(f))]
-        i0 = math.floor(f); return [i0 - 1, i0, i0 + 1, i0 + 2]
-    pts = []
-    for i in stencil(fi):
-        for j in stencil(fj):
-            fname = f"r{k}_{i}_{j}"
-            lines.append(f"rec x={(i+0.25)*h:.12g} y={(j+0.25)*h:.12g} topodepth=0 file={fname} usgsformat=1 sacformat=0 variables=velocity nsew=0")
-            pts.append([fname, i, j])
+    rec_lines, pts = receiver_lines(k, fi, fj, h, "topodepth=0")
+    lines += rec_lines
     meta["receivers"].append({"x": x, "y": y, "z": surface(y), "fi": fi, "fj": fj, "points": pts})
 open(f"{name}.in", "w").write("\n".join(lines) + "\n")
 json.dump(meta, open(f"{name}.json", "w"), indent=1)

@@ -5,29 +5,23 @@
 # following tools/bench/sw4_block/. Writes under WORK (default /tmp/sw4_embankment). One heavy
 # job at a time (2 cores).
 # usage: run.sh [build] [soilfe] [sw4] [compare]   (default: all)
-#   RUNS="h0.5:0.5:0 h0.25:0.25:0 r125:0.125:4"  sw4 runs NAME:H:REFINE_ZMAX (gen_sw4.py)
-#   SOILFE_RUNS="o4_e1 o5_e1 o4_e075"           soilfe run files in soilfe/
-#   REF=r125                                     the sw4 run the others are compared with
+#   RUNS="..."   sw4 runs NAME:H:REFINE_ZMAX:MARGIN:SG_WIDTH (gen_sw4.py; see the default below)
+#   SOILFE_RUNS="o4_e1 o5_e1"                   soilfe run files in soilfe/ (o4_e075 also there, ~30 min)
+#   REF=s0.25                                    the sw4 run the others are compared with
 set -e
 HERE=$(cd "$(dirname "$0")" && pwd)
 SOILFE=${SOILFE:-$HERE/../../../build/soil/soilfe}
 ROOT=${WORK:-/tmp/sw4_embankment}
 mkdir -p "$ROOT/soilfe" "$ROOT/sw4runs"
-cp "$HERE"/*.py "$ROOT/" && cp "$HERE"/soilfe/*.json "$ROOT/soilfe/"
+cp "$HERE"/*.py "$HERE"/../sw4_common/*.py "$ROOT/" && cp "$HERE"/soilfe/*.json "$ROOT/soilfe/"
 cd "$ROOT"
-RUNS=${RUNS:-"h0.5:0.5:0 h0.25:0.25:0 r125:0.125:4"}
-SOILFE_RUNS=${SOILFE_RUNS:-"o4_e1 o5_e1 o4_e075"}
-REF=${REF:-r125}
+RUNS=${RUNS:-"h0.5:0.5:0:15:10 s0.5:0.5:0:8:8 s13:1/3:0:8:8 s0.25:0.25:0:8:8"}
+SOILFE_RUNS=${SOILFE_RUNS:-"o4_e1 o5_e1"}
+REF=${REF:-s0.25}
 NP=${NP:-2}
 steps="${*:-build soilfe sw4 compare}"
-if [[ $steps == *build* ]] && [ ! -x build-sw4/sw4 ]; then
-  G=${SW4_GIT:-/work/.mirror/geodynamics+sw4/repo}
-  mkdir -p sw4 build-sw4
-  git --git-dir=$G archive HEAD src CMakeLists.txt configs wave.txt > /tmp/sw4src.$$.tar || true
-  tar -x -C sw4 -f /tmp/sw4src.$$.tar; rm -f /tmp/sw4src.$$.tar
-  (cd build-sw4 && cmake ../sw4 -DCMAKE_BUILD_TYPE=Release > cmake.log && make -j2 > make.log)
-  [ -x build-sw4/sw4 ] || ln -sf bin/sw4 build-sw4/sw4 2>/dev/null || true
-fi
+. "$HERE/../sw4_common/build_sw4.sh"
+[[ $steps != *build* ]] || build_sw4
 SW4=$(ls $ROOT/build-sw4/bin/sw4 2>/dev/null || ls $ROOT/build-sw4/sw4)
 if [[ $steps == *soilfe* ]]; then
   cd $ROOT/soilfe
@@ -39,10 +33,10 @@ fi
 if [[ $steps == *sw4* ]]; then
   cd $ROOT/sw4runs
   for R in $RUNS; do
-    IFS=: read n H RZ <<< "$R"
-    /usr/bin/python3 ../gen_sw4.py $n $H $RZ
+    IFS=: read n H RZ D L <<< "$R"
+    /usr/bin/python3 ../gen_sw4.py $n $H $RZ $D $L
     rm -rf $n; mkdir -p $n
-    /usr/bin/time -f "$n %e s %M kB" -a -o times.txt mpirun --allow-run-as-root --oversubscribe -np $NP $SW4 $n.in > $n.log 2>&1
+    /usr/bin/time -f "$n %e s %M kB" -a -o times.txt mpirun --allow-run-as-root --oversubscribe -np $NP -x OMP_NUM_THREADS=1 $SW4 $n.in > $n.log 2>&1
   done
   cd $ROOT
 fi
