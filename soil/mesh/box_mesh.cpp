@@ -95,20 +95,22 @@ std::vector<double> topography_planes(const BoxSpec& s) {
 }
 
 // Depth planes that stay or tilt (the surface, the interfaces, the bottom) and where each
-// lies under (x, y): the nodes between two move along z in proportion. The moves are linear
-// across the box, so its corners bound how much the cells between two planes thin or thicken.
+// lies under (x, y): the nodes between two move along z in proportion. A dipping plane levels
+// off in the absorbing layer (`level_off`: x0, x1, y0, y1 of the box inside it, on the
+// coarsest lattice's lines): the ground is extruded through the layer along its normal (the
+// layer's stretch across cells tilted through it was measured unstable). The moves are linear
+// inside, so that box's corners bound how much the cells between two planes thin or thicken.
 class DepthAnchors {
  public:
-  explicit DepthAnchors(const BoxSpec& s) {
+  DepthAnchors(const BoxSpec& s, const std::array<double, 4>& level_off) : level_off_(level_off) {
     add(0, Eigen::Vector2d::Zero());
     for (double d : s.interfaces) add(d, Eigen::Vector2d::Zero());
     for (const DippingPlane& p : s.dipping) add(p.depth, p.gradient);
+    if (!s.dipping.empty() && s.absorbing_layer > 0) add(s.depth - s.absorbing_layer, {0, 0});
     add(s.depth, Eigen::Vector2d::Zero());
     std::sort(anchors_.begin(), anchors_.end(),
               [](const Anchor& a, const Anchor& b) { return a.depth < b.depth; });
-    const double x0 = s.centre.x() - s.half_length, x1 = s.centre.x() + s.half_length;
-    const double y0 = s.half ? s.centre.y() : s.centre.y() - s.half_width,
-                 y1 = s.centre.y() + s.half_width;
+    const auto [x0, x1, y0, y1] = level_off;
     corners_ = {Eigen::Vector2d(x0, y0), Eigen::Vector2d(x0, y1), Eigen::Vector2d(x1, y0),
                 Eigen::Vector2d(x1, y1)};
   }
@@ -121,7 +123,9 @@ class DepthAnchors {
     if (d <= 0 || d >= anchors_.back().depth) return d;
     const std::size_t j = interval(d);
     const Anchor &a = anchors_[j - 1], &b = anchors_[j];
-    const double ta = a.at(x, y), tb = b.at(x, y);
+    const Eigen::Vector2d inside(std::clamp(x, level_off_[0], level_off_[1]),
+                                 std::clamp(y, level_off_[2], level_off_[3]));
+    const double ta = a.at(inside), tb = b.at(inside);
     return ta + (d - a.depth) * (tb - ta) / (b.depth - a.depth);
   }
   // The most the cells about lattice depth d thicken (1 where nothing dips).
@@ -176,6 +180,7 @@ class DepthAnchors {
     anchors_.push_back({d, g});
   }
   std::vector<Anchor> anchors_;
+  std::array<double, 4> level_off_;
   std::array<Eigen::Vector2d, 4> corners_;
 };
 
@@ -184,7 +189,25 @@ struct Lattice {
   std::vector<double> x_base, y_base;       // the lattice the coarser levels take every 2^L-th of
   std::vector<std::vector<double>> depths;  // per level, its z planes (depths, top down)
   std::vector<double> fill_heights;         // an embankment's z planes from 0 up
+  std::array<double, 4> level_off{};        // where dipping planes level off (DepthAnchors)
 };
+
+// The box inside the absorbing layer, on the coarsest level's lines nearest its faces (the
+// whole box without a layer).
+std::array<double, 4> level_off_box(const BoxSpec& s, const Lattice& l, int levels) {
+  const std::size_t step = std::size_t(1) << levels;
+  auto nearest = [&](const std::vector<double>& lines, double v) {
+    double best = lines.front();
+    for (std::size_t i = 0; i < lines.size(); i += step)
+      if (std::abs(lines[i] - v) < std::abs(best - v)) best = lines[i];
+    return best;
+  };
+  const double a = s.absorbing_layer;
+  return {nearest(l.x_base, s.centre.x() - s.half_length + a),
+          nearest(l.x_base, s.centre.x() + s.half_length - a),
+          s.half ? l.y_base.front() : nearest(l.y_base, s.centre.y() - s.half_width + a),
+          nearest(l.y_base, s.centre.y() + s.half_width - a)};
+}
 
 Lattice lattice(const BoxSpec& s) {
   const std::vector<double> tops = level_tops(s);
@@ -203,11 +226,12 @@ Lattice lattice(const BoxSpec& s) {
   for (double y : topography_planes(s)) y_planes.push_back(y);
   place_planes(l.y_base, l.y, y_planes, h, "y");
   std::vector<double> interfaces = s.interfaces;
-  if (s.topography.kind == Topography::Kind::cutting) {
-    interfaces.push_back(s.topography.height);
-    std::sort(interfaces.begin(), interfaces.end());
-  }
-  const DepthAnchors anchors(s);
+  if (s.topography.kind == Topography::Kind::cutting) interfaces.push_back(s.topography.height);
+  if (!s.dipping.empty() && s.absorbing_layer > 0)
+    interfaces.push_back(s.depth - s.absorbing_layer);
+  std::sort(interfaces.begin(), interfaces.end());
+  l.level_off = level_off_box(s, l, levels);
+  const DepthAnchors anchors(s, l.level_off);
   for (int level = 0; level <= levels; ++level) {
     const double bottom = level < levels ? tops[level + 1] : s.depth;
     l.depths.push_back(depth_planes(tops[level], bottom, h * (1 << level), interfaces,
@@ -295,7 +319,7 @@ class BoxBuilder {
     }
     add_fill(any_refined ? 1 : 0);
     if (!any_refined && levels == 1) mesh_.levels.clear();
-    const DepthAnchors anchors(s_);
+    const DepthAnchors anchors(s_, l_.level_off);
     if (anchors.any_dip())
       for (Eigen::Vector3d& p : mesh_.nodes) p.z() = -anchors.depth(-p.z(), p.x(), p.y());
     for (Eigen::Vector3d& p : mesh_.nodes) p = shaped(s_, p);
@@ -424,7 +448,8 @@ void check(const BoxSpec& s) {
     throw std::invalid_argument("box mesh: the half-length, half-width and depth must be positive");
   if (!(s.element_size > 0))
     throw std::invalid_argument("box mesh: the element size must be positive");
-  DepthAnchors(s).check();
+  const Lattice l = lattice(s);
+  DepthAnchors(s, l.level_off).check();
   const Topography& t = s.topography;
   if (t.flat()) return;
   if (!s.dipping.empty())
@@ -453,6 +478,11 @@ HexMesh make_box_mesh(const BoxSpec& spec) {
   return BoxBuilder(spec).build();
 }
 
+std::array<double, 4> box_level_off(const BoxSpec& spec) {
+  check(spec);
+  return lattice(spec).level_off;
+}
+
 double box_thinnest_cell(const BoxSpec& spec) {
   check(spec);
   const Lattice l = lattice(spec);
@@ -469,7 +499,7 @@ double box_thinnest_cell(const BoxSpec& spec) {
     thinnest *= t.road_half_width() / t.foot_half_width();
   else if (t.kind == Topography::Kind::cutting)
     thinnest *= 1 - t.slope * t.height / t.cutting_reach(spec.element_size);
-  thinnest *= DepthAnchors(spec).least_ratio();
+  thinnest *= DepthAnchors(spec, l.level_off).least_ratio();
   return spec.refined.empty() ? thinnest : 0.5 * thinnest;
 }
 

@@ -58,7 +58,14 @@ struct BoxSpec {
   // along z in proportion, as many planes between as the thickest part needs; planes that come
   // within a quarter of their distance at x = y = 0 are refused.
   std::vector<DippingPlane> dipping;
+  // The absorbing layer's thickness [m] (0: none): dipping planes level off in it, the ground
+  // extruded through it along its normal, and no node moves below its top (a node plane then).
+  double absorbing_layer = 0;
 };
+
+// Where dipping interfaces level off (x0, x1, y0, y1: the box inside the absorbing layer, on
+// the coarsest cells' lines): the site's material follows the same planes.
+std::array<double, 4> box_level_off(const BoxSpec& spec);
 
 // Throws std::invalid_argument for sizes that are not positive, or two feature planes that
 // would take one node plane (closer than about an element size). Refined cells keep off the

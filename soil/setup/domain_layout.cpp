@@ -126,6 +126,7 @@ BoxSpec box_spec(const RunDescription& run, const DomainLayout& layout,
     deepest = std::max(deepest, f.depth[1]);
   }
   b.topography = run.site.topography();
+  b.absorbing_layer = layout.absorbing_layer;
   for (std::size_t i = 0; i < run.site.layers().size(); ++i)
     if (run.site.layers()[i].dips()) {
       const auto& g = run.site.layers()[i].bottom_gradient;

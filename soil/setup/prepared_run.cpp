@@ -55,6 +55,7 @@ PreparedRun prepare(const RunDescription& run, const PrepareOptions& options) {
   bumpwave::stop_if_interrupted("the run's estimate");
   if (p.layout.shape == DomainShape::box) {
     p.mesh = make_box_mesh(p.layout.box);
+    if (p.run.site.dipping()) p.run.site.set_level_off(box_level_off(p.layout.box));
     bumpwave::stop_if_interrupted("the mesh's construction");
     const Eigen::Vector3d inner =
         p.mesh.extent - Eigen::Vector3d::Constant(p.layout.absorbing_layer);

@@ -52,7 +52,8 @@ const Material& SoilProfile::at_depth(double depth) const {
 double SoilProfile::interface_depth(std::size_t i, double x, double y) const {
   double depth = 0;
   for (std::size_t k = 0; k <= i; ++k) depth += layers_[k].thickness;
-  return depth + layers_[i].bottom_gradient[0] * x + layers_[i].bottom_gradient[1] * y;
+  return depth + layers_[i].bottom_gradient[0] * std::clamp(x, level_off_[0], level_off_[1]) +
+         layers_[i].bottom_gradient[1] * std::clamp(y, level_off_[2], level_off_[3]);
 }
 
 bool SoilProfile::dipping() const {

@@ -58,8 +58,10 @@ class SoilProfile {
   SoilProfile(std::vector<Layer> layers, Material half_space);
   // By depth alone, the interfaces where they lie under x = y = 0.
   const Material& at_depth(double depth) const;
-  // The depth of the bottom of layer `i` under (x, y) [m].
+  // The depth of the bottom of layer `i` under (x, y) [m]; a dipping one levels off outside
+  // `set_level_off`'s box (x0, x1, y0, y1: the mesh's, inside its absorbing layer).
   double interface_depth(std::size_t i, double x, double y) const;
+  void set_level_off(const std::array<double, 4>& box) { level_off_ = box; }
   bool dipping() const;  // any interface not horizontal
   // The material at a point: a block's where one holds it, an embankment's fill above the
   // original ground (depth < 0), else its layer's.
@@ -95,6 +97,7 @@ class SoilProfile {
   std::vector<SiteFeature> features_;
   Topography topography_;
   Material fill_{};
+  std::array<double, 4> level_off_{-1e300, 1e300, -1e300, 1e300};
   std::optional<double> reference_frequency_;
   DampingModel damping_model_ = DampingModel::constant_q;
   DampingBand damping_band_;
