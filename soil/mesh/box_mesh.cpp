@@ -271,10 +271,13 @@ bool in_void(const BoxSpec& s, const Eigen::Vector3d& centre) {
          });
 }
 
-// By where the cell's centre lies on the shaped ground, its depth below the surface there.
-bool refined(const BoxSpec& s, const Eigen::Vector3d& lattice_centre) {
+// By where the cell's centre lies on the shaped ground, its depth below the surface there (a
+// ground cell under an embankment's fill by its top's: the tyres' near field reaches through
+// the fill into it, as into the surface cells of flat ground).
+bool refined(const BoxSpec& s, const Eigen::Vector3d& lattice_centre, double top) {
   const Eigen::Vector3d centre = shaped(s, lattice_centre);
-  const double depth = s.topography.surface(centre.y()) - centre.z();
+  const bool under = under_fill(s, lattice_centre.y()) && top <= 0;
+  const double depth = s.topography.surface(centre.y()) - (under ? top : centre.z());
   return std::any_of(s.refined.begin(), s.refined.end(), [&](const RefinedRegion& r) {
     return centre.x() > r.x_min && centre.x() < r.x_max && centre.y() > r.y_min &&
            centre.y() < r.y_max && depth < r.depth;
@@ -311,7 +314,8 @@ class BoxBuilder {
             const Eigen::Vector3d lo(xs[i], ys[j], -z[k + 1]),
                 hi(xs[i + step], ys[j + step], -z[k]);
             if (in_void(s_, 0.5 * (lo + hi))) continue;
-            if (level == 0 && static_cast<int>(k) < refinable && refined(s_, 0.5 * (lo + hi)))
+            if (level == 0 && static_cast<int>(k) < refinable &&
+                refined(s_, 0.5 * (lo + hi), hi.z()))
               add_split_cell(lo, hi);
             else
               add_cell(lo, hi, level + (any_refined ? 1 : 0));
@@ -349,7 +353,7 @@ class BoxBuilder {
         for (std::size_t i = 0; i + 1 < l_.x.size(); ++i) {
           const Eigen::Vector3d lo(l_.x[i], l_.y[j], z[k]), hi(l_.x[i + 1], l_.y[j + 1], z[k + 1]);
           if (!under_fill(s_, 0.5 * (lo.y() + hi.y()))) continue;
-          if (refined(s_, 0.5 * (lo + hi)))
+          if (refined(s_, 0.5 * (lo + hi), hi.z()))
             add_split_cell(lo, hi);
           else
             add_cell(lo, hi, unrefined_level);
