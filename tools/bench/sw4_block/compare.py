@@ -8,7 +8,7 @@ Prints JSON lines: receiver, rms_diff (RMS(soilfe - sw4)/RMS(sw4)), peak_diff
 (max|soilfe - sw4| / max|sw4|), shift_ms (lag of max cross-correlation, + = soilfe later),
 ppv_soilfe, ppv_sw4."""
 import sys, json, csv, os
-from sw4_receivers import lagrange_w
+from sw4_receivers import patch_weights
 import numpy as np
 FC = 20.0
 def low_pass(x, dt, fc=FC):
@@ -37,13 +37,10 @@ def sw4_traces(name):
     meta = json.load(open(name + ".json"))
     out = []
     for r in meta["receivers"]:
-        pts = r["points"]; I = sorted({p[1] for p in pts}); J = sorted({p[2] for p in pts})
-        wi = lagrange_w(r["fi"], I) if len(I) > 1 else [1.0]
-        wj = lagrange_w(r["fj"], J) if len(J) > 1 else [1.0]
         acc = None
-        for fname, i, j in pts:
+        for fname, w in patch_weights(r):
             t, vz = read_sw4(os.path.join(name, fname + ".txt"))
-            c = wi[I.index(i)] * wj[J.index(j)] * vz
+            c = w * vz
             acc = c if acc is None else acc + c
         out.append((r["x"], r["y"], t, -acc))  # z down -> up
     return out

@@ -36,3 +36,14 @@ def lagrange_w(f, nodes):
                 p *= (f - b) / (a - b)
         w.append(p)
     return w
+
+
+def patch_weights(receiver):
+    """[(file, weight)] of a receiver's recorded nodes (gen_sw4.py's meta "points", "fi", "fj"):
+    its value is the weighted sum of theirs."""
+    pts = receiver["points"]
+    I = sorted({p[1] for p in pts})
+    J = sorted({p[2] for p in pts})
+    wi = lagrange_w(receiver["fi"], I) if len(I) > 1 else [1.0]
+    wj = lagrange_w(receiver["fj"], J) if len(J) > 1 else [1.0]
+    return [(name, wi[I.index(i)] * wj[J.index(j)]) for name, i, j in pts]

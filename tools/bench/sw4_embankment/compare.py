@@ -12,7 +12,7 @@ Prints JSON lines per receiver and component: rms_diff = RMS(test - ref) / RMS(r
 0 <= t <= 0.3 s, peak_diff = max|test - ref| / max|ref|, ppv_ratio = max|test| / max|ref|,
 shift_ms (lag of max cross-correlation, + = test later), corr."""
 import sys, json, csv, os, math, cmath
-from sw4_receivers import lagrange_w
+from sw4_receivers import patch_weights
 FC = 20.0
 def weight(f):
     if f <= 0.8 * FC: return 1.0
@@ -43,13 +43,9 @@ def sw4_traces(name):
     meta = json.load(open(name + ".json"))
     out = []
     for r in meta["receivers"]:
-        pts = r["points"]; I = sorted({p[1] for p in pts}); J = sorted({p[2] for p in pts})
-        wi = lagrange_w(r["fi"], I) if len(I) > 1 else [1.0]
-        wj = lagrange_w(r["fj"], J) if len(J) > 1 else [1.0]
         t = None; vy = vz = None
-        for fname, i, j in pts:
+        for fname, w in patch_weights(r):
             tt, y1, z1 = read_sw4(os.path.join(name, fname + ".txt"))
-            w = wi[I.index(i)] * wj[J.index(j)]
             if t is None: t, vy, vz = tt, [0.0] * len(tt), [0.0] * len(tt)
             for m in range(len(tt)):
                 vy[m] += w * y1[m]; vz[m] -= w * z1[m]
