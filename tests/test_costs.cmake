@@ -21,7 +21,7 @@ foreach(entry
     "soil:border: the wave reflected back to the receivers, against a domain twice as large=20"
     "soil:topography: an embankment of the ground's material, the crest as flat ground=40"
     "soil:topography: reciprocity between the road and a slope or the ground beyond=50"
-    "soil:dipping interface: between equal materials, the flat ground's response=60"
+    "soil:dipping interface: between equal materials, the flat ground's response=50"
     "soil:dipping interface: reciprocity across it, source and receiver swapped=50")
   string(FIND "${entry}" "=" split REVERSE)
   string(SUBSTRING "${entry}" 0 ${split} name)

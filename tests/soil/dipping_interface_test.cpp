@@ -62,51 +62,58 @@ TEST_CASE("dipping interface: planes that cross or come too close are refused") 
 
 namespace {
 
-// A Ricker of 10 Hz at `source`, v_z at `receiver`, on a whole box of 12 m (1 m cells of order
-// 2, none refined near the load), under `layers` over a half-space of c_s 250.
-std::vector<double> trace(const std::string& layers, const std::array<double, 2>& source,
-                          const std::array<double, 2>& receiver) {
-  return vertical_velocity(stepped_run(fmt::format(
-                                           R"({{"site": {{"layers": [{}],
+// A Ricker of 10 Hz at `source`, v_z at each of `receivers`, on a whole box of 12 m (1 m
+// cells of order 2, none refined near the load), under `layers` over a half-space of c_s 250.
+std::vector<std::vector<double>> traces(const std::string& layers,
+                                        const std::array<double, 2>& source,
+                                        const std::vector<std::array<double, 2>>& receivers) {
+  std::string points;
+  for (const auto& r : receivers)
+    points += fmt::format("{}[{}, {}]", points.empty() ? "" : ", ", r[0], r[1]);
+  const Stepped run = stepped_run(fmt::format(
+      R"({{"site": {{"layers": [{}],
                   "halfspace": {{"cs": 250, "nu": 0.3333333333333333, "rho": 1900, "damping": 0}}}},
           "domain": {{"shape": "box", "radius": 12, "centre": [0, 0], "symmetry": false}},
           "resolution": {{"fmax": 20, "order": 2, "element_size": 1, "near_load_refinement": 0}},
           "time": {{"duration": 0.2, "step": 1.25e-4}},
           "load": {{"pulse": {{"kind": "ricker", "frequency": 10, "amplitude": 1000, "half_size": 0.05, "x": {}, "y": {}}}}},
-          "receivers": {{"points": [[{}, {}]]}}}})",
-                                           layers, source[0], source[1], receiver[0], receiver[1]))
-                               .receivers,
-                           0);
+          "receivers": {{"points": [{}]}}}})",
+      layers, source[0], source[1], points));
+  std::vector<std::vector<double>> v;
+  for (std::size_t k = 0; k < receivers.size(); ++k)
+    v.push_back(vertical_velocity(run.receivers, k));
+  return v;
 }
 
 }  // namespace
 
 // The half-space's own material above an interface dipping 8 degrees across the road: the
-// cells above it thinned and thickened to 0.44-1.56 of their lattice's at the box's sides
-// (more planes where they thicken), the response as the flat mesh's. Measured: 0.084 and
-// 0.13 % RMS at 4.5 m up and down the dip.
+// cells above it thinned and thickened to 0.53-1.47 of their lattice's where the plane levels
+// off in the absorbing layer (more planes where they thicken), the response as the flat
+// mesh's. Measured: 0.051 and 0.032 % RMS at 4.5 m up and down the dip.
 TEST_CASE("dipping interface: between equal materials, the flat ground's response", "[dipping]") {
   const std::string same = R"("cs": 250, "nu": 0.3333333333333333, "rho": 1900, "damping": 0)";
-  for (const std::array<double, 2> receiver : {std::array<double, 2>{0.5, 4.5}, {0.5, -4.5}}) {
-    const auto flat = trace(fmt::format(R"({{"thickness": 3, {}}})", same), {0.5, 0.5}, receiver);
-    const auto dipping =
-        trace(fmt::format(R"({{"thickness": 3, "dip_deg": 8, "dip_direction_deg": 90, {}}})", same),
-              {0.5, 0.5}, receiver);
-    const double e = rms_difference(dipping, flat);
-    INFO("receiver at y = " << receiver[1] << ": RMS difference " << 100 * e << " %");
+  const std::vector<std::array<double, 2>> receivers{{0.5, 4.5}, {0.5, -4.5}};
+  const auto flat = traces(fmt::format(R"({{"thickness": 3, {}}})", same), {0.5, 0.5}, receivers);
+  const auto dipping =
+      traces(fmt::format(R"({{"thickness": 3, "dip_deg": 8, "dip_direction_deg": 90, {}}})", same),
+             {0.5, 0.5}, receivers);
+  for (std::size_t k = 0; k < receivers.size(); ++k) {
+    const double e = rms_difference(dipping[k], flat[k]);
+    INFO("receiver at y = " << receivers[k][1] << ": RMS difference " << 100 * e << " %");
     CHECK(e < 0.02);
   }
 }
 
 // Betti-Rayleigh reciprocity across a soft layer whose bottom dips 8 degrees along the road
-// (one side over 2.4 m, the other over 3.5 m of it). Measured: 0.0064 % RMS.
+// (one side over 2.4 m, the other over 3.5 m of it). Measured: 0.0029 % RMS.
 TEST_CASE("dipping interface: reciprocity across it, source and receiver swapped", "[dipping]") {
   const std::string layer =
       R"({"thickness": 3, "cs": 150, "nu": 0.3333333333333333, "rho": 1800, "damping": 0,
           "dip_deg": 8, "dip_direction_deg": 0})";
   const std::array<double, 2> a{-4.5, 0.5}, b{3.5, -2.5};
-  const auto ab = trace(layer, a, b), ba = trace(layer, b, a);
-  const double e = rms_difference(ab, ba);
+  const auto ab = traces(layer, a, {b}), ba = traces(layer, b, {a});
+  const double e = rms_difference(ab[0], ba[0]);
   INFO("RMS difference " << 100 * e << " %");
   CHECK(e < 0.01);
 }
