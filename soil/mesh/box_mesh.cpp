@@ -160,7 +160,6 @@ class DepthAnchors {
     double depth;
     Eigen::Vector2d gradient;
     double at(const Eigen::Vector2d& p) const { return depth + gradient.dot(p); }
-    double at(double x, double y) const { return at(Eigen::Vector2d(x, y)); }
   };
   std::size_t interval(double d) const {
     std::size_t j = 1;
@@ -232,6 +231,7 @@ Lattice lattice(const BoxSpec& s) {
   std::sort(interfaces.begin(), interfaces.end());
   l.level_off = level_off_box(s, l, levels);
   const DepthAnchors anchors(s, l.level_off);
+  anchors.check();
   for (int level = 0; level <= levels; ++level) {
     const double bottom = level < levels ? tops[level + 1] : s.depth;
     l.depths.push_back(depth_planes(tops[level], bottom, h * (1 << level), interfaces,
@@ -452,8 +452,6 @@ void check(const BoxSpec& s) {
     throw std::invalid_argument("box mesh: the half-length, half-width and depth must be positive");
   if (!(s.element_size > 0))
     throw std::invalid_argument("box mesh: the element size must be positive");
-  const Lattice l = lattice(s);
-  DepthAnchors(s, l.level_off).check();
   const Topography& t = s.topography;
   if (t.flat()) return;
   if (!s.dipping.empty())

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -121,7 +122,7 @@ std::array<double, 2> bottom_gradient(const Object& layer) {
     if (layer.has("dip_direction_deg")) layer.fail("dip_direction_deg", "needs dip_deg");
     return {0, 0};
   }
-  constexpr double degree = 3.14159265358979323846 / 180;
+  constexpr double degree = std::numbers::pi / 180;
   const double dip = layer.in_range("dip_deg", 0, 45, "must be in [0, 45) degrees");
   const double towards = layer.has("dip_direction_deg") ? layer.number("dip_direction_deg") : 90;
   const double slope = std::tan(dip * degree);

@@ -27,13 +27,12 @@ void print_site(const RunDescription& run) {
   for (std::size_t i = 0; i < layers.size(); ++i) {
     if (!layers[i].dips()) continue;
     const auto& g = layers[i].bottom_gradient;
-    constexpr double degree = 3.14159265358979323846 / 180;
     fmt::print(
         "  site.layers[{}]'s bottom dips {:.2f} degrees towards {:.1f} degrees (0: +x along the "
         "road, 90: +y across it): {:.2f} m deep under x = y = 0, {:+.4f} m per m along x, {:+.4f} "
         "along y\n",
-        i, std::atan(std::hypot(g[0], g[1])) / degree, std::atan2(g[1], g[0]) / degree,
-        run.site.interface_depth(i, 0, 0), g[0], g[1]);
+        i, layers[i].dip_deg(), layers[i].dip_direction_deg(), run.site.interface_depth(i, 0, 0),
+        g[0], g[1]);
   }
 }
 

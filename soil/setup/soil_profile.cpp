@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 
 namespace soil {
@@ -47,6 +48,14 @@ const Material& SoilProfile::at_depth(double depth) const {
     top += l.thickness;
   }
   return half_space_;
+}
+
+double Layer::dip_deg() const {
+  return std::atan(std::hypot(bottom_gradient[0], bottom_gradient[1])) * 180 / std::numbers::pi;
+}
+
+double Layer::dip_direction_deg() const {
+  return std::atan2(bottom_gradient[1], bottom_gradient[0]) * 180 / std::numbers::pi;
 }
 
 double SoilProfile::interface_depth(std::size_t i, double x, double y) const {

@@ -34,6 +34,8 @@ struct Layer {
   // through its depth at x = y = 0); zero: horizontal.
   std::array<double, 2> bottom_gradient{0, 0};
   bool dips() const { return bottom_gradient[0] != 0 || bottom_gradient[1] != 0; }
+  double dip_deg() const;            // the bottom's dip below the horizontal
+  double dip_direction_deg() const;  // towards which it deepens (0: +x, 90: +y)
 };
 
 // The ground's geometry beyond its layers, aligned with the axes (x along the road, y across,

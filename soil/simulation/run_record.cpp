@@ -24,7 +24,11 @@ json site(const SoilProfile& profile, const std::optional<RunDescription::Paveme
   for (const auto& l : profile.layers()) {
     json layer = material(l.material);
     layer["thickness_m"] = l.thickness;
-    if (l.dips()) layer["bottom_gradient"] = l.bottom_gradient;  // d(depth)/dx, d(depth)/dy
+    if (l.dips()) {
+      layer["bottom_gradient"] = l.bottom_gradient;  // d(depth)/dx, d(depth)/dy
+      layer["dip_deg"] = l.dip_deg();
+      layer["dip_direction_deg"] = l.dip_direction_deg();
+    }
     layers.push_back(layer);
   }
   json j = {{"layers", layers}, {"halfspace", material(profile.half_space())}};

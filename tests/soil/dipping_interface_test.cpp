@@ -5,6 +5,7 @@
 // (the distorted mesh against the flat one); reciprocity across a dipping interface.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <numbers>
 
 #include "mesh/box_mesh.h"
 #include "mesh/nodal_mesh.h"
@@ -25,7 +26,7 @@ BoxSpec dipping_box() {
   s.interfaces = {3, 6};
   s.coarsening_depths = {8};
   s.refined = {{-2.0, 2.0, -1.5, 1.5, 1.0}};
-  s.dipping = {{3, {0, std::tan(8 * 3.14159265358979323846 / 180)}}};
+  s.dipping = {{3, {0, std::tan(8 * std::numbers::pi / 180)}}};
   return s;
 }
 

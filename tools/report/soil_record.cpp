@@ -2,7 +2,6 @@
 
 #include <fmt/format.h>
 
-#include <cmath>
 #include <fstream>
 #include <ostream>
 #include <stdexcept>
@@ -91,13 +90,12 @@ std::string domain_text(const nlohmann::json& m, const nlohmann::json& site,
   }
   const auto& layers = site.at("layers");
   for (std::size_t i = 0; i < layers.size(); ++i) {
-    if (!layers[i].contains("bottom_gradient")) continue;
-    const double gx = layers[i].at("bottom_gradient")[0], gy = layers[i].at("bottom_gradient")[1];
+    if (!layers[i].contains("dip_deg")) continue;
     features += fmt::format(
         "; layer {}'s bottom dipping {:.1f} degrees towards {:.0f} degrees "
         "(0: along the road, 90: across it)",
-        i + 1, std::atan(std::hypot(gx, gy)) * 180 / 3.14159265358979323846,
-        std::atan2(gy, gx) * 180 / 3.14159265358979323846);
+        i + 1, layers[i].at("dip_deg").get<double>(),
+        layers[i].at("dip_direction_deg").get<double>());
   }
   const auto t = m.value("topography", nlohmann::json());
   if (t.is_object())
