@@ -1,5 +1,6 @@
 #include "boundary/perfectly_matched_layer.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -30,9 +31,14 @@ PerfectlyMatchedLayer PerfectlyMatchedLayer::design_box(const Eigen::Vector3d& c
   PerfectlyMatchedLayer layer =
       design(centre, extent.minCoeff(), thickness, fastest_speed, reflection);
   layer.shape = DomainShape::box;
-  layer.frequency_shift = 2 * std::numbers::pi * 5;
+  layer.frequency_shift =
+      std::max(2 * std::numbers::pi * 5, layer.peak_damping / largest_damping_per_shift);
   layer.inner_extent = extent - Eigen::Vector3d::Constant(thickness);
   return layer;
+}
+
+double PerfectlyMatchedLayer::largest_step() const {
+  return active() ? largest_damping_step / peak_damping : std::numeric_limits<double>::infinity();
 }
 
 // A point is a sphere's layer's (d, a) or a box's (axes), never both.

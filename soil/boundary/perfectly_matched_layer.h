@@ -18,6 +18,7 @@
 //            + (w0^2 e2 - 2 w0 e3) L^2 u + w0^2 e3 L^3 u),   L = 1 / q (a leaky integral),
 // and the stress term div(sigma~ det(L) L^-1) with sigma~ = C : sym(grad u L^-1), L = diag s_k.
 #include <Eigen/Dense>
+#include <limits>
 #include <vector>
 
 #include "mesh/hex_mesh.h"
@@ -48,8 +49,18 @@ struct PerfectlyMatchedLayer {
   // layer's integrals of a held stress grow without end). w0 = 2 pi (5 Hz), about pi times the
   // loads' dominant frequency as Komatitsch and Martin advise: measured, a held load 2 m from
   // the layer drifts away without bound with 0.2 and 1 Hz, settles with 5 and 20 Hz; waves well
-  // below 5 Hz (longer than the box) pass the layer to the dashpots.
+  // below 5 Hz (longer than the box) pass the layer to the dashpots. And at least d0 / 6: with
+  // d0 / w0 above about 10 the layer grows without bound late in a run, whatever the mesh and
+  // the step (measured on small homogeneous and two-layer boxes: at d0 / w0 = 33 from 0.3 s,
+  // at 12.7 slowly from 1 s, at 10 from 2.2 s, at 8 and 6 none over 2.5-3 s; the same at half
+  // and a quarter of the step and on cells half as large; docs/validation.md). Thin layers of
+  // fast ground have a large d0; the shift then rises with it.
   double frequency_shift = 0;  // w0 [1/s]
+  static constexpr double largest_damping_per_shift = 6;
+  // The step its node terms allow: d0 dt at most 0.6 (measured: 0.88 grew without bound after
+  // 2.5 s where 0.6 and 0.4 decayed on; realistic meshes step at 0.1-0.2 / d0).
+  static constexpr double largest_damping_step = 0.6;
+  double largest_step() const;  // infinite without a layer
   // Elements of the mesh it leaves plain ground (no stretch, their nodes none of its mass
   // terms): the stiff elements stepped implicitly, whose trapezoidal rule cannot follow the
   // stretched stress's memory (stepping/implicit_elements.h; measured to grow without bound).

@@ -48,6 +48,16 @@ inline double run_time_step(const RunDescription& run, const TimeLevels& levels,
   return std::min(run.time_step.value_or(limit), limit);
 }
 
+// The run's step at most the absorbing layer's (perfectly_matched_layer.h: its node terms grow
+// without bound beyond it), local time stepping's coarse step with it.
+inline double bounded_by_layer(double step, const PerfectlyMatchedLayer& layer,
+                               TimeLevels& levels) {
+  const double bound = layer.largest_step();
+  if (step <= bound) return step;
+  if (levels.active()) levels.step = bound;
+  return bound;
+}
+
 // With implicit elements and an absorbing layer, the layer leaves them plain ground
 // (perfectly_matched_layer.h) and the whole model is built anew so.
 void leave_implicit_elements_plain(const PreparedRun& p, const ImplicitChoice& choice,

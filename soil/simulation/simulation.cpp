@@ -116,10 +116,10 @@ std::vector<Receivers> simulate_cases(const PreparedRun& p, const SimulationOpti
   surface.use_gll_faces(whole->mesh().surface_nodes, whole->mesh().basis);
   CaseOutputs outputs(p, surface, p.mesh, options);
   const double limit = stable_time_step(*whole);
-  const TimeLevels levels = time_levels(*whole, run, limit);
+  TimeLevels levels = time_levels(*whole, run, limit);
   const ImplicitChoice stiff = implicit_elements(*whole, run, limit);
-  const double dt = run_time_step(run, levels, stiff, limit);
   leave_implicit_elements_plain(p, stiff, layer, whole);
+  const double dt = bounded_by_layer(run_time_step(run, levels, stiff, limit), layer, levels);
   const long steps = std::lround(std::ceil(run.duration / dt));
   // The estimate's bound, on the step the mesh allows (a finer mesh than estimated, or a
   // smaller step given, must not step for days).
@@ -132,8 +132,9 @@ std::vector<Receivers> simulate_cases(const PreparedRun& p, const SimulationOpti
   if (processes.root()) {
     fmt::print(
         "spectral elements of order {}: {} DOFs ({:.1f} s); time step {:.3g} s (stable limit "
-        "{:.3g} s), {} steps{}\n",
-        run.order, whole->dofs(), seconds_since(start), dt, limit, steps,
+        "{:.3g} s{}), {} steps{}\n",
+        run.order, whole->dofs(), seconds_since(start), dt, limit,
+        dt == layer.largest_step() ? ", the absorbing layer's" : "", steps,
         processes.size > 1 ? fmt::format(", on {} processes", processes.size) : "");
     if (levels.active())
       fmt::print(

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "parallel/parallel.h"
+#include "stepping/layer_growth_watch.h"
 
 namespace soil {
 
@@ -113,6 +114,7 @@ void step_central_differences(const GroundModel& model, double dt, double durati
   // One pass over every DOF: velocity and displacement updated together, the force consumed
   // (left zero for the next step's loads), the memory variables after them; the layer's and
   // the border's nodes each in their own loop.
+  LayerGrowthWatch watch(model, "explicit scheme");
   const long steps = std::lround(std::ceil(duration / dt));
   for (long step = 0; step < steps; ++step) {
     forces(s.t, f);
@@ -278,10 +280,8 @@ void step_central_differences(const GroundModel& model, double dt, double durati
     model.fill_hanging(next);
     model.fill_hanging(s.v);
     if (mechanisms) model.fill_hanging(z);
-    // Divergence, once there, fills the mesh within steps: a look every 64 steps finds it.
-    if (step % 64 == 0 && !s.v.allFinite())
-      throw std::runtime_error(
-          fmt::format("explicit scheme: the solution diverged at t = {:.4g} s", s.t));
+    // Divergence, once there, fills the mesh within steps: a look every so many finds it.
+    if (step % LayerGrowthWatch::look_every == 0) watch.look(s);
     sample(s);
     if (stop && stop()) return;
     s.u.swap(next);

@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "stepping/layer_growth_watch.h"
 #include "stepping/stable_time_step.h"
 
 namespace soil {
@@ -284,6 +285,7 @@ void step_local_time_steps(const GroundModel& model, const TimeLevels& levels, d
   CaseMatrix masked, masked_memory, fine_field = CaseMatrix::Zero(n, k), fine_memory;
   if (mechanisms) fine_memory = CaseMatrix::Zero(n, k);
   const long steps = std::lround(std::ceil(duration / dt));
+  LayerGrowthWatch watch(model, "local time stepping");
   for (long step = 0; step < steps; ++step) {
     forces(s.t, f);
     // The coarse part, held over the step: the loads less the forces of the field without the
@@ -346,7 +348,8 @@ void step_local_time_steps(const GroundModel& model, const TimeLevels& levels, d
     // Divergence, once there, fills the mesh within steps; under local time stepping it can
     // also grow slowly from the stiff elements: a velocity no traffic gives the ground (10 m/s)
     // is taken as its sign.
-    if (step % 64 == 0 && (!s.v.allFinite() || s.v.cwiseAbs().maxCoeff() > 10))
+    if (step % LayerGrowthWatch::look_every == 0) watch.look(s);
+    if (step % LayerGrowthWatch::look_every == 0 && s.v.cwiseAbs().maxCoeff() > 10)
       throw std::runtime_error(
           fmt::format("local time stepping: the solution diverged at t = {:.4g} s (run again with "
                       "time.local_steps false)",

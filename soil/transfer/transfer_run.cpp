@@ -263,10 +263,10 @@ TransferFunctions compute_transfer_functions(const PreparedRun& p, const Simulat
   t.max_frequency = run.max_frequency;
   t.duration = run.duration;
   const double limit = stable_time_step(*whole);
-  const TimeLevels levels = time_levels(*whole, run, limit);
+  TimeLevels levels = time_levels(*whole, run, limit);
   const ImplicitChoice stiff = implicit_elements(*whole, run, limit);
-  t.time_step = run_time_step(run, levels, stiff, limit);
   leave_implicit_elements_plain(p, stiff, layer, whole);
+  t.time_step = bounded_by_layer(run_time_step(run, levels, stiff, limit), layer, levels);
   t.output_stride =
       static_cast<int>(std::max(1L, std::lround(options.output_interval / t.time_step)));
   recorded = std::min(recorded, run.duration) + cut_taper;  // the taper beyond the window

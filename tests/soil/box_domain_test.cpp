@@ -169,6 +169,33 @@ TEST_CASE("box: a load held near the absorbing layer settles, the layer's field 
   }
 }
 
+// A thin layer of fast ground (2 m of the two-layer site's half-space under 1 m cells of order
+// 2: d0 = 1727 1/s) grew without bound with the shift at 5 Hz and the mesh's own step (d0 dt
+// 0.8): the receivers at 8e3 m/s after 1.4 s, diverged at 1.3 s without the near-load cells.
+// Its shift now follows d0 (d0 / 6) and the step d0 dt <= 0.6. Measured: 2e-4 m/s in the first
+// 0.25 s, 1e-9 from 1.1 to 1.4 s.
+TEST_CASE("box: a thin, strongly damped absorbing layer stays bounded over 1.6 s") {
+  const Receivers rec = run(
+      R"({"site": {"layers": [{"thickness": 2, "cs": 150, "nu": 0.3333333333333333, "rho": 1800, "damping": 0}],
+          "halfspace": {"cs": 250, "nu": 0.3333333333333333, "rho": 1900, "damping": 0}},
+      "domain": {"shape": "box", "radius": 12},
+      "resolution": {"fmax": 50, "order": 2, "element_size": 1},
+      "time": {"duration": 1.6},
+      "load": {"pulse": {"kind": "ricker", "frequency": 20, "amplitude": 1000, "half_size": 0.1}},
+      "receivers": {"line": {"x": 0, "distances": [2, 8]}}})");
+  const auto& t = rec.times();
+  double first = 0, late = 0;
+  for (std::size_t k = 0; k < 2; ++k) {
+    const auto v = vertical(rec, k, 5);
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      if (t[i] < 0.25) first = std::max(first, std::abs(v[i]));
+      if (t[i] > 1.1 && t[i] < 1.4) late = std::max(late, std::abs(v[i]));
+    }
+  }
+  INFO("peak " << first << " m/s, from 1.1 to 1.4 s " << late << " m/s");
+  CHECK(late < 1e-4 * first);
+}
+
 namespace {
 
 // A homogeneous site (c_s 150) with an open trench and a stiffer block between two points, a
