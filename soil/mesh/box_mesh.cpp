@@ -516,11 +516,12 @@ long box_element_count(const BoxSpec& spec) {
     cells += static_cast<long>(l.depths[level].size() - 1) * ((xs.size() - 1) / step) *
              ((ys.size() - 1) / step);
   }
-  if (!l.fill_heights.empty())
-    cells += static_cast<long>(l.fill_heights.size() - 1) * (l.x.size() - 1) *
-             std::count_if(l.y.begin(), l.y.end() - 1, [&](const double& y) {
-               return under_fill(spec, 0.5 * (y + *(&y + 1)));
-             });
+  if (!l.fill_heights.empty()) {
+    long fill_columns = 0;
+    for (std::size_t j = 0; j + 1 < l.y.size(); ++j)
+      fill_columns += under_fill(spec, 0.5 * (l.y[j] + l.y[j + 1]));
+    cells += static_cast<long>(l.fill_heights.size() - 1) * (l.x.size() - 1) * fill_columns;
+  }
   // Each refined region adds seven cells per surface-level cell it holds, roughly.
   const double h = spec.element_size;
   for (const RefinedRegion& r : spec.refined)

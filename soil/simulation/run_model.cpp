@@ -98,21 +98,26 @@ ImplicitChoice implicit_elements(const GroundModel& whole, const RunDescription&
   return choice;
 }
 
-void leave_implicit_elements_plain(const PreparedRun& p, const ImplicitChoice& choice,
-                                   PerfectlyMatchedLayer& layer,
-                                   std::unique_ptr<GroundModel>& whole) {
-  if (!choice.active() || !layer.active()) return;
+void fit_layer_to_stretched_elements(const PreparedRun& p, const ImplicitChoice& choice,
+                                     const TimeLevels& levels, PerfectlyMatchedLayer& layer,
+                                     std::unique_ptr<GroundModel>& whole) {
+  const std::vector<char>* plain = choice.active()   ? &choice.element
+                                   : levels.active() ? &levels.fine_element
+                                                     : nullptr;
+  if (!plain || !layer.active()) return;
   // Its damping for the fastest wave it stretches: designed for the stiff elements' (the
-  // asphalt's c_p, five times the ground's), its node terms would outrun the explicit step.
+  // asphalt's c_p, five times the ground's), its node terms would outrun the explicit step,
+  // and its frequency shift (d0 / 6 at least) would rise above the band.
   const NodalMesh& mesh = whole->mesh();
   double fastest = 0;
   for (int e = 0; e < mesh.elements(); ++e)
-    if (!choice.element[e]) {
+    if (!(*plain)[e]) {
       const Eigen::Vector3d c = mesh.position(e, Eigen::Vector3d::Zero());
       fastest = std::max(fastest, p.run.site.at(c.x(), c.y(), -c.z()).pressure_wave_speed);
     }
   layer = absorbing_layer(p, fastest);
-  layer.plain_elements = choice.element;
+  // (The substeps leave their elements plain by themselves: local_time_stepper.cpp.)
+  if (choice.active()) layer.plain_elements = choice.element;
   whole = whole_model(p, layer);
 }
 

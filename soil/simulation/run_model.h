@@ -58,11 +58,13 @@ inline double bounded_by_layer(double step, const PerfectlyMatchedLayer& layer,
   return bound;
 }
 
-// With implicit elements and an absorbing layer, the layer leaves them plain ground
-// (perfectly_matched_layer.h) and the whole model is built anew so.
-void leave_implicit_elements_plain(const PreparedRun& p, const ImplicitChoice& choice,
-                                   PerfectlyMatchedLayer& layer,
-                                   std::unique_ptr<GroundModel>& whole);
+// The absorbing layer designed for the fastest wave of the elements it stretches: with
+// implicit elements, the others (it leaves them plain ground, perfectly_matched_layer.h); with
+// local time stepping, the coarse ones (the substeps leave the fine ones plain). The whole
+// model is built anew so.
+void fit_layer_to_stretched_elements(const PreparedRun& p, const ImplicitChoice& choice,
+                                     const TimeLevels& levels, PerfectlyMatchedLayer& layer,
+                                     std::unique_ptr<GroundModel>& whole);
 
 // The implicit elements' system at dt, from the whole model (on every process alike), its
 // size printed; none without implicit elements.

@@ -118,7 +118,7 @@ std::vector<Receivers> simulate_cases(const PreparedRun& p, const SimulationOpti
   const double limit = stable_time_step(*whole);
   TimeLevels levels = time_levels(*whole, run, limit);
   const ImplicitChoice stiff = implicit_elements(*whole, run, limit);
-  leave_implicit_elements_plain(p, stiff, layer, whole);
+  fit_layer_to_stretched_elements(p, stiff, levels, layer, whole);
   const double dt = bounded_by_layer(run_time_step(run, levels, stiff, limit), layer, levels);
   const long steps = std::lround(std::ceil(run.duration / dt));
   // The estimate's bound, on the step the mesh allows (a finer mesh than estimated, or a

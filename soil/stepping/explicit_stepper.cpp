@@ -1,7 +1,5 @@
 #include "stepping/explicit_stepper.h"
 
-#include <fmt/format.h>
-
 #include <cmath>
 #include <stdexcept>
 #include <vector>

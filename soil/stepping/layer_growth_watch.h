@@ -7,6 +7,7 @@
 // strongly damped for its frequency shift or its step) moves twice as fast as the whole
 // ground while its motion is a sizeable part of the run's: that is reported as an error, the run's
 // outputs left unwritten, rather than receivers near the layer silently wrong.
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -17,8 +18,11 @@ namespace soil {
 
 class LayerGrowthWatch {
  public:
-  // `scheme` names the stepper in its messages.
-  LayerGrowthWatch(const GroundModel& model, std::string scheme);
+  // `scheme` names the stepper in its messages; a speed above `largest_plausible_speed`
+  // anywhere is taken for divergence too, and `advice` follows that message.
+  LayerGrowthWatch(const GroundModel& model, std::string scheme,
+                   double largest_plausible_speed = std::numeric_limits<double>::infinity(),
+                   std::string advice = "");
   // Every `look_every` steps (the same on every process: each takes part in the reduction).
   static constexpr int look_every = 64;
   // Throws std::runtime_error on a non-finite solution or a growing layer.
@@ -26,8 +30,8 @@ class LayerGrowthWatch {
 
  private:
   std::vector<char> in_layer_;  // per DOF row
-  std::string scheme_;
-  double ground_peak_ = 0;
+  std::string scheme_, advice_;
+  double largest_plausible_speed_, ground_peak_ = 0;
 };
 
 }  // namespace soil

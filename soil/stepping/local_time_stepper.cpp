@@ -1,7 +1,5 @@
 #include "stepping/local_time_stepper.h"
 
-#include <fmt/format.h>
-
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -285,7 +283,11 @@ void step_local_time_steps(const GroundModel& model, const TimeLevels& levels, d
   CaseMatrix masked, masked_memory, fine_field = CaseMatrix::Zero(n, k), fine_memory;
   if (mechanisms) fine_memory = CaseMatrix::Zero(n, k);
   const long steps = std::lround(std::ceil(duration / dt));
-  LayerGrowthWatch watch(model, "local time stepping");
+  // Divergence, once there, fills the mesh within steps; under local time stepping it can
+  // also grow slowly from the stiff elements: a velocity no traffic gives the ground (10 m/s)
+  // is taken as its sign.
+  LayerGrowthWatch watch(model, "local time stepping", 10,
+                         " (run again with time.stiff_elements \"implicit\" or \"explicit\")");
   for (long step = 0; step < steps; ++step) {
     forces(s.t, f);
     // The coarse part, held over the step: the loads less the forces of the field without the
@@ -345,15 +347,7 @@ void step_local_time_steps(const GroundModel& model, const TimeLevels& levels, d
     model.fill_hanging(next);
     model.fill_hanging(s.v);
     if (mechanisms) model.fill_hanging(z);
-    // Divergence, once there, fills the mesh within steps; under local time stepping it can
-    // also grow slowly from the stiff elements: a velocity no traffic gives the ground (10 m/s)
-    // is taken as its sign.
     if (step % LayerGrowthWatch::look_every == 0) watch.look(s);
-    if (step % LayerGrowthWatch::look_every == 0 && s.v.cwiseAbs().maxCoeff() > 10)
-      throw std::runtime_error(
-          fmt::format("local time stepping: the solution diverged at t = {:.4g} s (run again with "
-                      "time.local_steps false)",
-                      s.t));
     sample(s);
     if (stop && stop()) return;
     s.u.swap(next);

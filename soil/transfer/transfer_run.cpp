@@ -265,7 +265,7 @@ TransferFunctions compute_transfer_functions(const PreparedRun& p, const Simulat
   const double limit = stable_time_step(*whole);
   TimeLevels levels = time_levels(*whole, run, limit);
   const ImplicitChoice stiff = implicit_elements(*whole, run, limit);
-  leave_implicit_elements_plain(p, stiff, layer, whole);
+  fit_layer_to_stretched_elements(p, stiff, levels, layer, whole);
   t.time_step = bounded_by_layer(run_time_step(run, levels, stiff, limit), layer, levels);
   t.output_stride =
       static_cast<int>(std::max(1L, std::lround(options.output_interval / t.time_step)));

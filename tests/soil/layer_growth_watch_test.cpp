@@ -50,10 +50,14 @@ TEST_CASE(
                     Catch::Contains("absorbing layer grows without bound at t = 0.4"));
 }
 
-TEST_CASE("layer growth watch: a solution no longer finite is reported") {
+TEST_CASE("layer growth watch: a solution no longer finite, or implausibly fast, is reported") {
   const Box box;
   LayerGrowthWatch watch(*box.model, "test");
   CHECK_THROWS_WITH(
       watch.look(state(*box.model, 0.5, 0.0, std::numeric_limits<double>::quiet_NaN())),
       Catch::Contains("diverged at t = 0.5"));
+  LayerGrowthWatch bounded(*box.model, "test", 10, " (advice)");
+  bounded.look(state(*box.model, 0.1, 1, 9));
+  CHECK_THROWS_WITH(bounded.look(state(*box.model, 0.6, 1, 11)),
+                    Catch::Contains("diverged at t = 0.6 s (advice)"));
 }

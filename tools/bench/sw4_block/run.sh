@@ -8,16 +8,14 @@ set -e
 HERE=$(cd "$(dirname "$0")" && pwd)
 SOILFE=${SOILFE:-$HERE/../../../build/soil/soilfe}
 ROOT=${WORK:-/tmp/sw4_block}
-mkdir -p "$ROOT/soilfe" "$ROOT/sw4runs"
-cp "$HERE"/*.py "$HERE"/../sw4_common/*.py "$ROOT/" && cp "$HERE"/soilfe/*.json "$ROOT/soilfe/"
-cd "$ROOT"
+. "$HERE/../sw4_common/build_sw4.sh"
+sw4_workspace "$HERE" "$ROOT"
 HS=${HS:-"1/3 1"}
 NP=${NP:-2}
 steps="${*:-build soilfe sw4 compare}"
 tag() { echo "$1" | tr -d '/' | sed 's/^/h/'; }   # 1/3 -> h13
-. "$HERE/../sw4_common/build_sw4.sh"
 [[ $steps != *build* ]] || build_sw4
-SW4=$(ls $ROOT/build-sw4/bin/sw4 2>/dev/null || ls $ROOT/build-sw4/sw4)
+find_sw4
 if [[ $steps == *soilfe* ]]; then
   cd $ROOT/soilfe
   # *_dummy: the block with the half-space's own material and the block run's step: the block

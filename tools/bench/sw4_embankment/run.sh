@@ -12,17 +12,15 @@ set -e
 HERE=$(cd "$(dirname "$0")" && pwd)
 SOILFE=${SOILFE:-$HERE/../../../build/soil/soilfe}
 ROOT=${WORK:-/tmp/sw4_embankment}
-mkdir -p "$ROOT/soilfe" "$ROOT/sw4runs"
-cp "$HERE"/*.py "$HERE"/../sw4_common/*.py "$ROOT/" && cp "$HERE"/soilfe/*.json "$ROOT/soilfe/"
-cd "$ROOT"
+. "$HERE/../sw4_common/build_sw4.sh"
+sw4_workspace "$HERE" "$ROOT"
 RUNS=${RUNS:-"h0.5:0.5:0:15:10 s0.5:0.5:0:8:8 s13:1/3:0:8:8 s0.25:0.25:0:8:8"}
 SOILFE_RUNS=${SOILFE_RUNS:-"o4_e1 o5_e1"}
 REF=${REF:-s0.25}
 NP=${NP:-2}
 steps="${*:-build soilfe sw4 compare}"
-. "$HERE/../sw4_common/build_sw4.sh"
 [[ $steps != *build* ]] || build_sw4
-SW4=$(ls $ROOT/build-sw4/bin/sw4 2>/dev/null || ls $ROOT/build-sw4/sw4)
+find_sw4
 if [[ $steps == *soilfe* ]]; then
   cd $ROOT/soilfe
   for f in $SOILFE_RUNS; do
