@@ -9,6 +9,11 @@
 namespace soil {
 namespace {
 
+// Refined cells are halved along the directions in which they are thicker than this many
+// element sizes (the lattice's cells are 0.7-1.3 of it, a thin layer's or a feature's less: a
+// refined cell is then at most 0.65 of it every way, as when all were halved).
+constexpr double halved_above = 0.6;
+
 // The coarsening depths inside the box, each a level's top (level 0 from the surface).
 std::vector<double> level_tops(const BoxSpec& s) {
   std::vector<double> tops{0.0};
@@ -377,6 +382,13 @@ class BoxBuilder {
     }
   }
 
+  // A surface face on these nodes (its corners' (x, y) set by orient_surface).
+  static SurfaceFace face(const std::array<int, 4>& nodes) {
+    SurfaceFace f{nodes, {}};
+    f.corner.fill(Eigen::Vector2d::Zero());
+    return f;
+  }
+
   // The column's top at the cell's centre line: the crest, the cutting's floor or z = 0.
   double column_top(double y) const {
     const Topography& t = s_.topography;
@@ -392,7 +404,7 @@ class BoxBuilder {
                          const std::array<int, 8>& c) {
     auto at = [&](double v, double edge) { return std::abs(v - edge) <= q_; };
     if (at(hi.z(), column_top(0.5 * (lo.y() + hi.y()))))
-      mesh_.surface.push_back({{c[4], c[5], c[6], c[7]}, {}});
+      mesh_.surface.push_back(face({c[4], c[5], c[6], c[7]}));
     const Topography& t = s_.topography;
     if (t.flat()) return;
     const bool fill = t.kind == Topography::Kind::embankment && lo.z() >= -q_;
@@ -403,21 +415,29 @@ class BoxBuilder {
     // The fill's outer sides face away from the road, the cutting's walls towards it.
     const double low_side = fill ? t.centre_y - edge : t.centre_y + edge;
     const double high_side = fill ? t.centre_y + edge : t.centre_y - edge;
-    if (at(lo.y(), low_side)) mesh_.surface.push_back({{c[0], c[1], c[5], c[4]}, {}});
-    if (at(hi.y(), high_side)) mesh_.surface.push_back({{c[3], c[2], c[6], c[7]}, {}});
+    if (at(lo.y(), low_side)) mesh_.surface.push_back(face({c[0], c[1], c[5], c[4]}));
+    if (at(hi.y(), high_side)) mesh_.surface.push_back(face({c[3], c[2], c[6], c[7]}));
   }
 
+  // Halved along each direction in which the cell is thicker than `halved_above` element
+  // sizes: a thin layer's or a feature's cells keep their thickness (halving it would halve the
+  // step for no gain in the near field, which they resolve already). The lattice's lines run
+  // through the box, so neighbours across a face are halved alike along it (conforming), or
+  // one of them not at all (its face then coarse, the other's nodes hanging on it).
   void add_split_cell(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
-    const Eigen::Vector3d mid = 0.5 * (lo + hi);
-    for (int c = 0; c < 8; ++c) {
-      Eigen::Vector3d a, b;
-      for (int d = 0; d < 3; ++d) {
-        const bool upper = (c >> d) & 1;
-        a[d] = upper ? mid[d] : lo[d];
-        b[d] = upper ? hi[d] : mid[d];
-      }
-      add_cell(a, b, 0);
-    }
+    std::array<int, 3> parts;
+    for (int d = 0; d < 3; ++d) parts[d] = hi[d] - lo[d] > halved_above * s_.element_size ? 2 : 1;
+    for (int k = 0; k < parts[2]; ++k)
+      for (int j = 0; j < parts[1]; ++j)
+        for (int i = 0; i < parts[0]; ++i) {
+          const std::array<int, 3> at{i, j, k};
+          Eigen::Vector3d a, b;
+          for (int d = 0; d < 3; ++d) {
+            a[d] = lo[d] + (hi[d] - lo[d]) * at[d] / parts[d];
+            b[d] = at[d] + 1 == parts[d] ? hi[d] : lo[d] + (hi[d] - lo[d]) * (at[d] + 1) / parts[d];
+          }
+          add_cell(a, b, 0);
+        }
   }
 
   // The cell lo..hi in hex8 order (bottom face counter-clockwise from (-1, -1), then the top),
@@ -488,10 +508,14 @@ std::array<double, 4> box_level_off(const BoxSpec& spec) {
 double box_thinnest_cell(const BoxSpec& spec) {
   check(spec);
   const Lattice l = lattice(spec);
+  // Refined cells are halved where thicker than halved_above element sizes.
+  const double split = spec.refined.empty() ? 1e300 : halved_above * spec.element_size;
   double thinnest = spec.element_size;
   auto scan = [&](const std::vector<double>& lines) {
-    for (std::size_t i = 0; i + 1 < lines.size(); ++i)
-      thinnest = std::min(thinnest, std::abs(lines[i + 1] - lines[i]));
+    for (std::size_t i = 0; i + 1 < lines.size(); ++i) {
+      const double side = std::abs(lines[i + 1] - lines[i]);
+      thinnest = std::min(thinnest, side > split ? 0.5 * side : side);
+    }
   };
   scan(l.x), scan(l.y), scan(l.depths.front()), scan(l.fill_heights);
   // The shaped ground narrows cells across the road: an embankment's towards its crest, a
@@ -502,7 +526,7 @@ double box_thinnest_cell(const BoxSpec& spec) {
   else if (t.kind == Topography::Kind::cutting)
     thinnest *= 1 - t.slope * t.height / t.cutting_reach(spec.element_size);
   thinnest *= DepthAnchors(spec, l.level_off).least_ratio();
-  return spec.refined.empty() ? thinnest : 0.5 * thinnest;
+  return thinnest;
 }
 
 long box_element_count(const BoxSpec& spec) {

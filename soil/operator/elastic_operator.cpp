@@ -2,12 +2,38 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 
 namespace soil {
 namespace {
 
 constexpr int geometry_arrays = 11;
+
+// Whether every GLL point of the whole mesh takes one damping scale (the layers' memory
+// weights). Decided on the whole mesh, not on a process's part: the kernel's two forms (one
+// scale, or one per point) round differently, and a process whose part happens to lie in one
+// layer must take the form one process takes (measured: the last digit of a paved site's
+// receivers, 1 against 2 processes, by local time stepping).
+bool one_damping_scale(const NodalMesh& m, const MaterialAt& material,
+                       const std::vector<char>& elastic, const MaterialAt& elastic_material) {
+  const auto& x = m.basis.points;
+  const int n = static_cast<int>(x.size());
+  std::optional<double> first;
+  for (int e = 0; e < m.elements(); ++e)
+    for (int k = 0; k < n; ++k)
+      for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i) {
+          const Eigen::Vector3d inside_cell =
+              m.position(e, (1 - 1e-9) * Eigen::Vector3d(x[i], x[j], x[k]));
+          const double scale = !elastic.empty() && elastic[e]
+                                   ? elastic_material(inside_cell).damping_scale
+                                   : material(inside_cell).damping_scale;
+          if (!first) first = scale;
+          if (scale != *first) return false;
+        }
+  return true;
+}
 
 }  // namespace
 
@@ -123,8 +149,7 @@ std::vector<double> ElasticOperator::store_geometry(const NodalMesh& m, const Ma
   }
   if (scale.empty()) return point_mass;  // no element here (a part of the mesh)
   uniform_scale_ = scale.front();
-  if (std::any_of(scale.begin(), scale.end(), [&](double s) { return s != uniform_scale_; }))
-    scale_ = std::move(scale);
+  if (!one_damping_scale(m, material, elastic, elastic_material)) scale_ = std::move(scale);
   return point_mass;
 }
 

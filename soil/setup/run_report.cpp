@@ -136,9 +136,10 @@ void print_report(const PreparedRun& p) {
                             f.material.density, f.material.damping_ratio));
     print_topography(run.site);
     if (!p.layout.box.refined.empty() && fine > 0)
-      fmt::print("  near the loads{}: {} cells of {:.3f} m (halved every way)\n",
-                 run.site.features().empty() ? "" : " and the features", fine,
-                 0.5 * r.element_size);
+      fmt::print(
+          "  near the loads{}: {} cells of {:.3f} m (halved where thicker than 0.6 of an "
+          "element: thin layers' and features' cells keep their thickness)\n",
+          run.site.features().empty() ? "" : " and the features", fine, 0.5 * r.element_size);
   } else {
     fmt::print(
         "{} of radius {:.1f} m around ({:.2f}, {:.2f}), core half-width {:.2f} m: {} hexahedra, "

@@ -60,7 +60,7 @@ TEST_CASE("implicit elements: an element's assembled stiffness is the kernel's p
   CHECK(checked >= 3);
 }
 
-// The stiff layer's cells would set a step of 28 us; implicit, the others set 0.25 ms or less.
+// The stiff layer's cells would set a step of 57 us; implicit, the others set 0.25 ms or less.
 TEST_CASE("implicit elements: a stiff layer stepped implicitly follows the small step") {
   const Stepped reference = stepped_run(stiff_layer_text(R"("duration": 0.12, "step": 1e-5)"));
   REQUIRE(reference.summary.implicit_elements == 0);
@@ -70,7 +70,7 @@ TEST_CASE("implicit elements: a stiff layer stepped implicitly follows the small
       stiff_layer_text(R"("duration": 0.12, "step": 1.25e-4, "stiff_elements": "implicit")"));
   REQUIRE(coarse.summary.implicit_elements > 0);
   REQUIRE(coarse.summary.time_step == Approx(2.5e-4));
-  REQUIRE(coarse.summary.time_step > 8 * coarse.summary.stable_time_step);
+  REQUIRE(coarse.summary.time_step > 4 * coarse.summary.stable_time_step);
   check_second_order(reference.receivers, coarse.receivers, finer.receivers, 2e-3, 0.35);
 }
 
@@ -89,7 +89,7 @@ TEST_CASE("implicit elements: a paved site against the layered reference", "[lay
           "receivers": {"line": {"x": 0, "distances": [2, 4, 8, 16]}}})",
       0);
   REQUIRE(paved.summary.implicit_elements > 0);  // chosen by itself: the asphalt would set the step
-  REQUIRE(paved.summary.time_step > 50 * paved.summary.stable_time_step);
+  REQUIRE(paved.summary.time_step > 25 * paved.summary.stable_time_step);
   const auto& t = paved.receivers.times();
   const double dt = t[1] - t[0];
   const LayeredSite site{{{0.2, 1000, 0, 0.35, 2300, 0}, {0.3, 300, 0, 0.3, 2000, 0}},
