@@ -10,9 +10,11 @@ namespace soil {
 namespace {
 
 // Refined cells are halved along the directions in which they are thicker than this many
-// element sizes (the lattice's cells are 0.7-1.3 of it, a thin layer's or a feature's less: a
-// refined cell is then at most 0.65 of it every way, as when all were halved).
-constexpr double halved_above = 0.6;
+// element sizes: a thinner cell (a thin layer's, a feature's) is already thinner than the
+// halved cells (0.35-0.65 of it) and keeps its thickness, which would halve the step. (At 0.6
+// the open trench's receiver 1.5 m in front of it came out 12 % above order 5, its 1 m cells
+// under the trench's floor left whole; at 0.3 it is as before, within 0.03 %.)
+constexpr double halved_above = 0.3;
 
 // The coarsening depths inside the box, each a level's top (level 0 from the surface).
 std::vector<double> level_tops(const BoxSpec& s) {

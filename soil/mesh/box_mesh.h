@@ -6,7 +6,7 @@
 // alike: no cell is cut by an interface. Below each of `coarsening_depths` the cells are twice
 // as large every way (every second x and y plane of the level above; z planes of twice the
 // spacing), and in each `refined` region near the surface they are halved along each direction
-// in which they are thicker than 0.6 of the element size (the near field of the tyres; a thin
+// in which they are thicker than 0.3 of the element size (the near field of the tyres; a thin
 // layer's cells keep their thickness, which sets the step); where sizes meet the mesh does not
 // conform and the finer cells' nodes hang on the coarser faces (hanging_nodes.h). With `half`, only
 // y >= centre.y is built: the symmetry plane of loads symmetric about the vehicle's centre line. An

@@ -133,7 +133,7 @@ TEST_CASE("box mesh: a trench's cells left out, features' faces on node planes")
 
 TEST_CASE("box mesh: refined cells keep a thin layer's thickness, its faces hanging 2:1 one way") {
   BoxSpec s = layered_box(false);
-  s.interfaces = {0.3, 1.3, 2.5};  // a 0.3 m layer on top: a pavement's or a slab's thickness
+  s.interfaces = {0.25, 1.3, 2.5};  // a 0.25 m layer on top: a pavement's or a slab's thickness
   const HexMesh m = make_box_mesh(s);
   double volume = 0, thinnest = 1e9, thinnest_refined_top = 1e9, widest_refined_top = 0;
   for (int e = 0; e < static_cast<int>(m.elements.size()); ++e) {
@@ -144,11 +144,12 @@ TEST_CASE("box mesh: refined cells keep a thin layer's thickness, its faces hang
       thinnest_refined_top = std::min(thinnest_refined_top, side.z());
       widest_refined_top = std::max(widest_refined_top, side.head<2>().maxCoeff());
     }
-    if (m.levels[e] == 0 && -hi.z() > 0.3 - 1e-9) CHECK(side.z() == Approx(0.5));  // 1 m halved
+    if (m.levels[e] == 0 && -hi.z() > 0.25 - 1e-9)
+      CHECK(side.z() == Approx(0.2625));  // 0.525 halved
   }
   CHECK(volume == Approx(2 * s.half_length * 2 * s.half_width * s.depth).epsilon(1e-12));
-  CHECK(thinnest_refined_top == Approx(0.3));  // not halved through its thickness
-  CHECK(widest_refined_top == Approx(0.5));    // but across it
+  CHECK(thinnest_refined_top == Approx(0.25));  // not halved through its thickness
+  CHECK(widest_refined_top == Approx(0.5));     // but across it
   CHECK(box_thinnest_cell(s) == Approx(thinnest));
   // The thin layer's halved cells meet the unrefined ones on faces split one way only.
   const NodalMesh n = make_nodal_mesh(m, 4);

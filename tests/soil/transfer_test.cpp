@@ -115,7 +115,7 @@ TEST_CASE("transfer functions: an off-centre moving load beside an open trench, 
       R"({"halfspace": {"cs": 200, "nu": 0.3333333333333333, "rho": 1800, "damping": 0.02},
           "features": [{"kind": "trench", "x": [-0.75, 3.25], "y": [4, 8], "depth": 4}]})",
       R"({"shape": "box", "radius": 14})", load, R"({"line": {"x": 0.5, "distances": [2, 9]}})",
-      20));
+      15));
 }
 
 TEST_CASE("transfer functions: the file keeps them, and what does not match is refused") {
