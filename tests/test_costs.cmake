@@ -22,7 +22,8 @@ foreach(entry
     "soil:topography: an embankment of the ground's material, the crest as flat ground=40"
     "soil:topography: reciprocity between the road and a slope or the ground beyond=50"
     "soil:dipping interface: between equal materials, the flat ground's response=50"
-    "soil:dipping interface: reciprocity across it, source and receiver swapped=50")
+    "soil:dipping interface: reciprocity across it, source and receiver swapped=50"
+    "soil:closed domain: trench, blocks, a stiff wall implicit and a dipping layer keep the energy=18")
   string(FIND "${entry}" "=" split REVERSE)
   string(SUBSTRING "${entry}" 0 ${split} name)
   math(EXPR from "${split} + 1")
