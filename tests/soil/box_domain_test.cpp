@@ -198,23 +198,23 @@ TEST_CASE("box: a thin, strongly damped absorbing layer stays bounded over 1.6 s
 
 namespace {
 
-// A homogeneous site (c_s 150) with an open trench and a stiffer block between two points, a
-// Ricker of 10 Hz at one, v_z at the other, on a whole box of 10 m, 1 m cells of order 2; one
-// mesh and one step for both directions (no refinement near the load, which would follow it).
+// A homogeneous site (c_s 150) with `features` between two points, a Ricker of 10 Hz at one,
+// v_z at the other, on a whole box of 10 m, 1 m cells of order 2, the run's time block `time`;
+// one mesh and one step for both directions (no refinement near the load, which would follow
+// it).
 std::vector<double> feature_trace(const std::array<double, 2>& source,
-                                  const std::array<double, 2>& receiver) {
+                                  const std::array<double, 2>& receiver,
+                                  const std::string& features, const std::string& time) {
   const Receivers rec = run(
       fmt::format(
           R"({{"site": {{"halfspace": {{"cs": 150, "nu": 0.3333333333333333, "rho": 1800, "damping": 0}},
-           "features": [{{"kind": "trench", "x": [-1, 1], "y": [1, 2], "depth": 2}},
-                        {{"kind": "block", "x": [-3, 0], "y": [-3, -2], "depth": [0, 1.5],
-                          "cs": 300, "nu": 0.25, "rho": 2200, "damping": 0}}]}},
+           "features": {}}},
           "domain": {{"shape": "box", "radius": 10, "centre": [0, 0], "symmetry": false}},
           "resolution": {{"fmax": 20, "order": 2, "element_size": 1, "near_load_refinement": 0}},
-          "time": {{"duration": 0.2, "step": 2e-4}},
+          "time": {},
           "load": {{"pulse": {{"kind": "ricker", "frequency": 10, "amplitude": 1000, "half_size": 0.05, "x": {}, "y": {}}}}},
           "receivers": {{"points": [[{}, {}]]}}}})",
-          source[0], source[1], receiver[0], receiver[1]),
+          features, time, source[0], source[1], receiver[0], receiver[1]),
       false);
   return vertical(rec, 0, 5);
 }
@@ -222,11 +222,32 @@ std::vector<double> feature_trace(const std::array<double, 2>& source,
 }  // namespace
 
 // Betti-Rayleigh reciprocity, whatever the geometry: the vertical response at B to a vertical
-// load at A is that at A to the load at B. Measured: 0.014 % RMS (the same mesh and step both
+// load at A is that at A to the load at B. Measured: 0.027 % RMS (the same mesh and step both
 // ways; the near-load cells, which follow the load, turned off).
 TEST_CASE("box: reciprocity across an open trench and a block, source and receiver swapped") {
+  const std::string features = R"([{"kind": "trench", "x": [-1, 1], "y": [1, 2], "depth": 2},
+      {"kind": "block", "x": [-3, 0], "y": [-3, -2], "depth": [0, 1.5],
+       "cs": 300, "nu": 0.25, "rho": 2200, "damping": 0}])";
+  const std::string time = R"({"duration": 0.2, "step": 2e-4})";
   const std::array<double, 2> a{-0.5, 4.5}, b{-1.5, -5.5};
-  const auto ab = feature_trace(a, b), ba = feature_trace(b, a);
+  const auto ab = feature_trace(a, b, features, time), ba = feature_trace(b, a, features, time);
+  const double e = rms_error(ab, ba);
+  INFO("RMS difference " << 100 * e << " %");
+  CHECK(e < 0.01);
+}
+
+// The same across stiff features whose elements are implicit (stepping/implicit_elements.h): a
+// concrete wall between the points, and a foundation slab with one point on it (the barrier's
+// and the house's scenarios). The trapezoidal rule keeps the scheme symmetric, so reciprocity
+// holds as on explicit elements (288 implicit elements). Measured: 0.020 % RMS.
+TEST_CASE("box: reciprocity across a concrete wall and from a slab, its elements implicit") {
+  const std::string features = R"([{"kind": "block", "x": [-4, 4], "y": [-2.5, -2], "depth": [0, 2],
+       "cs": 2200, "nu": 0.2, "rho": 2400, "damping": 0},
+      {"kind": "block", "x": [-3, 1], "y": [3, 6], "depth": [0, 0.4],
+       "cs": 2200, "nu": 0.2, "rho": 2400, "damping": 0}])";
+  const std::string time = R"({"duration": 0.2, "stiff_elements": "implicit"})";
+  const std::array<double, 2> a{-1, 4.5}, b{0.5, -5.5};
+  const auto ab = feature_trace(a, b, features, time), ba = feature_trace(b, a, features, time);
   const double e = rms_error(ab, ba);
   INFO("RMS difference " << 100 * e << " %");
   CHECK(e < 0.01);
