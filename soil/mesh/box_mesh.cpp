@@ -51,14 +51,18 @@ std::vector<double> depth_planes(double top, double bottom, double h,
 }
 
 // A node plane on each of `planes`: the nearest inner line of `base` moves onto it when within
-// 0.3 h (its cells stay within 0.7-1.3 h, every level's the same), else a plane is added to
-// the surface level's lines only (`fine`), its cells' nodes hanging on the coarser level's faces
+// 0.35 h for a feature's face (its cells stay within 0.65-1.35 h, every level's the same; at 0.3
+// a house's slab 1 m from a line added a plane, whose 1 m cells were halved to 0.5 m under it),
+// 0.3 h for the shaped ground's planes from `shaped_from` on (as validated), else a plane is added
+// to the surface level's lines only (`fine`), its cells' nodes hanging on the coarser level's faces
 // below (the features lie above it). Refuses a face on the border or planes closer than h / 20.
 void place_planes(std::vector<double>& base, std::vector<double>& fine,
-                  const std::vector<double>& planes, double h, const char* axis) {
+                  const std::vector<double>& planes, std::size_t shaped_from, double h,
+                  const char* axis) {
   std::vector<char> moved(base.size(), 0);
   std::vector<double> added;
-  for (double v : planes) {
+  for (std::size_t p = 0; p < planes.size(); ++p) {
+    const double v = planes[p], reach = (p < shaped_from ? 0.35 : 0.3) * h;
     if (!(v > base.front() + 0.05 * h && v < base.back() - 0.05 * h))
       throw std::invalid_argument(std::string("box mesh: a feature's face at ") + axis + " = " +
                                   std::to_string(v) + " m lies on or beyond the box's border");
@@ -66,7 +70,7 @@ void place_planes(std::vector<double>& base, std::vector<double>& fine,
     int i = static_cast<int>(it - base.begin());
     if (i > 0 && v - base[i - 1] < base[i] - v) --i;
     const bool inner = i > 0 && i < static_cast<int>(base.size()) - 1;
-    if (inner && std::abs(base[i] - v) <= 0.3 * h && (!moved[i] || base[i] == v)) {
+    if (inner && std::abs(base[i] - v) <= reach && (!moved[i] || base[i] == v)) {
       base[i] = v, moved[i] = 1;
     } else {
       added.push_back(v);
@@ -196,7 +200,55 @@ struct Lattice {
   std::vector<std::vector<double>> depths;  // per level, its z planes (depths, top down)
   std::vector<double> fill_heights;         // an embankment's z planes from 0 up
   std::array<double, 4> level_off{};        // where dipping planes level off (DepthAnchors)
+  std::vector<FeatureDepth> local;          // feature depths whose planes end beside them
 };
+
+// The thinner of the two cells a depth d makes in the cell of `planes` it lies in, that cell
+// halved first where thicker than `split` (a refined cell's); 0 when d is one of the planes.
+double cut_thickness(const std::vector<double>& planes, double d, double split, double q) {
+  for (std::size_t i = 0; i + 1 < planes.size(); ++i) {
+    double a = planes[i], b = planes[i + 1];
+    if (d < a - q || d > b + q) continue;
+    if (b - a > split) (d < 0.5 * (a + b) ? b : a) = 0.5 * (a + b);
+    return std::max(0.0, std::min(d - a, b - d));
+  }
+  return 0;
+}
+
+// The spec with each feature depth's plane through the box (among the interfaces) or ending
+// beside the feature (left in feature_depths: box_mesh.h says which).
+BoxSpec resolved(const BoxSpec& s) {
+  BoxSpec r = s;
+  r.feature_depths.clear();
+  const double h = s.element_size, split = halved_above * h, q = 1e-9 * h;
+  const double level_bottom = s.coarsening_depths.empty() ? s.depth : s.coarsening_depths.front();
+  auto flat = [](double) { return 1.0; };
+  for (const FeatureDepth& f : s.feature_depths) {
+    std::vector<double> with = s.interfaces;
+    with.push_back(f.depth);
+    std::sort(with.begin(), with.end());
+    const std::vector<double> through = depth_planes(0, level_bottom, h, with, flat);
+    const auto at = std::find_if(through.begin(), through.end(),
+                                 [&](double p) { return std::abs(p - f.depth) <= q; });
+    double beside = h;  // the thinner cell beside the plane through the box
+    if (at != through.end()) {
+      if (at != through.begin()) beside = std::min(beside, *at - *(at - 1));
+      if (at + 1 != through.end()) beside = std::min(beside, *(at + 1) - *at);
+    }
+    const double cut =
+        cut_thickness(depth_planes(0, level_bottom, h, s.interfaces, flat), f.depth, split, q);
+    // (A dipping interface's planes move the nodes between them: the cut would not stay flat.)
+    if (f.depth < level_bottom && beside < split && cut >= beside * (1 - 1e-9) && s.dipping.empty())
+      r.feature_depths.push_back(f);
+    else
+      r.interfaces.push_back(f.depth);
+  }
+  std::sort(r.interfaces.begin(), r.interfaces.end());
+  r.interfaces.erase(std::unique(r.interfaces.begin(), r.interfaces.end(),
+                                 [&](double a, double b) { return std::abs(a - b) <= q; }),
+                     r.interfaces.end());
+  return r;
+}
 
 // The box inside the absorbing layer, on the coarsest level's lines nearest its faces (the
 // whole box without a layer).
@@ -227,16 +279,17 @@ Lattice lattice(const BoxSpec& s) {
                y0 = s.half ? s.centre.y() : s.centre.y() - s.half_width;
   for (int i = 0; i <= nx; ++i) l.x_base.push_back(x0 + 2 * s.half_length * i / nx);
   for (int j = 0; j <= ny; ++j) l.y_base.push_back(y0 + width * j / ny);
-  place_planes(l.x_base, l.x, s.x_planes, h, "x");
+  place_planes(l.x_base, l.x, s.x_planes, s.x_planes.size(), h, "x");
   std::vector<double> y_planes = s.y_planes;
   for (double y : topography_planes(s)) y_planes.push_back(y);
-  place_planes(l.y_base, l.y, y_planes, h, "y");
+  place_planes(l.y_base, l.y, y_planes, s.y_planes.size(), h, "y");
   std::vector<double> interfaces = s.interfaces;
   if (s.topography.kind == Topography::Kind::cutting) interfaces.push_back(s.topography.height);
   if (!s.dipping.empty() && s.absorbing_layer > 0)
     interfaces.push_back(s.depth - s.absorbing_layer);
   std::sort(interfaces.begin(), interfaces.end());
   l.level_off = level_off_box(s, l, levels);
+  l.local = s.feature_depths;
   const DepthAnchors anchors(s, l.level_off);
   anchors.check();
   for (int level = 0; level <= levels; ++level) {
@@ -304,6 +357,10 @@ class BoxBuilder {
                              s_.depth * s_.depth);
     const int levels = static_cast<int>(l_.depths.size());
     const bool any_refined = !s_.refined.empty();
+    // Cells cut by a feature's plane that ends beside it are one level finer than the halved
+    // ones, so that their nodes hang on their neighbours' faces.
+    const int cut = l_.local.empty() ? 0 : 1;
+    mesh_.refined_level = cut;
     for (int level = 0; level < levels; ++level) {
       if (level > 0) mesh_.coarsened_below.push_back(l_.depths[level].front());
       const auto& z = l_.depths[level];
@@ -320,16 +377,15 @@ class BoxBuilder {
           for (std::size_t i = 0; i + step < xs.size(); i += step) {
             const Eigen::Vector3d lo(xs[i], ys[j], -z[k + 1]),
                 hi(xs[i + step], ys[j + step], -z[k]);
-            if (in_void(s_, 0.5 * (lo + hi))) continue;
             if (level == 0 && static_cast<int>(k) < refinable &&
                 refined(s_, 0.5 * (lo + hi), hi.z()))
-              add_split_cell(lo, hi);
+              add_split_cell(lo, hi, cut);
             else
-              add_cell(lo, hi, level + (any_refined ? 1 : 0));
+              add_cut_cell(lo, hi, level + (any_refined ? 1 : 0) + cut);
           }
     }
-    add_fill(any_refined ? 1 : 0);
-    if (!any_refined && levels == 1) mesh_.levels.clear();
+    add_fill((any_refined ? 1 : 0) + cut);
+    if (!any_refined && levels == 1 && l_.local.empty()) mesh_.levels.clear();
     const DepthAnchors anchors(s_, l_.level_off);
     if (anchors.any_dip())
       for (Eigen::Vector3d& p : mesh_.nodes) p.z() = -anchors.depth(-p.z(), p.x(), p.y());
@@ -361,9 +417,9 @@ class BoxBuilder {
           const Eigen::Vector3d lo(l_.x[i], l_.y[j], z[k]), hi(l_.x[i + 1], l_.y[j + 1], z[k + 1]);
           if (!under_fill(s_, 0.5 * (lo.y() + hi.y()))) continue;
           if (refined(s_, 0.5 * (lo + hi), hi.z()))
-            add_split_cell(lo, hi);
+            add_split_cell(lo, hi, unrefined_level - 1);
           else
-            add_cell(lo, hi, unrefined_level);
+            add_cut_cell(lo, hi, unrefined_level);
         }
   }
 
@@ -426,7 +482,7 @@ class BoxBuilder {
   // step for no gain in the near field, which they resolve already). The lattice's lines run
   // through the box, so neighbours across a face are halved alike along it (conforming), or
   // one of them not at all (its face then coarse, the other's nodes hanging on it).
-  void add_split_cell(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
+  void add_split_cell(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, int level) {
     std::array<int, 3> parts;
     for (int d = 0; d < 3; ++d) parts[d] = hi[d] - lo[d] > halved_above * s_.element_size ? 2 : 1;
     for (int k = 0; k < parts[2]; ++k)
@@ -438,8 +494,30 @@ class BoxBuilder {
             a[d] = lo[d] + (hi[d] - lo[d]) * at[d] / parts[d];
             b[d] = at[d] + 1 == parts[d] ? hi[d] : lo[d] + (hi[d] - lo[d]) * (at[d] + 1) / parts[d];
           }
-          add_cell(a, b, 0);
+          add_cut_cell(a, b, level);
         }
+  }
+
+  // The cell lo..hi, cut at the planes of features that end beside them where its column lies
+  // under one (the pieces at level 0), less the pieces in a void (an open trench).
+  void add_cut_cell(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, int level) {
+    const Eigen::Vector3d centre = 0.5 * (lo + hi);
+    std::vector<double> cuts;
+    for (const FeatureDepth& f : l_.local)
+      if (centre.x() > f.x_min && centre.x() < f.x_max && centre.y() > f.y_min &&
+          centre.y() < f.y_max && -f.depth > lo.z() + q_ && -f.depth < hi.z() - q_)
+        cuts.push_back(-f.depth);
+    if (cuts.empty()) {
+      if (!in_void(s_, centre)) add_cell(lo, hi, level);
+      return;
+    }
+    std::sort(cuts.begin(), cuts.end());
+    cuts.insert(cuts.begin(), lo.z());
+    cuts.push_back(hi.z());
+    for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {
+      const Eigen::Vector3d a(lo.x(), lo.y(), cuts[k]), b(hi.x(), hi.y(), cuts[k + 1]);
+      if (!in_void(s_, 0.5 * (a + b))) add_cell(a, b, 0);
+    }
   }
 
   // The cell lo..hi in hex8 order (bottom face counter-clockwise from (-1, -1), then the top),
@@ -497,18 +575,20 @@ void check(const BoxSpec& s) {
 
 }  // namespace
 
-HexMesh make_box_mesh(const BoxSpec& spec) {
-  check(spec);
+HexMesh make_box_mesh(const BoxSpec& given) {
+  check(given);
+  const BoxSpec spec = resolved(given);
   return BoxBuilder(spec).build();
 }
 
-std::array<double, 4> box_level_off(const BoxSpec& spec) {
-  check(spec);
-  return lattice(spec).level_off;
+std::array<double, 4> box_level_off(const BoxSpec& given) {
+  check(given);
+  return lattice(resolved(given)).level_off;
 }
 
-double box_thinnest_cell(const BoxSpec& spec) {
-  check(spec);
+double box_thinnest_cell(const BoxSpec& given) {
+  check(given);
+  const BoxSpec spec = resolved(given);
   const Lattice l = lattice(spec);
   // Refined cells are halved where thicker than halved_above element sizes.
   const double split = spec.refined.empty() ? 1e300 : halved_above * spec.element_size;
@@ -520,6 +600,8 @@ double box_thinnest_cell(const BoxSpec& spec) {
     }
   };
   scan(l.x), scan(l.y), scan(l.depths.front()), scan(l.fill_heights);
+  for (const FeatureDepth& f : l.local)  // (under the feature: its own cells, or void)
+    thinnest = std::min(thinnest, cut_thickness(l.depths.front(), f.depth, split, 0));
   // The shaped ground narrows cells across the road: an embankment's towards its crest, a
   // cutting's beside its walls (by at most a third: topography.h).
   const Topography& t = spec.topography;
@@ -531,8 +613,9 @@ double box_thinnest_cell(const BoxSpec& spec) {
   return thinnest;
 }
 
-long box_element_count(const BoxSpec& spec) {
-  check(spec);
+long box_element_count(const BoxSpec& given) {
+  check(given);
+  const BoxSpec spec = resolved(given);
   const Lattice l = lattice(spec);
   long cells = 0;
   for (std::size_t level = 0; level < l.depths.size(); ++level) {
@@ -548,8 +631,12 @@ long box_element_count(const BoxSpec& spec) {
       fill_columns += under_fill(spec, 0.5 * (l.y[j] + l.y[j + 1]));
     cells += static_cast<long>(l.fill_heights.size() - 1) * (l.x.size() - 1) * fill_columns;
   }
-  // Each refined region adds seven cells per surface-level cell it holds, roughly.
+  // Each refined region adds seven cells per surface-level cell it holds, roughly; each cut
+  // under a feature one per halved column.
   const double h = spec.element_size;
+  for (const FeatureDepth& f : l.local)
+    cells += static_cast<long>(std::ceil(2 * (f.x_max - f.x_min) / h) *
+                               std::ceil(2 * (f.y_max - f.y_min) / h));
   for (const RefinedRegion& r : spec.refined)
     cells += 7L * static_cast<long>(std::ceil((r.x_max - r.x_min) / h) *
                                     std::ceil((r.y_max - r.y_min) / h) * std::ceil(r.depth / h));

@@ -31,6 +31,16 @@ struct VoidRegion {
   double x_min, x_max, y_min, y_max, depth;  // from the surface down to depth
 };
 
+// A feature's depth (a block's top or bottom, a trench's floor) over its plan. It takes a node
+// plane through the whole box, as an interface does, unless that plane would make the cells
+// beside it thinner than the refined cells' halving threshold (0.3 of an element: a 0.4 m slab's
+// bottom would set the step of the whole model); then the plane ends beside the feature: only
+// the columns under its plan are cut there, after the halving near the loads and features, and
+// the neighbours' cells span it, the cut cells' nodes hanging on their faces (one level finer).
+struct FeatureDepth {
+  double depth, x_min, x_max, y_min, y_max;
+};
+
 // A layer interface that dips: the plane through `depth` at x = y = 0 (one of the spec's
 // interfaces), deeper by `gradient` per metre along x and y.
 struct DippingPlane {
@@ -52,6 +62,7 @@ struct BoxSpec {
   // onto them (their depths join the interfaces), so that no cell is cut by one.
   std::vector<double> x_planes, y_planes;
   std::vector<VoidRegion> voids;
+  std::vector<FeatureDepth> feature_depths;
   // An embankment or a cutting across the road (topography.h): its slopes' feet and tops are
   // node planes, a cutting's depth an interface; the surface faces follow the shaped ground.
   Topography topography;

@@ -32,6 +32,7 @@ struct HexMesh {
   std::vector<BorderFace> border;       // faces on the outer border
   std::vector<int> symmetry_nodes;      // on the plane y = centre.y (half meshes)
   std::vector<double> coarsened_below;  // where each coarser level begins [m]
+  int refined_level = 0;                // box: the level of the cells halved near the loads
 };
 
 // Moves the cells with a vertex `beyond` (the absorbing layer's) after the others, each group

@@ -115,7 +115,10 @@ BoxSpec box_spec(const RunDescription& run, const DomainLayout& layout,
     for (double y : f.y)
       if (!b.half || y > b.centre.y() + 1e-9) b.y_planes.push_back(y);
     for (double d : f.depth)
-      if (d > 0) b.interfaces.push_back(d);
+      if (d > 0 && f.along_road)
+        b.interfaces.push_back(d);
+      else if (d > 0)
+        b.feature_depths.push_back({d, f.x[0], f.x[1], f.y[0], f.y[1]});
     if (f.kind == SiteFeature::Kind::trench)
       b.voids.push_back({f.x[0], f.x[1], f.y[0], f.y[1], f.depth[1]});
     // The cells within an element of a feature halved, like the loads' (its corners and the

@@ -115,7 +115,7 @@ void print_report(const PreparedRun& p) {
   }
   const HexMesh& m = p.mesh;
   if (m.shape == DomainShape::box) {
-    const auto fine = std::count(m.levels.begin(), m.levels.end(), 0);
+    const auto fine = std::count(m.levels.begin(), m.levels.end(), m.refined_level);
     fmt::print(
         "{} of half-length {:.1f} m, half-width {:.1f} m, depth {:.1f} m around ({:.2f}, "
         "{:.2f}), every interface a node plane: {} hexahedra, {} vertices\n",

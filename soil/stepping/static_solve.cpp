@@ -29,6 +29,14 @@ CaseMatrix solve_static(const GroundModel& model, const CaseMatrix& f, double to
   for (const BorderNode& b : model.border())
     for (int c = 0; c < 3; ++c)
       diagonal[3 * b.node + c] += model.far_field_diagonal(3L * b.node + c);
+  // The operator is C' K C: a master's diagonal takes its hanging nodes' with the weights
+  // squared (their cross terms left out). Without it, a master on a soft cell's face under a
+  // stiff cell's hanging nodes (a concrete slab's edge) had a tenth of its stiffness, and CG
+  // took 3598 iterations where 554 do.
+  for (const HangingNode& h : model.mesh().hanging)
+    for (std::size_t i = 0; i < h.masters.size(); ++i)
+      diagonal.segment<3>(3 * h.masters[i]) +=
+          h.weights[i] * h.weights[i] * diagonal.segment<3>(3 * h.node);
   const StaticPreconditioner preconditioner(model.mesh(), model.site(), diagonal,
                                             model.constrained_dofs());
   CaseMatrix b = f;

@@ -156,3 +156,35 @@ TEST_CASE("box mesh: refined cells keep a thin layer's thickness, its faces hang
   REQUIRE(n.hanging.size() > 100);
   CHECK(soil::testing::worst_hanging_offset(n) < 1e-9);
 }
+
+// A slab's bottom 0.15 m down would make every surface cell of the box 0.15 m thick; its plane
+// ends beside it instead: only the columns under it are cut (after the halving near the loads),
+// their neighbours' cells span it, the cut cells' nodes hanging on their faces.
+TEST_CASE("box mesh: a thin feature's plane ends beside it, its cells' nodes hanging") {
+  BoxSpec s = layered_box(false);
+  s.feature_depths = {{0.15, 0.0, 2.0, -1.0, 0.0}};
+  const HexMesh m = make_box_mesh(s);
+  double volume = 0, thinnest = 1e9;
+  int cut = 0;
+  for (int e = 0; e < static_cast<int>(m.elements.size()); ++e) {
+    const Eigen::Vector3d lo = lowest(m, e), hi = highest(m, e), side = hi - lo,
+                          c = 0.5 * (lo + hi);
+    volume += side.prod();
+    thinnest = std::min(thinnest, side.minCoeff());
+    const bool under = c.x() > 0 && c.x() < 2 && c.y() > -1 && c.y() < 0;
+    // No cell under the slab straddles its bottom; none beside it is as thin.
+    if (under) CHECK_FALSE((-hi.z() < 0.15 - 1e-9 && -lo.z() > 0.15 + 1e-9));
+    if (under && hi.z() > -1e-9) {
+      CHECK(side.z() == Approx(0.15));
+      ++cut;
+    }
+    if (!under) CHECK(side.z() > 0.3);
+  }
+  CHECK(cut == 4 * 2);  // the slab's columns: 2 x 1 m, halved both ways
+  CHECK(volume == Approx(2 * s.half_length * 2 * s.half_width * s.depth).epsilon(1e-12));
+  CHECK(thinnest == Approx(0.15));  // the slab's (the ground cut under it: 0.15 to 0.325 m)
+  CHECK(box_thinnest_cell(s) == Approx(0.15));
+  const NodalMesh n = make_nodal_mesh(m, 4);
+  REQUIRE(n.hanging.size() > 100);
+  CHECK(soil::testing::worst_hanging_offset(n) < 1e-9);
+}

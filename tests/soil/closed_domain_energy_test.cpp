@@ -94,7 +94,11 @@ EnergyHistory closed_domain_energy(const std::string& site, const std::string& d
           const double kinetic = 0.5 * mass_product(ahead, behind), energy = kinetic + strain(now);
           if (first == 0) first = energy;
           h.largest_drift = std::max(h.largest_drift, std::abs(energy / first - 1));
-          h.largest_kinetic = std::max(h.largest_kinetic, kinetic / first);
+          // (The invariant's kinetic part is negative in stiff implicit modes, whose velocity
+          // turns each step: the motion is measured by the mean velocity's.)
+          const Eigen::VectorXd mean = 0.5 * (ahead + behind);
+          h.largest_kinetic =
+              std::max(h.largest_kinetic, 0.5 * mean.dot(mass.cwiseProduct(mean)) / first);
         }
         before = std::move(now), now = after;
         ++h.steps;
@@ -107,7 +111,7 @@ void check_kept(const EnergyHistory& h) {
   INFO(h.steps << " steps, " << h.implicit_elements << " implicit elements, " << h.hanging_nodes
                << " hanging nodes: energy within " << h.largest_drift << ", kinetic up to "
                << h.largest_kinetic << " of it");
-  CHECK(h.largest_kinetic > 0.15);  // the body moves: its kinetic energy is exercised
+  CHECK(h.largest_kinetic > 0.05);  // the body moves (a stiff slab holds most as strain)
   CHECK(h.largest_drift < 1e-9);
 }
 
@@ -129,6 +133,19 @@ TEST_CASE(
       R"({"shape": "box", "radius": 8, "absorbing_layer": 0})", 0.2);
   CHECK(h.implicit_elements > 0);
   CHECK(h.hanging_nodes > 0);
+  check_kept(h);
+}
+
+// A concrete slab 0.3 m thick (implicit) whose bottom plane ends beside it (box_mesh.h: the
+// cells under it cut, their nodes hanging on the neighbours' faces), and an open trench.
+TEST_CASE("closed domain: a thin slab whose plane ends beside it keeps the energy") {
+  const EnergyHistory h = closed_domain_energy(
+      R"({"halfspace": {"cs": 200, "nu": 0.3333333333333333, "rho": 1800, "damping": 0},
+          "features": [{"kind": "block", "x": [-1.5, 3], "y": [1.5, 4.5], "depth": [0, 0.3],
+                        "cs": 2200, "nu": 0.2, "rho": 2400, "damping": 0},
+                       {"kind": "trench", "x": [-3, 3], "y": [-3.5, -2.5], "depth": 1.5}]})",
+      R"({"shape": "box", "radius": 8, "absorbing_layer": 0, "symmetry": false})", 0.15);
+  CHECK(h.implicit_elements > 0);
   check_kept(h);
 }
 

@@ -3,7 +3,8 @@
 # the initial loads, the damped ground's memory variables and the border's absorbing layer), and
 # the same on a coarsened mesh (hanging nodes), a pulse over two coarser levels, a test pulse on
 # the whole hemisphere (receivers on both sides of the road, surface
-# snapshots), and the truck's loads on a layered box, with a trench and a block on another, and
+# snapshots), and the truck's loads on a layered box, with a trench and a block on another, a
+# foundation slab whose bottom plane ends beside it on another, and
 # on a paved one (local time stepping, and its stiff elements implicit), on an embankment and in
 # a cutting; the transfer run on the
 # first. The one process steps on 2 OpenMP threads, the two on 1 each (tools/test sets 1 for
@@ -129,7 +130,18 @@ cat >"$work/cutting.json" <<'JSON'
  "load": {"pulse": {"kind": "ricker", "amplitude": 1000, "frequency": 10, "x": 0.5, "y": 1.3}},
  "receivers": {"points": [[2, 0], [1, 3.5], [-3, -6]]}}
 JSON
-for run in truck coarse levels pulse box features paved implicit embankment cutting; do
+# A foundation slab beside the road, 0.3 m of concrete whose bottom plane ends beside it (the
+# cells under it cut, their nodes hanging), its elements implicit, the truck's loads.
+cat >"$work/slab.json" <<'JSON'
+{"site": {"halfspace": {"cs": 100, "nu": 0.3333333333333333, "rho": 1800, "damping": 0.02},
+          "features": [{"kind": "block", "x": [0, 5], "y": [3, 6], "depth": [0, 0.3],
+                        "cs": 2200, "nu": 0.2, "rho": 2400, "damping": 0.01}]},
+ "domain": {"radius": 12, "centre": [3, 0], "symmetry": false},
+ "resolution": {"fmax": 20},
+ "time": {"duration": 0.2}, "load": {"file": "loads.csv"},
+ "receivers": {"points": [[3, 2], [2, 4.5], [3, -6]]}}
+JSON
+for run in truck coarse levels pulse box features slab paved implicit embankment cutting; do
   OMP_NUM_THREADS=2 "$build/soil/soilfe" "$work/$run.json" --out "$work/$run-1" --quiet >"$work/$run-1.log"
   OMP_NUM_THREADS=1 "${mpi[@]}" "$build/soil/soilfe" "$work/$run.json" --out "$work/$run-2" --quiet >"$work/$run-2.log"
   grep -q "on 2 processes" "$work/$run-2.log" || fail "$run: soilfe did not run on 2 processes"
