@@ -59,7 +59,7 @@ struct BoxSpec {
   std::vector<double> coarsening_depths;             // ascending [m]
   std::vector<RefinedRegion> refined;
   // The features' faces (site.features): the nearest x and y node planes of the lattice move
-  // onto them (their depths join the interfaces), so that no cell is cut by one.
+  // onto them, so that no cell is cut by one; their tops and bottoms are `feature_depths`.
   std::vector<double> x_planes, y_planes;
   std::vector<VoidRegion> voids;
   std::vector<FeatureDepth> feature_depths;
