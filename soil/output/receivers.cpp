@@ -52,6 +52,17 @@ void Receivers::keep_first(std::size_t samples) {
   for (auto& m : motion_) m.resize(samples);
 }
 
+void Receivers::keep_every(std::size_t every) {
+  if (every <= 1) return;
+  std::size_t kept = 0;
+  for (std::size_t i = 0; i < times_.size(); i += every, ++kept) {
+    times_[kept] = times_[i];
+    for (auto& m : motion_) m[kept] = m[i];
+  }
+  times_.resize(kept);
+  for (auto& m : motion_) m.resize(kept);
+}
+
 void Receivers::add_displacement(const CaseMatrix& u, Eigen::Index column) {
   for (std::size_t r = 0; r < points_.size(); ++r) {
     Eigen::Vector3d steady = Eigen::Vector3d::Zero();

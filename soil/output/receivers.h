@@ -39,6 +39,8 @@ class Receivers {
   void append(double t, const std::vector<Eigen::Matrix<double, 6, 1>>& motion);
   // Drops every sample from `samples` on (a load case's window shorter than its run's).
   void keep_first(std::size_t samples);
+  // Keeps samples 0, every, 2 every, ... (after a low-pass: the thinning aliases nothing).
+  void keep_every(std::size_t every);
   // Its history as one array (6 values per recorded time), and back: for gathering the
   // receivers of several processes on one.
   std::vector<double> history(std::size_t receiver) const;

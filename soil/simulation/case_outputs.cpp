@@ -43,6 +43,20 @@ void CaseOutputs::start_stepping(double dt) {
   // takes them so; recording at the first step past each interval had jittered them).
   step_ = dt;
   stride_ = std::max(1L, std::lround(options_.output_interval / dt));
+  // Band-limited outputs are recorded at every step and thinned after the low-pass: point
+  // samples every few steps alias the mesh's fast modes that a tyre's impact excites near it
+  // into the band (the dipping site at order 5: 2.19 mm/s at 2 m sampled every 1 ms, 1.86
+  // recorded at each step or at half the step). A record that would pass 512 MB takes the
+  // fewest steps that divide the output's and keep within it.
+  if (options_.limit_band) {
+    double points = 0;
+    for (const Receivers& r : receivers_) points += static_cast<double>(r.size());
+    const double steps = std::ceil(run_.duration / dt), budget = 512.0 * (1 << 20);
+    long every = 1;
+    while (every < stride_ && (stride_ % every != 0 || 48 * points * steps / every > budget))
+      ++every;
+    stride_ = every;
+  }
 }
 
 void CaseOutputs::use_processes(const std::vector<int>& local_nodes, std::size_t node_count) {

@@ -230,14 +230,19 @@ std::vector<Receivers> simulate(const PreparedRun& p, const SimulationOptions& o
   SimulationSummary stepped;
   std::vector<Receivers> receivers = simulate_cases(p, options, &stepped);
   if (summary) *summary = stepped;
-  // Each case's receivers to its own window, as a run of its own would have them.
-  const int stride =
-      static_cast<int>(std::max(1L, std::lround(options.output_interval / stepped.time_step)));
-  for (std::size_t j = 0; j < receivers.size(); ++j)
-    receivers[j].keep_first(static_cast<std::size_t>(
-        window_samples(p.run.case_duration(j), stepped.time_step, stride)));
-  if (options.limit_band)
-    for (Receivers& r : receivers) r.limit_band(p.run.max_frequency);
+  // Each case's receivers to its own window, as a run of its own would have them; band-limited
+  // at the rate they were recorded at (case_outputs.h), then thinned to the output's.
+  const long dt_steps = std::max(1L, std::lround(options.output_interval / stepped.time_step));
+  for (std::size_t j = 0; j < receivers.size(); ++j) {
+    Receivers& r = receivers[j];
+    const auto& t = r.times();
+    const long recorded = t.size() > 1 ? std::lround((t[1] - t[0]) / stepped.time_step) : dt_steps;
+    r.keep_first(static_cast<std::size_t>(
+        window_samples(p.run.case_duration(j), stepped.time_step, static_cast<int>(recorded))));
+    if (!options.limit_band) continue;
+    r.limit_band(p.run.max_frequency);
+    r.keep_every(static_cast<std::size_t>(std::max(1L, dt_steps / recorded)));
+  }
   return receivers;
 }
 
