@@ -231,7 +231,7 @@ std::vector<Receivers> simulate(const PreparedRun& p, const SimulationOptions& o
   std::vector<Receivers> receivers = simulate_cases(p, options, &stepped);
   if (summary) *summary = stepped;
   // Each case's receivers to its own window, as a run of its own would have them; band-limited
-  // at the rate they were recorded at (case_outputs.h), then thinned to the output's.
+  // at the rate they were recorded at (CaseOutputs::start_stepping), then thinned to the output's.
   const long dt_steps = std::max(1L, std::lround(options.output_interval / stepped.time_step));
   for (std::size_t j = 0; j < receivers.size(); ++j) {
     Receivers& r = receivers[j];
