@@ -7,44 +7,107 @@ namespace {
 
 constexpr int W = kernel_lanes;
 
-// g_d = d u / d xi_d at every point and lane ([point W + lane]).
+// A batch's lanes as one value: GCC's vector extension, so that every operation across the lanes
+// is one vector instruction (left to the loop vectoriser, the sums along the reference
+// directions had come out scalar, lane by lane).
+using Lanes = double __attribute__((vector_size(W * sizeof(double))));
+// Without AVX-512, GCC notes that passing such values changes the ABI: these functions are
+// this file's own (and inlined), so no other code sees it.
+#pragma GCC diagnostic ignored "-Wpsabi"
+
+inline Lanes load(const double* p) {
+  Lanes v;
+  __builtin_memcpy(&v, p, sizeof v);
+  return v;
+}
+inline void store(double* p, const Lanes& v) {
+  __builtin_memcpy(p, &v, sizeof v);
+}
+// The layer's memory, in single precision (rounded to nearest on the way back).
+using SingleLanes = float __attribute__((vector_size(W * sizeof(float))));
+inline Lanes load(const float* p) {
+  SingleLanes v;
+  __builtin_memcpy(&v, p, sizeof v);
+  return __builtin_convertvector(v, Lanes);
+}
+inline void store(float* p, const Lanes& v) {
+  const SingleLanes f = __builtin_convertvector(v, SingleLanes);
+  __builtin_memcpy(p, &f, sizeof f);
+}
+
+// g_d = d u / d xi_d at every point and lane ([point W + lane]). Along each direction the
+// n points of a line are held while their n sums are formed.
 template <int n>
 inline void reference_gradient(const double* D, const double* u, double* g0, double* g1,
                                double* g2) {
   for (int k = 0; k < n; ++k)
-    for (int j = 0; j < n; ++j)
+    for (int j = 0; j < n; ++j) {
+      Lanes line[n];
+      for (int m = 0; m < n; ++m) line[m] = load(u + (m + n * (j + n * k)) * W);
       for (int i = 0; i < n; ++i) {
-        double a[W] = {}, b[W] = {}, c[W] = {};
-        for (int m = 0; m < n; ++m) {
-          const double di = D[i * n + m], dj = D[j * n + m], dk = D[k * n + m];
-          const double* ua = u + (m + n * (j + n * k)) * W;
-          const double* ub = u + (i + n * (m + n * k)) * W;
-          const double* uc = u + (i + n * (j + n * m)) * W;
-          for (int l = 0; l < W; ++l) a[l] += di * ua[l], b[l] += dj * ub[l], c[l] += dk * uc[l];
-        }
-        const int q = (i + n * (j + n * k)) * W;
-        for (int l = 0; l < W; ++l) g0[q + l] = a[l], g1[q + l] = b[l], g2[q + l] = c[l];
+        Lanes a = D[i * n] * line[0];
+        for (int m = 1; m < n; ++m) a += D[i * n + m] * line[m];
+        store(g0 + (i + n * (j + n * k)) * W, a);
       }
+    }
+  for (int k = 0; k < n; ++k)
+    for (int i = 0; i < n; ++i) {
+      Lanes line[n];
+      for (int m = 0; m < n; ++m) line[m] = load(u + (i + n * (m + n * k)) * W);
+      for (int j = 0; j < n; ++j) {
+        Lanes b = D[j * n] * line[0];
+        for (int m = 1; m < n; ++m) b += D[j * n + m] * line[m];
+        store(g1 + (i + n * (j + n * k)) * W, b);
+      }
+    }
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      Lanes line[n];
+      for (int m = 0; m < n; ++m) line[m] = load(u + (i + n * (j + n * m)) * W);
+      for (int k = 0; k < n; ++k) {
+        Lanes c = D[k * n] * line[0];
+        for (int m = 1; m < n; ++m) c += D[k * n + m] * line[m];
+        store(g2 + (i + n * (j + n * k)) * W, c);
+      }
+    }
 }
 
-// The transpose: f = sum_d D_d^T p_d.
+// The transpose: f = sum_d D_d^T p_d, by lines as above.
 template <int n>
 inline void reference_divergence(const double* D, const double* p0, const double* p1,
                                  const double* p2, double* f) {
   for (int k = 0; k < n; ++k)
-    for (int j = 0; j < n; ++j)
+    for (int j = 0; j < n; ++j) {
+      Lanes line[n];
+      for (int m = 0; m < n; ++m) line[m] = load(p0 + (m + n * (j + n * k)) * W);
       for (int i = 0; i < n; ++i) {
-        double s[W] = {};
-        for (int m = 0; m < n; ++m) {
-          const double di = D[m * n + i], dj = D[m * n + j], dk = D[m * n + k];
-          const double* pa = p0 + (m + n * (j + n * k)) * W;
-          const double* pb = p1 + (i + n * (m + n * k)) * W;
-          const double* pc = p2 + (i + n * (j + n * m)) * W;
-          for (int l = 0; l < W; ++l) s[l] += di * pa[l] + dj * pb[l] + dk * pc[l];
-        }
-        double* out = f + (i + n * (j + n * k)) * W;
-        for (int l = 0; l < W; ++l) out[l] = s[l];
+        Lanes s = D[i] * line[0];
+        for (int m = 1; m < n; ++m) s += D[m * n + i] * line[m];
+        store(f + (i + n * (j + n * k)) * W, s);
       }
+    }
+  for (int k = 0; k < n; ++k)
+    for (int i = 0; i < n; ++i) {
+      Lanes line[n];
+      for (int m = 0; m < n; ++m) line[m] = load(p1 + (i + n * (m + n * k)) * W);
+      for (int j = 0; j < n; ++j) {
+        double* out = f + (i + n * (j + n * k)) * W;
+        Lanes s = load(out);
+        for (int m = 0; m < n; ++m) s += D[m * n + j] * line[m];
+        store(out, s);
+      }
+    }
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      Lanes line[n];
+      for (int m = 0; m < n; ++m) line[m] = load(p2 + (i + n * (j + n * m)) * W);
+      for (int k = 0; k < n; ++k) {
+        double* out = f + (i + n * (j + n * k)) * W;
+        Lanes s = load(out);
+        for (int m = 0; m < n; ++m) s += D[m * n + k] * line[m];
+        store(out, s);
+      }
+    }
 }
 
 // Symmetric tensors as 6 numbers: xx, yy, zz, xy, yz, zx.
@@ -58,59 +121,50 @@ constexpr int sym_i[6] = {0, 1, 2, 0, 1, 2}, sym_j[6] = {0, 1, 2, 1, 2, 0};
 // (exact exponential decay for Phi and Psi), each variable kept half a step ahead
 // (X~ = X(t) + dt/2 x(t) for X' = x), so that the previous rates need no storage.
 inline void layer_stress(const KernelBatch& b, int q, int o, const double* lambda, const double* mu,
-                         const double (&G)[3][3][W], double (&S)[3][3][W]) {
+                         const Lanes (&G)[3][3], Lanes (&S)[3][3]) {
   const long Q = static_cast<long>(q) * W;
   const double* L = b.layer + o;
-  const double* n[3] = {L, L + Q, L + 2 * Q};
-  const double *d = L + 3 * Q, *a = L + 4 * Q, *ed = L + 5 * Q, *ea = L + 6 * Q;
+  const Lanes n[3] = {load(L), load(L + Q), load(L + 2 * Q)};
+  const Lanes d = load(L + 3 * Q), a = load(L + 4 * Q), ed = load(L + 5 * Q), ea = load(L + 6 * Q);
   float* M = b.memory + o;
   const double h = 0.5 * b.dt;
-  double Gn[3][W];
-  for (int c = 0; c < 3; ++c)
-    for (int l = 0; l < W; ++l)
-      Gn[c][l] = G[c][0][l] * n[0][l] + G[c][1][l] * n[1][l] + G[c][2][l] * n[2][l];
-  double eps[6][W];
+  Lanes Gn[3];
+  for (int c = 0; c < 3; ++c) Gn[c] = G[c][0] * n[0] + G[c][1] * n[1] + G[c][2] * n[2];
+  Lanes eps[6];
   for (int s = 0; s < 6; ++s) {
     const int i = sym_i[s], j = sym_j[s];
     float* phi = M + s * Q;
     float* psi = M + (6 + s) * Q;
-    for (int l = 0; l < W; ++l) {
-      const double sym = 0.5 * (G[i][j][l] + G[j][i][l]);
-      const double xp = 0.5 * (Gn[i][l] * n[j][l] + Gn[j][l] * n[i][l]), xq = sym - xp;
-      const double p_now = phi[l] + h * xp, q_now = psi[l] + h * xq;
-      phi[l] = static_cast<float>(ed[l] * (p_now + h * xp));
-      psi[l] = static_cast<float>(ea[l] * (q_now + h * xq));
-      eps[s][l] = sym - d[l] * p_now - a[l] * q_now;
-    }
+    const Lanes sym = 0.5 * (G[i][j] + G[j][i]);
+    const Lanes xp = 0.5 * (Gn[i] * n[j] + Gn[j] * n[i]), xq = sym - xp;
+    const Lanes p_now = load(phi) + h * xp, q_now = load(psi) + h * xq;
+    store(phi, ed * (p_now + h * xp));
+    store(psi, ea * (q_now + h * xq));
+    eps[s] = sym - d * p_now - a * q_now;
   }
-  double sigma[6][W], s1[6][W], s2[6][W];
+  const Lanes lam = load(lambda + o), m = load(mu + o);
+  const Lanes trace = lam * (eps[0] + eps[1] + eps[2]);
+  Lanes sigma[6], s1[6], s2[6];
   for (int s = 0; s < 6; ++s) {
     float* first = M + (12 + s) * Q;
     float* second = M + (18 + s) * Q;
-    for (int l = 0; l < W; ++l) {
-      const double trace = lambda[o + l] * (eps[0][l] + eps[1][l] + eps[2][l]);
-      sigma[s][l] = 2 * mu[o + l] * eps[s][l] + (s < 3 ? trace : 0.0);
-      s1[s][l] = first[l] + h * sigma[s][l];
-      first[l] = static_cast<float>(s1[s][l] + h * sigma[s][l]);
-      s2[s][l] = second[l] + h * s1[s][l];
-      second[l] = static_cast<float>(s2[s][l] + h * s1[s][l]);
-    }
+    sigma[s] = 2 * m * eps[s];
+    if (s < 3) sigma[s] += trace;
+    s1[s] = load(first) + h * sigma[s];
+    store(first, s1[s] + h * sigma[s]);
+    s2[s] = load(second) + h * s1[s];
+    store(second, s2[s] + h * s1[s]);
   }
   // S1 (alpha P + beta Q) = beta S1 + (alpha - beta) (S1 n) n^T.
   constexpr int at[3][3] = {{0, 3, 5}, {3, 1, 4}, {5, 4, 2}};
+  const Lanes beta1 = d + a, beta2 = d * a;
+  const Lanes gap1 = 2 * a - beta1, gap2 = a * a - beta2;
   for (int i = 0; i < 3; ++i) {
-    double s1n[W], s2n[W];
-    for (int l = 0; l < W; ++l) {
-      s1n[l] = s1[at[i][0]][l] * n[0][l] + s1[at[i][1]][l] * n[1][l] + s1[at[i][2]][l] * n[2][l];
-      s2n[l] = s2[at[i][0]][l] * n[0][l] + s2[at[i][1]][l] * n[1][l] + s2[at[i][2]][l] * n[2][l];
-    }
+    const Lanes s1n = s1[at[i][0]] * n[0] + s1[at[i][1]] * n[1] + s1[at[i][2]] * n[2];
+    const Lanes s2n = s2[at[i][0]] * n[0] + s2[at[i][1]] * n[1] + s2[at[i][2]] * n[2];
     for (int j = 0; j < 3; ++j)
-      for (int l = 0; l < W; ++l) {
-        const double beta1 = d[l] + a[l], beta2 = d[l] * a[l];
-        const double gap1 = 2 * a[l] - beta1, gap2 = a[l] * a[l] - beta2;
-        S[i][j][l] = sigma[at[i][j]][l] + beta1 * s1[at[i][j]][l] + gap1 * s1n[l] * n[j][l] +
-                     beta2 * s2[at[i][j]][l] + gap2 * s2n[l] * n[j][l];
-      }
+      S[i][j] = sigma[at[i][j]] + beta1 * s1[at[i][j]] + gap1 * s1n * n[j] + beta2 * s2[at[i][j]] +
+                gap2 * s2n * n[j];
   }
 }
 
@@ -122,46 +176,40 @@ inline void layer_stress(const KernelBatch& b, int q, int o, const double* lambd
 // S2' = S1 - w0 S2 (leaky integrals: a held stress no longer makes them grow), and the same
 // trapezoidal rule with each variable half a step ahead.
 inline void box_layer_stress(const KernelBatch& b, int q, int o, const double* lambda,
-                             const double* mu, const double (&G)[3][3][W], double (&S)[3][3][W]) {
+                             const double* mu, const Lanes (&G)[3][3], Lanes (&S)[3][3]) {
   const long Q = static_cast<long>(q) * W;
   const double* L = b.layer + o;
-  const double* d[3] = {L, L + Q, L + 2 * Q};
-  const double* e[3] = {L + 3 * Q, L + 4 * Q, L + 5 * Q};
+  const Lanes d[3] = {load(L), load(L + Q), load(L + 2 * Q)};
+  const Lanes e[3] = {load(L + 3 * Q), load(L + 4 * Q), load(L + 5 * Q)};
   float* M = b.memory + o;
   const double h = 0.5 * b.dt, leak = std::exp(-b.layer_shift * b.dt);
-  double stretched[3][3][W];
+  Lanes stretched[3][3];
   for (int c = 0; c < 3; ++c)
     for (int j = 0; j < 3; ++j) {
       float* phi = M + (3 * c + j) * Q;
-      for (int l = 0; l < W; ++l) {
-        const double now = phi[l] + h * G[c][j][l];
-        phi[l] = static_cast<float>(e[j][l] * (now + h * G[c][j][l]));
-        stretched[c][j][l] = G[c][j][l] - d[j][l] * now;
-      }
+      const Lanes now = load(phi) + h * G[c][j];
+      store(phi, e[j] * (now + h * G[c][j]));
+      stretched[c][j] = G[c][j] - d[j] * now;
     }
-  double sigma[6][W], s1[6][W], s2[6][W];
+  const Lanes lam = load(lambda + o), m = load(mu + o);
+  const Lanes trace = lam * (stretched[0][0] + stretched[1][1] + stretched[2][2]);
+  Lanes sigma[6], s1[6], s2[6];
   for (int s = 0; s < 6; ++s) {
     const int i = sym_i[s], j = sym_j[s];
     float* first = M + (9 + s) * Q;
     float* second = M + (15 + s) * Q;
-    for (int l = 0; l < W; ++l) {
-      const double trace =
-          lambda[o + l] * (stretched[0][0][l] + stretched[1][1][l] + stretched[2][2][l]);
-      sigma[s][l] = mu[o + l] * (stretched[i][j][l] + stretched[j][i][l]) + (s < 3 ? trace : 0.0);
-      s1[s][l] = first[l] + h * sigma[s][l];
-      first[l] = static_cast<float>(leak * (s1[s][l] + h * sigma[s][l]));
-      s2[s][l] = second[l] + h * s1[s][l];
-      second[l] = static_cast<float>(leak * (s2[s][l] + h * s1[s][l]));
-    }
+    sigma[s] = m * (stretched[i][j] + stretched[j][i]);
+    if (s < 3) sigma[s] += trace;
+    s1[s] = load(first) + h * sigma[s];
+    store(first, leak * (s1[s] + h * sigma[s]));
+    s2[s] = load(second) + h * s1[s];
+    store(second, leak * (s2[s] + h * s1[s]));
   }
   constexpr int at[3][3] = {{0, 3, 5}, {3, 1, 4}, {5, 4, 2}};
   for (int j = 0; j < 3; ++j) {
-    const double* da = d[(j + 1) % 3];
-    const double* db = d[(j + 2) % 3];
+    const Lanes da = d[(j + 1) % 3], db = d[(j + 2) % 3];
     for (int i = 0; i < 3; ++i)
-      for (int l = 0; l < W; ++l)
-        S[i][j][l] = sigma[at[i][j]][l] + (da[l] + db[l]) * s1[at[i][j]][l] +
-                     da[l] * db[l] * s2[at[i][j]][l];
+      S[i][j] = sigma[at[i][j]] + (da + db) * s1[at[i][j]] + da * db * s2[at[i][j]];
   }
 }
 
@@ -172,19 +220,24 @@ void batch_forces(const KernelBatch& b) {
   alignas(64) double u[3][q * W], g[3][3][q * W];
   const double* D = b.derivative;
   const int* nodes = b.nodes;
-  for (int c = 0; c < 3; ++c) {
-    for (int p = 0; p < q; ++p)
-      for (int l = 0; l < W; ++l) {
-        const long e = b.stride * (3L * nodes[l * q + p] + c);
-        u[c][p * W + l] = b.x[e] - (b.z && !b.scale ? b.uniform_scale * b.z[e] : 0.0);
-      }
-    reference_gradient<n>(D, u[c], g[c][0], g[c][1], g[c][2]);
+  // Each point's first DOF in the fields, per lane.
+  alignas(64) long at[q * W];
+  for (int p = 0; p < q; ++p)
+    for (int l = 0; l < W; ++l) at[p * W + l] = b.stride * 3L * nodes[l * q + p];
+  const long stride = b.stride;
+  if (b.z && !b.scale) {
+    const double s = b.uniform_scale;
+    for (int p = 0; p < q * W; ++p)
+      for (int c = 0; c < 3; ++c) u[c][p] = b.x[at[p] + c * stride] - s * b.z[at[p] + c * stride];
+  } else {
+    for (int p = 0; p < q * W; ++p)
+      for (int c = 0; c < 3; ++c) u[c][p] = b.x[at[p] + c * stride];
   }
+  for (int c = 0; c < 3; ++c) reference_gradient<n>(D, u[c], g[c][0], g[c][1], g[c][2]);
   if (b.z && b.scale)  // the layers' damping differs: the memory field's gradient, scaled
     for (int c = 0; c < 3; ++c) {
       alignas(64) double gz[3][q * W];
-      for (int p = 0; p < q; ++p)
-        for (int l = 0; l < W; ++l) u[c][p * W + l] = b.z[b.stride * (3L * nodes[l * q + p] + c)];
+      for (int p = 0; p < q * W; ++p) u[c][p] = b.z[at[p] + c * stride];
       reference_gradient<n>(D, u[c], gz[0], gz[1], gz[2]);
       for (int d = 0; d < 3; ++d)
         for (int p = 0; p < q * W; ++p) g[c][d][p] -= b.scale[p] * gz[d][p];
@@ -194,32 +247,27 @@ void batch_forces(const KernelBatch& b) {
   const double* mu = B + 10 * q * W;
   for (int p = 0; p < q; ++p) {
     const int o = p * W;
-    double G[3][3][W];  // w det J du_c/dx_j
-    for (int c = 0; c < 3; ++c)
-      for (int j = 0; j < 3; ++j)
-        for (int l = 0; l < W; ++l)
-          G[c][j][l] = g[c][0][o + l] * B[j * q * W + o + l] +
-                       g[c][1][o + l] * B[(3 + j) * q * W + o + l] +
-                       g[c][2][o + l] * B[(6 + j) * q * W + o + l];
-    double S[3][3][W];
+    Lanes J[9];  // w det J dxi_k/dx_j at 3 k + j
+    for (int i = 0; i < 9; ++i) J[i] = load(B + i * q * W + o);
+    Lanes G[3][3];  // w det J du_c/dx_j
+    for (int c = 0; c < 3; ++c) {
+      const Lanes g0 = load(g[c][0] + o), g1 = load(g[c][1] + o), g2 = load(g[c][2] + o);
+      for (int j = 0; j < 3; ++j) G[c][j] = g0 * J[j] + g1 * J[3 + j] + g2 * J[6 + j];
+    }
+    Lanes S[3][3];
     if (box_layer) {
       box_layer_stress(b, q, o, lambda, mu, G, S);
     } else if (b.layer) {
       layer_stress(b, q, o, lambda, mu, G, S);
     } else {
-      double trace[W];
-      for (int l = 0; l < W; ++l) trace[l] = lambda[o + l] * (G[0][0][l] + G[1][1][l] + G[2][2][l]);
+      const Lanes m = load(mu + o), trace = load(lambda + o) * (G[0][0] + G[1][1] + G[2][2]);
       for (int c = 0; c < 3; ++c)
-        for (int j = 0; j < 3; ++j)
-          for (int l = 0; l < W; ++l)
-            S[c][j][l] = mu[o + l] * (G[c][j][l] + G[j][c][l]) + (c == j ? trace[l] : 0.0);
+        for (int j = 0; j < 3; ++j) S[c][j] = m * (G[c][j] + G[j][c]);
+      for (int c = 0; c < 3; ++c) S[c][c] += trace;
     }
     for (int c = 0; c < 3; ++c)
       for (int d = 0; d < 3; ++d)
-        for (int l = 0; l < W; ++l)
-          g[c][d][o + l] = S[c][0][l] * B[(3 * d) * q * W + o + l] +
-                           S[c][1][l] * B[(3 * d + 1) * q * W + o + l] +
-                           S[c][2][l] * B[(3 * d + 2) * q * W + o + l];
+        store(g[c][d] + o, S[c][0] * J[3 * d] + S[c][1] * J[3 * d + 1] + S[c][2] * J[3 * d + 2]);
   }
   for (int c = 0; c < 3; ++c) {
     reference_divergence<n>(D, g[c][0], g[c][1], g[c][2], u[c]);
