@@ -256,12 +256,28 @@ std::vector<HangingNode> find_hanging_nodes(const NodalMesh& m,
 }
 
 void fill_hanging(const std::vector<HangingNode>& hanging, CaseMatrix& v) {
-  // Each writes its own rows and reads only masters' (never hanging): any order, any thread.
+  fill_hanging(hanging, {&v});
+}
+
+void fill_hanging(const std::vector<HangingNode>& hanging,
+                  std::initializer_list<CaseMatrix*> fields) {
+  // A node's 3 rows are 3 k numbers in a row. Each writes its own rows and reads only
+  // masters' (never hanging): any order, any thread. The fields in one pass, so that each
+  // master's reads (scattered over the mesh) are in flight together.
+  std::vector<double*> data;
+  for (CaseMatrix* f : fields) data.push_back(f->data());
+  const long width = 3 * (*fields.begin())->cols();
 #pragma omp parallel for schedule(static)
   for (const HangingNode& h : hanging) {
-    v.middleRows<3>(3L * h.node).setZero();
-    for (std::size_t i = 0; i < h.masters.size(); ++i)
-      v.middleRows<3>(3L * h.node) += h.weights[i] * v.middleRows<3>(3L * h.masters[i]);
+    const long to = h.node * width;
+    for (double* field : data)
+      for (long e = 0; e < width; ++e) field[to + e] = 0;
+    for (std::size_t i = 0; i < h.masters.size(); ++i) {
+      const double w = h.weights[i];
+      const long from = h.masters[i] * width;
+      for (double* field : data)
+        for (long e = 0; e < width; ++e) field[to + e] += w * field[from + e];
+    }
   }
 }
 

@@ -7,6 +7,7 @@
 // mass, dashpots and loads of the constrained space are C^T (.) C with u = C u_masters: forces
 // on a hanging node go to its masters with the same weights (as deal.II's constraints do).
 #include <Eigen/Sparse>
+#include <initializer_list>
 #include <vector>
 
 #include "mesh/case_matrix.h"
@@ -30,6 +31,9 @@ std::vector<HangingNode> find_hanging_nodes(const NodalMesh& mesh,
 
 // v_h = sum_m w_hm v_m on every hanging node listed, every column (3 DOFs per node).
 void fill_hanging(const std::vector<HangingNode>& hanging, CaseMatrix& v);
+// The same for several fields of as many columns, in one pass.
+void fill_hanging(const std::vector<HangingNode>& hanging,
+                  std::initializer_list<CaseMatrix*> fields);
 
 // C (3 DOFs per node): the identity on the free DOFs, the weights on the hanging ones' rows,
 // so that C^T A C is A on the constrained space (a hanging DOF's row and column zero).

@@ -275,9 +275,10 @@ void step_central_differences(const GroundModel& model, double dt, double durati
       implicit_rhs.setZero();
     }
     // Hanging nodes (held above) take their masters' new state.
-    model.fill_hanging(next);
-    model.fill_hanging(s.v);
-    if (mechanisms) model.fill_hanging(z);
+    if (mechanisms)
+      model.fill_hanging({&next, &s.v, &z});
+    else
+      model.fill_hanging({&next, &s.v});
     // Divergence, once there, fills the mesh within steps: a look every so many finds it.
     if (step % LayerGrowthWatch::look_every == 0) watch.look(s);
     sample(s);

@@ -75,6 +75,9 @@ class GroundModel {
   void fill_hanging(CaseMatrix& v) const {
     if (!mesh_.hanging.empty()) soil::fill_hanging(mesh_.hanging, v);
   }
+  void fill_hanging(std::initializer_list<CaseMatrix*> fields) const {
+    if (!mesh_.hanging.empty()) soil::fill_hanging(mesh_.hanging, fields);
+  }
   void constrain(CaseMatrix& v) const {
     for (int d : constrained_dofs_) v.row(d).setZero();
   }

@@ -344,9 +344,10 @@ void step_local_time_steps(const GroundModel& model, const TimeLevels& levels, d
                      memory);
     }
     f.setZero();
-    model.fill_hanging(next);
-    model.fill_hanging(s.v);
-    if (mechanisms) model.fill_hanging(z);
+    if (mechanisms)
+      model.fill_hanging({&next, &s.v, &z});
+    else
+      model.fill_hanging({&next, &s.v});
     if (step % LayerGrowthWatch::look_every == 0) watch.look(s);
     sample(s);
     if (stop && stop()) return;
