@@ -101,7 +101,7 @@ add_executable(soil_tests soil/soil_input_test.cpp soil/hex8_element_test.cpp
   soil/box_mesh_test.cpp soil/box_domain_test.cpp soil/hysteretic_damping_test.cpp
   soil/local_time_stepping_test.cpp soil/implicit_elements_test.cpp soil/layer_growth_watch_test.cpp soil/transfer_test.cpp
   soil/topography_test.cpp soil/dipping_interface_test.cpp soil/closed_domain_energy_test.cpp
-  soil/strip_load_series_test.cpp)
+  soil/strip_load_series_test.cpp soil/element_partition_test.cpp)
 target_link_libraries(soil_tests PRIVATE bumpwave_test_main soil_transfer)
 target_compile_definitions(soil_tests PRIVATE SOILFE="$<TARGET_FILE:soilfe>")
 add_dependencies(soil_tests soilfe)

@@ -11,7 +11,13 @@
 namespace soil {
 
 // The owner of each element among `parts` processes (all 0 for one), whole batches of
-// `batch_width` consecutive elements (the kernel's lanes) to each.
-std::vector<int> partition_elements(const HexMesh& mesh, int parts, int batch_width);
+// `batch_width` consecutive elements (the kernel's lanes) to each. The batches that hold an
+// element marked in `together` go to one process, as one vertex of the graph weighing
+// `together_weight` elements more: the implicit elements' neighbourhood, whose system only
+// that process then solves (its cost in element evaluations), the others taking more of the
+// explicit elements meanwhile.
+std::vector<int> partition_elements(const HexMesh& mesh, int parts, int batch_width,
+                                    const std::vector<char>& together = {},
+                                    double together_weight = 0);
 
 }  // namespace soil

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -20,13 +21,74 @@ std::unique_ptr<GroundModel> whole_model(const PreparedRun& p, const PerfectlyMa
                                        p.run.max_frequency, std::vector<int>{}, 0, layer);
 }
 
-std::unique_ptr<GroundModel> process_part(const PreparedRun& p,
-                                          const PerfectlyMatchedLayer& layer) {
+namespace {
+
+// The elements that read or write an unknown of the implicit system: at their nodes, or at
+// the masters of their hanging nodes.
+std::vector<char> elements_reaching(const NodalMesh& mesh, const ImplicitSystem& implicit) {
+  std::vector<char> unknown(mesh.nodes.size(), 0), reaches(mesh.elements(), 0);
+  for (int node : implicit.nodes()) unknown[node] = 1;
+  std::vector<const HangingNode*> hanging(mesh.nodes.size(), nullptr);
+  for (const HangingNode& h : mesh.hanging) hanging[h.node] = &h;
+  const int q = mesh.nodes_per_element();
+  for (int e = 0; e < mesh.elements(); ++e)
+    for (int i = 0; i < q && !reaches[e]; ++i) {
+      const int node = mesh.element_nodes[std::size_t(e) * q + i];
+      reaches[e] = unknown[node];
+      if (hanging[node])
+        for (int m : hanging[node]->masters) reaches[e] |= unknown[m];
+    }
+  return reaches;
+}
+
+// The implicit solve's cost in element evaluations of the explicit step (timed: a few solves
+// against a few stiffness products, which are about half of a step's work per element).
+double solve_in_elements(const GroundModel& whole, const ImplicitSystem& implicit) {
+  using clock = std::chrono::steady_clock;
+  Eigen::MatrixXd b = Eigen::MatrixXd::Ones(implicit.size(), 1);
+  CaseMatrix x = CaseMatrix::Zero(whole.dofs(), 1), y;
+  auto seconds = [](auto&& work) {
+    work();  // warm
+    const auto start = clock::now();
+    for (int i = 0; i < 3; ++i) work();
+    return std::chrono::duration<double>(clock::now() - start).count() / 3;
+  };
+  const double solve = seconds([&] { implicit.solve(b); });
+  const double product = seconds([&] { whole.internal_forces(x, nullptr, y); });
+  return solve / (2 * product) * whole.mesh().elements();
+}
+
+}  // namespace
+
+std::unique_ptr<GroundModel> process_part(const PreparedRun& p, const PerfectlyMatchedLayer& layer,
+                                          const GroundModel* whole,
+                                          const ImplicitSystem* implicit) {
   const Processes processes = world();
   if (processes.size == 1) return nullptr;
-  return std::make_unique<GroundModel>(
-      make_nodal_mesh(p.mesh, p.run.order), p.run.site, p.run.max_frequency,
-      partition_elements(p.mesh, processes.size, kernel_lanes), processes.rank, layer);
+  std::vector<char> together;
+  double weight = 0;
+  if (whole && implicit) {
+    together = elements_reaching(whole->mesh(), *implicit);
+    weight = max_over_processes(processes.root() ? solve_in_elements(*whole, *implicit) : 0.0);
+  }
+  const std::vector<int> owner =
+      partition_elements(p.mesh, processes.size, kernel_lanes, together, weight);
+  if (!together.empty() && processes.root()) {
+    std::vector<int> solvers;
+    for (std::size_t e = 0; e < together.size(); ++e)
+      if (together[e] && std::find(solvers.begin(), solvers.end(), owner[e]) == solvers.end())
+        solvers.push_back(owner[e]);
+    if (solvers.size() == 1)
+      fmt::print(
+          "implicit elements: their system solved by process {} alone, its part the lighter by "
+          "the solve (about {:.0f} element evaluations)\n",
+          solvers[0], weight);
+    else
+      fmt::print("implicit elements: their system solved by every process alike\n");
+    std::fflush(stdout);
+  }
+  return std::make_unique<GroundModel>(make_nodal_mesh(p.mesh, p.run.order), p.run.site,
+                                       p.run.max_frequency, owner, processes.rank, layer);
 }
 
 std::optional<double> symmetry_plane(const PreparedRun& p) {

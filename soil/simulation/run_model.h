@@ -23,8 +23,12 @@ PerfectlyMatchedLayer absorbing_layer(const PreparedRun& p, double fastest_speed
 // every process agrees bit for bit).
 std::unique_ptr<GroundModel> whole_model(const PreparedRun& p, const PerfectlyMatchedLayer& layer);
 
-// This process's part of it for stepping, with several processes (none on one).
-std::unique_ptr<GroundModel> process_part(const PreparedRun& p, const PerfectlyMatchedLayer& layer);
+// This process's part of it for stepping, with several processes (none on one). With an
+// implicit system (of `whole`), the elements that reach its unknowns go to one process, which
+// alone solves it, weighted by the solve's cost measured here (the root's, for all).
+std::unique_ptr<GroundModel> process_part(const PreparedRun& p, const PerfectlyMatchedLayer& layer,
+                                          const GroundModel* whole = nullptr,
+                                          const ImplicitSystem* implicit = nullptr);
 
 // y of the plane a half mesh is cut at (none for a whole one).
 std::optional<double> symmetry_plane(const PreparedRun& p);

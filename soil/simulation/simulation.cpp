@@ -178,7 +178,8 @@ std::vector<Receivers> simulate_cases(const PreparedRun& p, const SimulationOpti
     offset = held_border_forces(*whole, u0);
   }
   const std::optional<ImplicitSystem> implicit = implicit_system(*whole, stiff, dt, limit);
-  const std::unique_ptr<GroundModel> part = process_part(p, layer);
+  const std::unique_ptr<GroundModel> part =
+      process_part(p, layer, whole.get(), implicit ? &*implicit : nullptr);
   const GroundModel& model = part ? *part : *whole;
   if (part) whole.reset();
   outputs.use_processes(model.stiffness().nodes(), model.mesh().nodes.size());

@@ -89,6 +89,15 @@ void step_central_differences(const GroundModel& model, double dt, double durati
     }
     implicit_rhs.setZero(implicit->size(), k);
   }
+  // With every unknown on one process (simulation/run_model.h's process_part), that one alone
+  // solves, its right-hand side whole without a sum over the processes.
+  bool summed = false, solves = implicit != nullptr;
+  if (implicit && world().size > 1) {
+    double holders = implicit_nodes.empty() ? 0 : 1;
+    sum_over_processes(&holders, 1);
+    summed = holders > 1;
+    solves = summed || !implicit_nodes.empty();
+  }
   // Memory variables (displacement-like, one field per mechanism), at rest on the static
   // state: zeta_l = u; z = sum_l Y_l zeta_l enters the stress.
   const ViscoelasticDamping& damping = model.damping();
@@ -254,8 +263,8 @@ void step_central_differences(const GroundModel& model, double dt, double durati
         }
       }
     }
-    if (implicit) {
-      if (world().size > 1) sum_over_processes(implicit_rhs.data(), implicit_rhs.size());
+    if (solves) {
+      if (summed) sum_over_processes(implicit_rhs.data(), implicit_rhs.size());
       implicit->solve(implicit_rhs);
 #pragma omp parallel for schedule(static)
       for (const ImplicitNode& in : implicit_nodes) {

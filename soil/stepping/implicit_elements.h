@@ -11,7 +11,8 @@
 // elements alone set the step. The system couples the implicit elements' unknowns only; it is
 // factorised once (CHOLMOD) and solved at each step for every load case, on every process
 // alike (each supplies the residual of the unknowns it holds), so that any number of processes
-// gives the same bits.
+// gives the same bits; or, where the partition put every element that reaches its unknowns on
+// one process (simulation/run_model.h), by that one alone.
 #include <Eigen/Dense>
 #include <Eigen/Sparse>
 #include <memory>

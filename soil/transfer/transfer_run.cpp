@@ -295,7 +295,8 @@ TransferFunctions compute_transfer_functions(const PreparedRun& p, const Simulat
     std::fflush(stdout);
   }
   const std::optional<ImplicitSystem> implicit = implicit_system(*whole, stiff, t.time_step, limit);
-  const std::unique_ptr<GroundModel> part = process_part(p, layer);
+  const std::unique_ptr<GroundModel> part =
+      process_part(p, layer, whole.get(), implicit ? &*implicit : nullptr);
   const GroundModel& model = part ? *part : *whole;
   const std::vector<int> local_nodes = model.stiffness().nodes();
   const std::size_t node_count = model.mesh().nodes.size();

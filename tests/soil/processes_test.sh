@@ -4,7 +4,8 @@
 # the same on a coarsened mesh (hanging nodes), a pulse over two coarser levels, a test pulse on
 # the whole hemisphere (receivers on both sides of the road, surface
 # snapshots), and the truck's loads on a layered box, with a trench and a block on another, a
-# foundation slab whose bottom plane ends beside it on another, and
+# foundation slab whose bottom plane ends beside it on another (its implicit system solved by
+# one process alone), and
 # on a paved one (local time stepping, and its stiff elements implicit), on an embankment and in
 # a cutting; the transfer run on the
 # first. The one process steps on 2 OpenMP threads, the two on 1 each (tools/test sets 1 for
@@ -152,6 +153,12 @@ for run in truck coarse levels pulse box features slab paved implicit embankment
     fail "paved: no local time stepping"
   [ "$run" != implicit ] || grep -q "implicit elements: [0-9]* of" "$work/$run-1.log" ||
     fail "implicit: no implicit elements"
+  # The slab's system solved by the one process that holds every element reaching it, the
+  # paved site's (nearly all the mesh) by both alike: each way the same bits.
+  [ "$run" != slab ] || grep -q "solved by process 0 alone" "$work/$run-2.log" ||
+    fail "slab: its implicit system not solved by one process alone"
+  [ "$run" != implicit ] || grep -q "solved by every process alike" "$work/$run-2.log" ||
+    fail "implicit: the paved site's system not solved by every process"
   [ "$run" != embankment ] || grep -q "site.topography: embankment" "$work/$run-1.log" ||
     fail "embankment: not meshed"
   [ "$run" != levels ] || [ "$(grep -c "coarser cells" "$work/$run-1.log")" -eq 2 ] ||
