@@ -33,7 +33,8 @@ std::vector<int> batch_vertices(const std::vector<char>& together, int elements,
 }  // namespace
 
 std::vector<int> partition_elements(const HexMesh& mesh, int parts, int batch_width,
-                                    const std::vector<char>& together, double together_weight) {
+                                    const std::vector<char>& together, double together_weight,
+                                    double plain_weight) {
   const int elements = static_cast<int>(mesh.elements.size());
   std::vector<int> owner(mesh.elements.size(), 0);
   if (parts <= 1) return owner;
@@ -100,14 +101,16 @@ std::vector<int> partition_elements(const HexMesh& mesh, int parts, int batch_wi
   for (int e = 0; e < elements; ++e)
     ++held[owner[e] = static_cast<int>(part[vertex[e / batch_width]])];
   if (group < 0) return owner;
-  // The plain partition instead, every process solving the system, if it is no faster (the
+  // The plain partition instead, every process solving the system, if it is not 10 % slower (the
   // group nearly all the mesh) or a process was left without elements (METIS, a group too
   // heavy for its share).
   std::vector<double> load(parts, 0.0);
   for (int v = 0; v < count; ++v) load[part[v]] += static_cast<double>(vertex_weights[v]);
-  const double plain = double(elements) / parts + std::max(0.0, together_weight);
+  // (The margin: the estimate's own spread, measured on the house's slab and the barrier.)
+  const double plain =
+      double(elements) / parts + std::max(0.0, plain_weight < 0 ? together_weight : plain_weight);
   if (std::count(held.begin(), held.end(), 0) > 0 ||
-      *std::max_element(load.begin(), load.end()) >= plain)
+      *std::max_element(load.begin(), load.end()) >= 0.9 * plain)
     return partition_elements(mesh, parts, batch_width);
   return owner;
 }

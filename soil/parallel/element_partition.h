@@ -15,9 +15,11 @@ namespace soil {
 // element marked in `together` go to one process, as one vertex of the graph weighing
 // `together_weight` elements more: the implicit elements' neighbourhood, whose system only
 // that process then solves (its cost in element evaluations), the others taking more of the
-// explicit elements meanwhile.
+// explicit elements meanwhile. Unless the plain partition, every process solving at a cost of
+// `plain_weight` (default: together_weight), is estimated within 10 % as fast (or a process
+// would be left without elements).
 std::vector<int> partition_elements(const HexMesh& mesh, int parts, int batch_width,
                                     const std::vector<char>& together = {},
-                                    double together_weight = 0);
+                                    double together_weight = 0, double plain_weight = -1);
 
 }  // namespace soil

@@ -41,21 +41,37 @@ std::vector<char> elements_reaching(const NodalMesh& mesh, const ImplicitSystem&
   return reaches;
 }
 
-// The implicit solve's cost in element evaluations of the explicit step (timed: a few solves
-// against a few stiffness products, which are about half of a step's work per element).
-double solve_in_elements(const GroundModel& whole, const ImplicitSystem& implicit) {
+// Seconds of one `work()` (after one to warm up, the mean of three).
+template <class Work>
+double seconds_of(Work&& work) {
   using clock = std::chrono::steady_clock;
+  work();
+  const auto start = clock::now();
+  for (int i = 0; i < 3; ++i) work();
+  return std::chrono::duration<double>(clock::now() - start).count() / 3;
+}
+
+// The implicit solve's cost in element evaluations of the explicit step, by one process alone
+// and by every process at once (they then share the memory's bandwidth: a factor larger than
+// the cache is read from memory by each), timed against a stiffness product, taken as half of
+// a step's work per element. The root's figures (the slowest process's at once), on all.
+struct SolveCost {
+  double alone = 0, at_once = 0;
+};
+SolveCost solve_in_elements(const GroundModel& whole, const ImplicitSystem& implicit) {
+  const Processes processes = world();
   Eigen::MatrixXd b = Eigen::MatrixXd::Ones(implicit.size(), 1);
-  CaseMatrix x = CaseMatrix::Zero(whole.dofs(), 1), y;
-  auto seconds = [](auto&& work) {
-    work();  // warm
-    const auto start = clock::now();
-    for (int i = 0; i < 3; ++i) work();
-    return std::chrono::duration<double>(clock::now() - start).count() / 3;
-  };
-  const double solve = seconds([&] { implicit.solve(b); });
-  const double product = seconds([&] { whole.internal_forces(x, nullptr, y); });
-  return solve / (2 * product) * whole.mesh().elements();
+  wait_for_all();
+  const double at_once = max_over_processes(seconds_of([&] { implicit.solve(b); }));
+  double alone = 0, product = 0;
+  if (processes.root()) {
+    CaseMatrix x = CaseMatrix::Zero(whole.dofs(), 1), y;
+    alone = seconds_of([&] { implicit.solve(b); });
+    product = seconds_of([&] { whole.internal_forces(x, nullptr, y); });
+  }
+  const double per_element =
+      2 * max_over_processes(product) / static_cast<double>(whole.mesh().elements());
+  return {max_over_processes(alone) / per_element, at_once / per_element};
 }
 
 }  // namespace
@@ -66,25 +82,29 @@ std::unique_ptr<GroundModel> process_part(const PreparedRun& p, const PerfectlyM
   const Processes processes = world();
   if (processes.size == 1) return nullptr;
   std::vector<char> together;
-  double weight = 0;
+  SolveCost cost;
   if (whole && implicit) {
     together = elements_reaching(whole->mesh(), *implicit);
-    weight = max_over_processes(processes.root() ? solve_in_elements(*whole, *implicit) : 0.0);
+    cost = solve_in_elements(*whole, *implicit);
   }
   const std::vector<int> owner =
-      partition_elements(p.mesh, processes.size, kernel_lanes, together, weight);
+      partition_elements(p.mesh, processes.size, kernel_lanes, together, cost.alone, cost.at_once);
   if (!together.empty() && processes.root()) {
     std::vector<int> solvers;
     for (std::size_t e = 0; e < together.size(); ++e)
       if (together[e] && std::find(solvers.begin(), solvers.end(), owner[e]) == solvers.end())
         solvers.push_back(owner[e]);
+    const std::string how = fmt::format(
+        "the solve about {:.0f} element evaluations by one process alone, {:.0f} by each with "
+        "all at once",
+        cost.alone, cost.at_once);
     if (solvers.size() == 1)
       fmt::print(
-          "implicit elements: their system solved by process {} alone, its part the lighter by "
-          "the solve (about {:.0f} element evaluations)\n",
-          solvers[0], weight);
+          "implicit elements: their system solved by process {} alone, its part the "
+          "lighter by the solve ({})\n",
+          solvers[0], how);
     else
-      fmt::print("implicit elements: their system solved by every process alike\n");
+      fmt::print("implicit elements: their system solved by every process alike ({})\n", how);
     std::fflush(stdout);
   }
   return std::make_unique<GroundModel>(make_nodal_mesh(p.mesh, p.run.order), p.run.site,

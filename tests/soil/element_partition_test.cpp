@@ -22,13 +22,13 @@ HexMesh lattice_box() {  // 20 x 20 x 10 cells of 1 m
   return make_box_mesh(s);
 }
 
-// The cells whose centres lie at x < x_max.
-std::vector<char> cells_before(const HexMesh& mesh, double x_max) {
+// The cells whose centres lie below `limit` along `axis`.
+std::vector<char> cells_before(const HexMesh& mesh, double limit, int axis = 0) {
   std::vector<char> marked(mesh.elements.size(), 0);
   for (std::size_t e = 0; e < mesh.elements.size(); ++e) {
-    double x = 0;
-    for (int v : mesh.elements[e]) x += mesh.nodes[v].x() / 8;
-    marked[e] = x < x_max;
+    double c = 0;
+    for (int v : mesh.elements[e]) c += mesh.nodes[v][axis] / 8;
+    marked[e] = c < limit;
   }
   return marked;
 }
@@ -81,14 +81,20 @@ TEST_CASE("partition: a group on one process, which takes fewer of the others by
 
 TEST_CASE("partition: a group heavier than its share alone on its process") {
   const HexMesh mesh = lattice_box();
-  const std::vector<char> group = cells_before(mesh, -7);
-  const std::vector<int> owner = partition_elements(mesh, 2, lanes, group, 3000);
+  // 2 of 20 rows across the lattice's fastest axis (x): 400 cells in few batches.
+  const std::vector<char> group = cells_before(mesh, -8, 1);
+  // The group's batches (a batch holding one of its cells is the group's).
+  std::vector<char> batch_of_group(group.size(), 0);
+  for (std::size_t e = 0; e < group.size(); ++e)
+    if (group[e]) batch_of_group[e - e % lanes] = 1;
+  int cells = 0;
+  for (std::size_t e = 0; e < group.size(); ++e) cells += batch_of_group[e - e % lanes];
+  REQUIRE(cells < 1500);
+  // With its solve the group weighs 4000 of 8000 - cells: more than its half, and well below
+  // the plain partition's 2000 + 4000 - cells a process.
+  const std::vector<int> owner = partition_elements(mesh, 2, lanes, group, 4000 - cells);
   const int solver = owner_of(owner, group);
   REQUIRE(solver >= 0);
-  // The group's batches (a batch holding one of its cells is the group's) and nothing else.
-  std::vector<char> batch_of_group(owner.size(), 0);
-  for (std::size_t e = 0; e < owner.size(); ++e)
-    if (group[e]) batch_of_group[e - e % lanes] = 1;
   for (std::size_t e = 0; e < owner.size(); ++e)
     CHECK((owner[e] == solver) == bool(batch_of_group[e - e % lanes]));
 }

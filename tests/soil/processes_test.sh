@@ -155,7 +155,7 @@ for run in truck coarse levels pulse box features slab paved implicit embankment
     fail "implicit: no implicit elements"
   # The slab's system solved by the one process that holds every element reaching it, the
   # paved site's (nearly all the mesh) by both alike: each way the same bits.
-  [ "$run" != slab ] || grep -q "solved by process 0 alone" "$work/$run-2.log" ||
+  [ "$run" != slab ] || grep -q "solved by process [0-9]* alone" "$work/$run-2.log" ||
     fail "slab: its implicit system not solved by one process alone"
   [ "$run" != implicit ] || grep -q "solved by every process alike" "$work/$run-2.log" ||
     fail "implicit: the paved site's system not solved by every process"
