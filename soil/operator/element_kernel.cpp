@@ -35,79 +35,44 @@ inline void store(float* p, const Lanes& v) {
   __builtin_memcpy(p, &f, sizeof f);
 }
 
-// g_d = d u / d xi_d at every point and lane ([point W + lane]). Along each direction the
-// n points of a line are held while their n sums are formed.
+// One line of n points (from `first`, `stride` apart): out_i = sum_m D(i, m) in_m, or with
+// D's transpose, added to what out holds when `add`. The line's points are held in registers
+// while its n sums are formed.
+template <int n, bool transpose, bool add>
+inline void line_sums(const double* D, const double* in, double* out, int first, int stride) {
+  Lanes v[n];
+  for (int m = 0; m < n; ++m) v[m] = load(in + (first + m * stride) * W);
+  for (int i = 0; i < n; ++i) {
+    double* o = out + (first + i * stride) * W;
+    Lanes s = add ? load(o) : Lanes{};
+    for (int m = 0; m < n; ++m) s += (transpose ? D[m * n + i] : D[i * n + m]) * v[m];
+    store(o, s);
+  }
+}
+
+// g_d = d u / d xi_d at every point and lane ([point W + lane]), line by line along each
+// direction.
 template <int n>
 inline void reference_gradient(const double* D, const double* u, double* g0, double* g1,
                                double* g2) {
-  for (int k = 0; k < n; ++k)
-    for (int j = 0; j < n; ++j) {
-      Lanes line[n];
-      for (int m = 0; m < n; ++m) line[m] = load(u + (m + n * (j + n * k)) * W);
-      for (int i = 0; i < n; ++i) {
-        Lanes a = D[i * n] * line[0];
-        for (int m = 1; m < n; ++m) a += D[i * n + m] * line[m];
-        store(g0 + (i + n * (j + n * k)) * W, a);
-      }
-    }
-  for (int k = 0; k < n; ++k)
-    for (int i = 0; i < n; ++i) {
-      Lanes line[n];
-      for (int m = 0; m < n; ++m) line[m] = load(u + (i + n * (m + n * k)) * W);
-      for (int j = 0; j < n; ++j) {
-        Lanes b = D[j * n] * line[0];
-        for (int m = 1; m < n; ++m) b += D[j * n + m] * line[m];
-        store(g1 + (i + n * (j + n * k)) * W, b);
-      }
-    }
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i) {
-      Lanes line[n];
-      for (int m = 0; m < n; ++m) line[m] = load(u + (i + n * (j + n * m)) * W);
-      for (int k = 0; k < n; ++k) {
-        Lanes c = D[k * n] * line[0];
-        for (int m = 1; m < n; ++m) c += D[k * n + m] * line[m];
-        store(g2 + (i + n * (j + n * k)) * W, c);
-      }
+  for (int a = 0; a < n; ++a)
+    for (int b = 0; b < n; ++b) {
+      line_sums<n, false, false>(D, u, g0, n * (b + n * a), 1);  // along i (j = b, k = a)
+      line_sums<n, false, false>(D, u, g1, b + n * n * a, n);    // along j (i = b, k = a)
+      line_sums<n, false, false>(D, u, g2, b + n * a, n * n);    // along k (i = b, j = a)
     }
 }
 
-// The transpose: f = sum_d D_d^T p_d, by lines as above.
+// The transpose: f = sum_d D_d^T p_d, the three directions one after another.
 template <int n>
 inline void reference_divergence(const double* D, const double* p0, const double* p1,
                                  const double* p2, double* f) {
-  for (int k = 0; k < n; ++k)
-    for (int j = 0; j < n; ++j) {
-      Lanes line[n];
-      for (int m = 0; m < n; ++m) line[m] = load(p0 + (m + n * (j + n * k)) * W);
-      for (int i = 0; i < n; ++i) {
-        Lanes s = D[i] * line[0];
-        for (int m = 1; m < n; ++m) s += D[m * n + i] * line[m];
-        store(f + (i + n * (j + n * k)) * W, s);
-      }
-    }
-  for (int k = 0; k < n; ++k)
-    for (int i = 0; i < n; ++i) {
-      Lanes line[n];
-      for (int m = 0; m < n; ++m) line[m] = load(p1 + (i + n * (m + n * k)) * W);
-      for (int j = 0; j < n; ++j) {
-        double* out = f + (i + n * (j + n * k)) * W;
-        Lanes s = load(out);
-        for (int m = 0; m < n; ++m) s += D[m * n + j] * line[m];
-        store(out, s);
-      }
-    }
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i) {
-      Lanes line[n];
-      for (int m = 0; m < n; ++m) line[m] = load(p2 + (i + n * (j + n * m)) * W);
-      for (int k = 0; k < n; ++k) {
-        double* out = f + (i + n * (j + n * k)) * W;
-        Lanes s = load(out);
-        for (int m = 0; m < n; ++m) s += D[m * n + k] * line[m];
-        store(out, s);
-      }
-    }
+  for (int a = 0; a < n; ++a)
+    for (int b = 0; b < n; ++b) line_sums<n, true, false>(D, p0, f, n * (b + n * a), 1);
+  for (int a = 0; a < n; ++a)
+    for (int b = 0; b < n; ++b) line_sums<n, true, true>(D, p1, f, b + n * n * a, n);
+  for (int a = 0; a < n; ++a)
+    for (int b = 0; b < n; ++b) line_sums<n, true, true>(D, p2, f, b + n * a, n * n);
 }
 
 // Symmetric tensors as 6 numbers: xx, yy, zz, xy, yz, zx.
