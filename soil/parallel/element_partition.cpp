@@ -12,15 +12,15 @@ namespace soil {
 namespace {
 
 // Each batch's vertex in the graph: its own, or the one vertex of the batches held together
-// (the first of them: vertices stay in the batches' order).
+// (`group`, at the first of them: vertices stay in the batches' order; -1 for none).
 std::vector<int> batch_vertices(const std::vector<char>& together, int elements, int batch_width,
-                                int& vertices) {
+                                int& vertices, int& group) {
   const int batches = (elements + batch_width - 1) / batch_width;
   std::vector<char> joined(batches, 0);
   for (int e = 0; e < static_cast<int>(together.size()); ++e)
     if (together[e]) joined[e / batch_width] = 1;
   std::vector<int> vertex(batches);
-  int group = -1;
+  group = -1;
   vertices = 0;
   for (int b = 0; b < batches; ++b)
     if (!joined[b])
@@ -43,8 +43,8 @@ std::vector<int> partition_elements(const HexMesh& mesh, int parts, int batch_wi
   // so its arithmetic, contracted into fused multiply-adds lane by lane, is the same.
   const int batches = (elements + batch_width - 1) / batch_width;
   if (parts > batches) throw std::invalid_argument("partition: fewer than 8 elements per process");
-  int count = 0;
-  const std::vector<int> vertex = batch_vertices(together, elements, batch_width, count);
+  int count = 0, group = -1;
+  const std::vector<int> vertex = batch_vertices(together, elements, batch_width, count, group);
   // Vertices are neighbours when their elements share vertices of the mesh (weighted by how
   // many).
   std::vector<std::vector<int>> at_vertex(mesh.nodes.size());
@@ -68,11 +68,8 @@ std::vector<int> partition_elements(const HexMesh& mesh, int parts, int batch_wi
   }
   // The group's process takes at least its share of the weight: alone, if it is heavier.
   std::vector<real_t> shares;
-  int group = -1;
   bool alone = false;
-  if (count < batches) {
-    group =
-        vertex[(std::find(together.begin(), together.end(), 1) - together.begin()) / batch_width];
+  if (group >= 0) {
     vertex_weights[group] += static_cast<idx_t>(std::lround(std::max(0.0, together_weight)));
     double total = 0;
     for (idx_t w : vertex_weights) total += static_cast<double>(w);

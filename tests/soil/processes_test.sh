@@ -5,7 +5,7 @@
 # the whole hemisphere (receivers on both sides of the road, surface
 # snapshots), and the truck's loads on a layered box, with a trench and a block on another, a
 # foundation slab whose bottom plane ends beside it on another (its implicit system solved by
-# one process alone), and
+# one process alone or by both, as timed), and
 # on a paved one (local time stepping, and its stiff elements implicit), on an embankment and in
 # a cutting; the transfer run on the
 # first. The one process steps on 2 OpenMP threads, the two on 1 each (tools/test sets 1 for
@@ -153,12 +153,12 @@ for run in truck coarse levels pulse box features slab paved implicit embankment
     fail "paved: no local time stepping"
   [ "$run" != implicit ] || grep -q "implicit elements: [0-9]* of" "$work/$run-1.log" ||
     fail "implicit: no implicit elements"
-  # The slab's system solved by the one process that holds every element reaching it, the
-  # paved site's (nearly all the mesh) by both alike: each way the same bits.
-  [ "$run" != slab ] || grep -q "solved by process [0-9]* alone" "$work/$run-2.log" ||
-    fail "slab: its implicit system not solved by one process alone"
-  [ "$run" != implicit ] || grep -q "solved by every process alike" "$work/$run-2.log" ||
-    fail "implicit: the paved site's system not solved by every process"
+  # The slab's and the paved site's systems: solved by one process or by both, chosen by timing
+  # at the start (the choice itself: element_partition_test.cpp); each way the same bits.
+  if [ "$run" = slab ] || [ "$run" = implicit ]; then
+    grep -q "solved by process [0-9]* alone\|solved by every process alike" "$work/$run-2.log" ||
+      fail "$run: soilfe did not say how its implicit system is solved"
+  fi
   [ "$run" != embankment ] || grep -q "site.topography: embankment" "$work/$run-1.log" ||
     fail "embankment: not meshed"
   [ "$run" != levels ] || [ "$(grep -c "coarser cells" "$work/$run-1.log")" -eq 2 ] ||
