@@ -350,8 +350,8 @@ RunDescription parse_run_description(const std::string& text, const std::string&
   }
   if (res.has("coarsening_depth")) r.coarsening_depths = coarsening_depths(res, r.domain_radius);
   // Time.
-  const Object t = root.object(
-      "time", {"duration", "step", "scheme", "hht_alpha", "local_steps", "stiff_elements"});
+  const Object t = root.object("time", {"duration", "step", "scheme", "hht_alpha", "local_steps",
+                                        "stiff_elements", "implicit_solve"});
   r.duration = t.positive("duration");
   if (t.has("step")) r.time_step = t.positive("step");
   using Stiff = RunDescription::StiffElements;
@@ -371,6 +371,16 @@ RunDescription parse_run_description(const std::string& text, const std::string&
       r.stiff_elements = Stiff::explicit_step;
     else
       t.fail("stiff_elements", "must be \"implicit\", \"substeps\" or \"explicit\"");
+  }
+  if (t.has("implicit_solve")) {
+    const std::string how = t.text("implicit_solve");
+    using Solve = RunDescription::ImplicitSolve;
+    if (how == "one_process")
+      r.implicit_solve = Solve::one_process;
+    else if (how == "every_process")
+      r.implicit_solve = Solve::every_process;
+    else if (how != "auto")
+      t.fail("implicit_solve", "must be \"auto\", \"one_process\" or \"every_process\"");
   }
   // Earlier run files name the scheme; explicit is the only one (Newmark went with the
   // trilinear hexahedra in 0.7).

@@ -69,6 +69,11 @@ struct RunDescription {
   // true or false, as earlier run files say it: substeps or explicit.)
   enum class StiffElements { implicit, substeps, explicit_step };
   std::optional<StiffElements> stiff_elements;
+  // time.implicit_solve: on several processes, the implicit elements' system solved by one of
+  // them (its part lighter) or by each alike; unset: whichever the solve's timing says is
+  // faster (simulation/run_model.h).
+  enum class ImplicitSolve { one_process, every_process };
+  std::optional<ImplicitSolve> implicit_solve;
   // Vehicles' load files (resolved against the run file), stepped together on one mesh; a
   // single `load.file` is one case with an empty name (its outputs go straight into DIR).
   std::vector<LoadCase> load_cases;

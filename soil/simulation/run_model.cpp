@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "operator/element_kernel.h"
 #include "parallel/element_partition.h"
@@ -81,14 +82,25 @@ std::unique_ptr<GroundModel> process_part(const PreparedRun& p, const PerfectlyM
                                           const ImplicitSystem* implicit) {
   const Processes processes = world();
   if (processes.size == 1) return nullptr;
+  using Solve = RunDescription::ImplicitSolve;
   std::vector<char> together;
   SolveCost cost;
-  if (whole && implicit) {
+  if (whole && implicit && p.run.implicit_solve != Solve::every_process) {
     together = elements_reaching(whole->mesh(), *implicit);
     cost = solve_in_elements(*whole, *implicit);
   }
+  // One process asked for: the plain partition's estimate never preferred.
+  const double plain = p.run.implicit_solve == Solve::one_process
+                           ? std::numeric_limits<double>::infinity()
+                           : cost.at_once;
   const std::vector<int> owner =
-      partition_elements(p.mesh, processes.size, kernel_lanes, together, cost.alone, cost.at_once);
+      partition_elements(p.mesh, processes.size, kernel_lanes, together, cost.alone, plain);
+  if (whole && implicit && together.empty() && processes.root()) {
+    fmt::print(
+        "implicit elements: their system solved by every process alike (as "
+        "time.implicit_solve asks)\n");
+    std::fflush(stdout);
+  }
   if (!together.empty() && processes.root()) {
     std::vector<int> solvers;
     for (std::size_t e = 0; e < together.size(); ++e)
@@ -96,8 +108,10 @@ std::unique_ptr<GroundModel> process_part(const PreparedRun& p, const PerfectlyM
         solvers.push_back(owner[e]);
     const std::string how = fmt::format(
         "the solve about {:.0f} element evaluations by one process alone, {:.0f} by each with "
-        "all at once",
-        cost.alone, cost.at_once);
+        "all at once{}",
+        cost.alone, cost.at_once,
+        p.run.implicit_solve == Solve::one_process ? "; one process as time.implicit_solve asks"
+                                                   : "");
     if (solvers.size() == 1)
       fmt::print(
           "implicit elements: their system solved by process {} alone, its part the "

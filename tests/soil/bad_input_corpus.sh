@@ -53,6 +53,7 @@ cases=(
   "pavement without layers|s/\"damping\": 0.02}}/\"damping\": 0.02}, \"pavement\": {\"width\": 7}}/|-|site.pavement.layers: must be a non-empty array"
   "local steps a word|s/\"duration\": 0.2}/\"duration\": 0.2, \"local_steps\": \"yes\"}/|-|time.local_steps: must be true or false"
   "stiff elements a word|s/\"duration\": 0.2}/\"duration\": 0.2, \"stiff_elements\": \"fast\"}/|-|time.stiff_elements: must be \"implicit\", \"substeps\" or \"explicit\""
+  "implicit solve a word|s/\"duration\": 0.2}/\"duration\": 0.2, \"implicit_solve\": \"one\"}/|-|time.implicit_solve: must be \"auto\", \"one_process\" or \"every_process\""
   "stiff elements twice|s/\"duration\": 0.2}/\"duration\": 0.2, \"stiff_elements\": \"implicit\", \"local_steps\": true}/|-|time.local_steps: is the older form of time.stiff_elements"
   "zero duration|s/\"duration\": 0.2/\"duration\": 0/|-|time.duration: must be positive"
   "run longer than loads|s/\"duration\": 0.2/\"duration\": 0.5/|-|before the run's time.duration = 0.5 s"

@@ -5,8 +5,9 @@
 # the whole hemisphere (receivers on both sides of the road, surface
 # snapshots), and the truck's loads on a layered box, with a trench and a block on another, a
 # foundation slab whose bottom plane ends beside it on another (its implicit system solved by
-# one process alone or by both, as timed), and
-# on a paved one (local time stepping, and its stiff elements implicit), on an embankment and in
+# one process alone), and
+# on a paved one (local time stepping, and its stiff elements implicit, their system solved by
+# both processes), on an embankment and in
 # a cutting; the transfer run on the
 # first. The one process steps on 2 OpenMP threads, the two on 1 each (tools/test sets 1 for
 # every test).
@@ -108,8 +109,10 @@ cat >"$work/paved.json" <<'JSON'
  "receivers": {"line": {"x": 3, "distances": [2, 4, 8]}}}
 JSON
 # The same stepped implicitly (the default): the asphalt's and base's elements by the
-# trapezoidal rule, their system solved on every process alike.
-sed 's/"duration": 0.1, "local_steps": true/"duration": 0.1/' "$work/paved.json" >"$work/implicit.json"
+# trapezoidal rule, their system solved on every process alike (asked for: the timed choice
+# could go either way).
+sed 's/"duration": 0.1, "local_steps": true/"duration": 0.1, "implicit_solve": "every_process"/' \
+  "$work/paved.json" >"$work/implicit.json"
 # The road on an embankment (the truck's loads on its crest, a half box; fill cells leaning
 # towards the crest, receivers on the crest, the slope and beyond) and in a cutting (a pulse off
 # the centre line on its floor, a whole box).
@@ -139,7 +142,7 @@ cat >"$work/slab.json" <<'JSON'
                         "cs": 2200, "nu": 0.2, "rho": 2400, "damping": 0.01}]},
  "domain": {"radius": 12, "centre": [3, 0], "symmetry": false},
  "resolution": {"fmax": 20},
- "time": {"duration": 0.2}, "load": {"file": "loads.csv"},
+ "time": {"duration": 0.2, "implicit_solve": "one_process"}, "load": {"file": "loads.csv"},
  "receivers": {"points": [[3, 2], [2, 4.5], [3, -6]]}}
 JSON
 for run in truck coarse levels pulse box features slab paved implicit embankment cutting; do
@@ -153,12 +156,12 @@ for run in truck coarse levels pulse box features slab paved implicit embankment
     fail "paved: no local time stepping"
   [ "$run" != implicit ] || grep -q "implicit elements: [0-9]* of" "$work/$run-1.log" ||
     fail "implicit: no implicit elements"
-  # The slab's and the paved site's systems: solved by one process or by both, chosen by timing
-  # at the start (the choice itself: element_partition_test.cpp); each way the same bits.
-  if [ "$run" = slab ] || [ "$run" = implicit ]; then
-    grep -q "solved by process [0-9]* alone\|solved by every process alike" "$work/$run-2.log" ||
-      fail "$run: soilfe did not say how its implicit system is solved"
-  fi
+  # The slab's system solved by one process, the paved site's by both (time.implicit_solve; the
+  # timed choice itself: element_partition_test.cpp): each way the same bits as one process.
+  [ "$run" != slab ] || grep -q "solved by process [0-9]* alone" "$work/$run-2.log" ||
+    fail "slab: its implicit system not solved by one process alone"
+  [ "$run" != implicit ] || grep -q "solved by every process alike" "$work/$run-2.log" ||
+    fail "implicit: its system not solved by every process alike"
   [ "$run" != embankment ] || grep -q "site.topography: embankment" "$work/$run-1.log" ||
     fail "embankment: not meshed"
   [ "$run" != levels ] || [ "$(grep -c "coarser cells" "$work/$run-1.log")" -eq 2 ] ||
