@@ -112,11 +112,13 @@ report_says() {  # PREDICTION
   else
     grep -q "constant Q over 1-" "$report" || fail "$1: the damping is not named"
   fi
-  if grep -q '"layers": \[\]' "$record"; then
-    grep -q "on the homogeneous reference site the PPV at 2-16 m is within 2 %" "$report" || fail "$1: no convergence statement"
+  # (The record is indented: a list of features opens at the end of its line.)
+  if grep -q '"layers": \[\]' "$record" && ! grep -q '"features": \[$' "$record" &&
+    ! grep -q '"topography": {' "$record"; then
+    grep -q "on the homogeneous reference site the PPV at 2-16 m across the bump's middle is within 2 %" "$report" || fail "$1: no convergence statement"
   else
-    grep -q "on a layered site the convergence of the PPV with the order has not been shown" "$report" ||
-      fail "$1: a layered site given the homogeneous site's convergence claim"
+    grep -q "for this layered or shaped site the convergence of the PPV with the order has not been shown" "$report" ||
+      fail "$1: a layered or shaped site given the homogeneous site's convergence claim"
   fi
   ! grep -q "shared/reference" "$report" || fail "$1: the report cites a path outside the project"
 }

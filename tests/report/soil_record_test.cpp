@@ -74,6 +74,13 @@ TEST_CASE("report: the convergence claim only for the kind of site it was shown 
              Catch::Contains("within 2 % of one order higher"));
   CHECK_THAT(report::resolution_assumption(record(true, true, true)),
              Catch::Contains("has not been shown"));
+  // A homogeneous ground with a feature or a shaped surface is not the reference site.
+  json with_block = record(true, true, false);
+  with_block["mesh"]["features"] = json::array({{{"kind", "block"}}});
+  CHECK_THAT(report::resolution_assumption(with_block), Catch::Contains("has not been shown"));
+  json embankment = record(true, true, false);
+  embankment["mesh"]["topography"] = {{"kind", "embankment"}};
+  CHECK_THAT(report::resolution_assumption(embankment), Catch::Contains("has not been shown"));
 }
 
 TEST_CASE("report: soil results of other loads refused by the record's checksums") {

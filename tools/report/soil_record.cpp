@@ -206,15 +206,23 @@ std::string border_assumption(const nlohmann::json& border) {
          "farthest receiver should stay within R/2.\n";
 }
 
-// What the convergence checks showed, for the kind of site the run is on.
+// What the convergence checks showed, for the kind of site the run is on: a layered or shaped
+// site's own convergence is not known from the shipped ones', only how to check it.
 std::string resolution_assumption(const nlohmann::json& record) {
-  const bool layered = !record.at("site").at("layers").empty();
-  if (!layered)
+  const nlohmann::json& mesh = record.at("mesh");
+  const bool shaped = !record.at("site").at("layers").empty() ||
+                      !mesh.value("features", nlohmann::json::array()).empty() ||
+                      mesh.value("topography", nlohmann::json()).is_object();
+  if (!shaped)
     return "- **Resolution**: ground motion up to the run's f_max; on the homogeneous reference "
-           "site the PPV at 2-16 m is within 2 % of one order higher (docs/validation.md).\n\n";
-  return "- **Resolution**: ground motion up to the run's f_max; on a layered site the "
-         "convergence of the PPV with the order has not been shown (on the homogeneous "
-         "reference site it is within 2 % of one order higher, docs/validation.md).\n\n";
+           "site the PPV at 2-16 m across the bump's middle is within 2 % of one order higher on "
+           "the same cells (2.4 % at 2 m across its first ramp, 1 m from a wheel track: "
+           "docs/validation.md).\n\n";
+  return "- **Resolution**: ground motion up to the run's f_max; for this layered or shaped site "
+         "the convergence of the PPV with the order has not been shown (on the homogeneous "
+         "reference site and the shipped layered and geometric scenarios it is within 2 % of one "
+         "order higher on the same cells, docs/benchmarks.md; to check this one, run its soil "
+         "run again with `resolution.order` 5 and 5/4 of its `points_per_wavelength`).\n\n";
 }
 
 std::string damping_assumption(const nlohmann::json& damping) {
