@@ -14,6 +14,7 @@ foreach(entry
     "soil:box: the damped two-layer site against the causal constant-Q reference=57"
     "soil:box: reciprocity across an open trench and a block, source and receiver swapped=56"
     "soil:box: reciprocity across a concrete wall and from a slab, its elements implicit=50"
+    "soil:box: across a trench and a block, one order higher on the same cells within 2 %=50"
     "soil:transfer functions: an off-centre moving load on a layered site, by reciprocity=15"
     "soil:spectral elements, Lamb nu = 0.45 at the default resolution: RMS error at 5, 10, 20 m=43"
     "soil:box: the two-layer site against the layered reference, undamped, 2 to 16 m=35"

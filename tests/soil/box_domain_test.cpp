@@ -236,6 +236,54 @@ TEST_CASE("box: reciprocity across an open trench and a block, source and receiv
   CHECK(e < 0.01);
 }
 
+// The ground's features converge (issue 24's bar: the PPV within 2 % of one order higher):
+// the default resolution (order 4, 5 GLL intervals per wavelength, cells halved near the load
+// and the features) against order 5 on the same cells (6.25 intervals), across an open trench
+// and a stiff block, a Ricker of 10 Hz; vector PPV low-passed at f_max behind the trench,
+// behind the block and beside both. (Order 5 at 5 intervals would be coarser cells, not a
+// finer mesh.) Measured: -0.65, -0.26, -0.28 %.
+TEST_CASE("box: across a trench and a block, one order higher on the same cells within 2 %") {
+  std::vector<std::size_t> cells;
+  auto ppv = [&cells](int order, double intervals) {
+    const PreparedRun prepared = prepare(parse_run_description(
+        fmt::format(
+            R"({{"site": {{"halfspace": {{"cs": 150, "nu": 0.3333333333333333, "rho": 1800, "damping": 0}},
+             "features": [{{"kind": "trench", "x": [-2, 2], "y": [2, 3], "depth": 2}},
+                          {{"kind": "block", "x": [-4, 0], "y": [-4, -3], "depth": [0, 1.5],
+                           "cs": 300, "nu": 0.25, "rho": 2200, "damping": 0}}]}},
+            "domain": {{"shape": "box", "radius": 16, "centre": [0, 0], "symmetry": false}},
+            "resolution": {{"fmax": 30, "order": {}, "points_per_wavelength": {}}},
+            "time": {{"duration": 0.25}},
+            "load": {{"pulse": {{"kind": "ricker", "frequency": 10, "amplitude": 1000, "half_size": 0.1, "x": 0, "y": 5}}}},
+            "receivers": {{"points": [[0, 0], [-2, -5.5], [5, 1]]}}}})",
+            order, intervals),
+        "features.json"));
+    cells.push_back(prepared.mesh.elements.size());
+    const Receivers rec =
+        simulate(
+            prepared,
+            {.progress = false, .output_interval = 0, .output_directory = "", .limit_band = false})
+            .at(0);
+    const double dt = rec.times()[1] - rec.times()[0];
+    std::vector<double> peaks;
+    for (std::size_t k = 0; k < 3; ++k) {
+      std::array<std::vector<double>, 3> v;
+      for (int c = 0; c < 3; ++c) v[c] = bumpwave::low_pass(vertical(rec, k, 3 + c), dt, 30);
+      double peak = 0;
+      for (std::size_t i = 0; i < v[0].size(); ++i)
+        peak = std::max(peak, std::hypot(v[0][i], v[1][i], v[2][i]));
+      peaks.push_back(peak);
+    }
+    return peaks;
+  };
+  const std::vector<double> order4 = ppv(4, 5), order5 = ppv(5, 6.25);
+  REQUIRE(cells[0] == cells[1]);
+  for (std::size_t k = 0; k < 3; ++k) {
+    INFO("receiver " << k << ": order 4 " << order4[k] << ", order 5 " << order5[k] << " m/s");
+    CHECK(std::abs(order4[k] / order5[k] - 1) < 0.02);
+  }
+}
+
 // The same across stiff features whose elements are implicit (stepping/implicit_elements.h): a
 // concrete wall between the points, and a foundation slab with one point on it (the barrier's
 // and the house's scenarios). The trapezoidal rule keeps the scheme symmetric, so reciprocity
