@@ -12,9 +12,12 @@ namespace {
 // Refined cells are halved along the directions in which they are thicker than this many
 // element sizes: a thinner cell (a thin layer's, a feature's) is already thinner than the
 // halved cells (0.35-0.65 of it) and keeps its thickness, which would halve the step. (At 0.6
-// the open trench's receiver 1.5 m in front of it came out 12 % above order 5, its 1 m cells
-// under the trench's floor left whole; at 0.3 it is as before, within 0.03 %.)
-constexpr double halved_above = 0.3;
+// the open trench's receiver 1.5 m in front of it came out 12 % above "order 5", then on cells
+// 5/4 as large, its 1 m cells under the trench's floor left whole. At 0.32 rather than 0.3 the
+// column of ground under and beyond a 1 m trench, 1/3.2 of an element wide, stays whole instead
+// of being halved to 0.5 m: the trench's step 141 -> 200 us, its PPV within 0.08 %, and order 5
+// on the same cells within 0.1 %.)
+constexpr double halved_above = 0.32;
 
 // The coarsening depths inside the box, each a level's top (level 0 from the surface).
 std::vector<double> level_tops(const BoxSpec& s) {

@@ -6,7 +6,7 @@
 // alike: no cell is cut by an interface. Below each of `coarsening_depths` the cells are twice
 // as large every way (every second x and y plane of the level above; z planes of twice the
 // spacing), and in each `refined` region near the surface they are halved along each direction
-// in which they are thicker than 0.3 of the element size (the near field of the tyres; a thin
+// in which they are thicker than 0.32 of the element size (the near field of the tyres; a thin
 // layer's cells keep their thickness, which sets the step); where sizes meet the mesh does not
 // conform and the finer cells' nodes hang on the coarser faces (hanging_nodes.h). With `half`, only
 // y >= centre.y is built: the symmetry plane of loads symmetric about the vehicle's centre line. An
@@ -33,7 +33,7 @@ struct VoidRegion {
 
 // A feature's depth (a block's top or bottom, a trench's floor) over its plan. It takes a node
 // plane through the whole box, as an interface does, unless that plane would make the cells
-// beside it thinner than the refined cells' halving threshold (0.3 of an element: a 0.4 m slab's
+// beside it thinner than the refined cells' halving threshold (0.32 of an element: a 0.4 m slab's
 // bottom would set the step of the whole model); then the plane ends beside the feature: only
 // the columns under its plan are cut there, after the halving near the loads and features, and
 // the neighbours' cells span it, the cut cells' nodes hanging on their faces (one level finer).

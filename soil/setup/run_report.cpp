@@ -137,7 +137,7 @@ void print_report(const PreparedRun& p) {
     print_topography(run.site);
     if (!p.layout.box.refined.empty() && fine > 0)
       fmt::print(
-          "  near the loads{}: {} cells of {:.3f} m (halved where thicker than 0.3 of an "
+          "  near the loads{}: {} cells of {:.3f} m (halved where thicker than 0.32 of an "
           "element: thin layers' and features' cells keep their thickness)\n",
           run.site.features().empty() ? "" : " and the features", fine, 0.5 * r.element_size);
   } else {
