@@ -222,7 +222,8 @@ std::string resolution_assumption(const nlohmann::json& record) {
          "the convergence of the PPV with the order has not been shown (on the homogeneous "
          "reference site and the shipped layered and geometric scenarios it is within 2 % of one "
          "order higher on the same cells, docs/benchmarks.md; to check this one, run its soil "
-         "run again with `resolution.order` 5 and 5/4 of its `points_per_wavelength`).\n\n";
+         "run again with `resolution.order` 5 and 5/4 of its GLL intervals per wavelength, "
+         "`resolution.points_per_wavelength` 6.25 at the default 5: the same cells).\n\n";
 }
 
 std::string damping_assumption(const nlohmann::json& damping) {
