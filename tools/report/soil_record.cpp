@@ -219,9 +219,10 @@ std::string resolution_assumption(const nlohmann::json& record) {
            "the same cells (2.4 % at 2 m across its first ramp, 1 m from a wheel track: "
            "docs/validation.md).\n\n";
   return "- **Resolution**: ground motion up to the run's f_max; for this layered or shaped site "
-         "the convergence of the PPV with the order has not been shown (on the homogeneous "
-         "reference site and the shipped layered and geometric scenarios it is within 2 % of one "
-         "order higher on the same cells, docs/benchmarks.md; to check this one, run its soil "
+         "the convergence of the PPV with the order has not been shown (at the homogeneous "
+         "reference site's receivers and at every receiver of the six shipped geometric "
+         "scenarios, a dipping layer among them, it is within 2 % of one order higher on the "
+         "same cells, docs/benchmarks.md; to check this one, run its soil "
          "run again with `resolution.order` 5 and 5/4 of its GLL intervals per wavelength, "
          "`resolution.points_per_wavelength` 6.25 at the default 5: the same cells).\n\n";
 }
